@@ -1,0 +1,280 @@
+"""The `gaitopt` command line: the only module that prints, exits or reads argv.
+
+User errors (GaitoptError) print one line and exit 2; an interrupt exits 130 after
+the checkpoint is written; anything else is a bug and shows its traceback
+(`GAITOPT_DEBUG=1` shows tracebacks for user errors too).
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import sys
+from pathlib import Path
+
+import numpy as np
+
+from gaitopt.errors import GaitoptError
+
+__all__ = ["main"]
+
+
+def _err(msg: str) -> None:
+    print(msg, file=sys.stderr, flush=True)
+
+
+def _emit(args: argparse.Namespace, human: str, data: dict) -> None:
+    if not getattr(args, "quiet", False) or not args.json:
+        print(human)
+    if args.json:
+        print(json.dumps(data, default=_jsonable))
+
+
+def _jsonable(o: object) -> object:
+    if isinstance(o, np.ndarray):
+        return o.tolist()
+    if isinstance(o, np.generic):
+        return o.item()
+    if isinstance(o, Path):
+        return str(o)
+    raise TypeError(f"not JSON serialisable: {type(o).__name__}")
+
+
+def _scenario_overrides(args: argparse.Namespace, extra: list[str]) -> list[str]:
+    return list(getattr(args, "set", None) or []) + extra
+
+
+# ---------------------------------------------------------------- model
+def cmd_model(args: argparse.Namespace) -> int:
+    from gaitopt.model import default_init_state, load_model, model_facts, read_zml_state
+    model = load_model(args.model)
+    pos, _ = read_zml_state(args.init) if args.init else default_init_state()
+    facts = model_facts(model, pos)
+    lines = [f"model {facts['model']}: {facts['ndof']} DOF, {facts['nmuscle']} muscles, "
+             f"mass {facts['body_mass']:.2f} kg, leg length {facts['leg_length']:.3f} m", "",
+             "DOF                 type    limit-spring range [rad or m]"]
+    for d in facts["dofs"]:
+        rng = d["limit_spring_range"]
+        rng = f"[{rng[0]:.3f}, {rng[-1]:.3f}]" if rng else "free (or spring about 0)"
+        lines.append(f"  {d['name']:<18}{d['type']:<8}{rng}")
+    lines += ["", "muscle           Fmax[N]  lopt[m] lslack[m] pen[rad]  L/lopt  "
+              "moment arms at the initial pose [m]"]
+    for m in facts["muscles"]:
+        arms = ", ".join(f"{k} {v:+.4f}" for k, v in m["moment_arms"].items())
+        lines.append(f"  {m['name']:<14}{m['fmax']:8.0f} {m['lopt']:8.4f} {m['lslack']:8.4f} "
+                     f"{m['pennation']:8.4f} {m['fiber_length_norm']:7.3f}  {arms}")
+    _emit(args, "\n".join(lines), facts)
+    return 0
+
+
+# ---------------------------------------------------------------- simulate
+def _state_sequence(states: np.ndarray) -> list[str]:
+    from gaitopt.controller import GaitState
+    seq: list[int] = []
+    for s in states:
+        if s >= 0 and (not seq or seq[-1] != s):
+            seq.append(int(s))
+    return [GaitState(s).name for s in seq]
+
+
+def simulation_summary(traj, fit) -> dict:  # noqa: ANN001 (Trajectory, Fitness)
+    """Summary of world 0: time, fall, distance, speed, steps, gait states."""
+    alive = traj.alive[0]
+    gs = traj.gait_state[0, alive]
+    legs = {leg: _state_sequence(gs[:, j]) for j, leg in enumerate(("right", "left"))}
+    steps = sum(seq.count("EARLY_STANCE") for seq in legs.values())
+    return {"simulated_time": float(traj.end_time[0]), "fell": bool(traj.fell[0]),
+            "fall_time": float(traj.end_time[0]) if traj.fell[0] else None,
+            "diverged": bool(traj.diverged[0]), "distance": float(fit.distance[0]),
+            "speed": float(fit.speed[0]), "steps": steps, "fitness": float(fit.total[0]),
+            "terms": {k: float(v[0]) for k, v in fit.terms.items()}, "gait_states": legs}
+
+
+def cmd_simulate(args: argparse.Namespace) -> int:
+    from gaitopt.params import read_par
+    from gaitopt.problem import build_problem
+    from gaitopt.results import write_channels_csv, write_sto
+    from gaitopt.scenario import load_scenario
+    scn = load_scenario(args.scenario, _scenario_overrides(args, []))
+    problem = build_problem(scn)
+    theta = problem.params.mean.copy()
+    skipped: list[str] = []
+    if args.params:
+        par = read_par(args.params)
+        names = problem.params.names
+        for i, n in enumerate(names):
+            if n in par.best:
+                theta[i] = par.best[n]
+        skipped = [n for n in par.names if n not in names]
+        missing = [n for n in names if n not in par.best]
+        if skipped:
+            _err(f"{args.params}: skipped {len(skipped)} unknown parameters: {', '.join(skipped)}")
+        if missing:
+            _err(f"{args.params}: {len(missing)} scenario parameters not in the file use their "
+                 f"means: {', '.join(missing)}")
+    traj = problem.simulate(theta[None], duration=args.duration)
+    fit = problem.fitness(traj)
+    s = simulation_summary(traj, fit)
+    s["skipped_parameters"] = skipped
+    if args.out:
+        out = Path(args.out)
+        out.mkdir(parents=True, exist_ok=True)
+        write_channels_csv(out / "channels.csv", traj)
+        write_sto(out / "coordinates.sto", traj)
+        traj.save(out / "trajectory.npz")
+        (out / "summary.json").write_text(json.dumps(s, indent=2) + "\n")
+        s["out"] = str(out)
+    fall = f"fell at {s['fall_time']:.2f} s" if s["fell"] else "did not fall"
+    lines = [f"simulated {s['simulated_time']:.2f} s: {fall}; distance {s['distance']:.2f} m, "
+             f"mean speed {s['speed']:.2f} m/s, {s['steps']} steps, fitness {s['fitness']:.3f}"]
+    for leg, seq in s["gait_states"].items():
+        lines.append(f"  {leg:5} leg states: {' > '.join(seq)}")
+    if args.out:
+        lines.append(f"  wrote channels.csv, coordinates.sto, trajectory.npz to {args.out}")
+    _emit(args, "\n".join(lines), s)
+    return 0
+
+
+# ---------------------------------------------------------------- run
+def cmd_run(args: argparse.Namespace) -> int:
+    from gaitopt.run import resume_run, run_scenario
+    log = (lambda m: None) if args.quiet else _err
+    if args.resume:
+        summary = resume_run(Path(args.resume), log=log, generations=args.generations)
+    else:
+        if not args.scenario:
+            raise GaitoptError("gaitopt run: give a SCENARIO or --resume DIR")
+        extra = []
+        if args.seeds is not None:
+            extra.append(f"optimizer.seeds={args.seeds}")
+        if args.generations is not None:
+            extra.append(f"optimizer.generations={args.generations}")
+        if args.init:
+            extra.append(f"optimizer.init_file={Path(args.init).resolve()}")
+        summary = run_scenario(Path(args.scenario), overrides=_scenario_overrides(args, extra),
+                               out_dir=Path(args.out) if args.out else None, log=log)
+    fall = "fell" if summary["fell"] else "no fall"
+    human = (f"best seed {summary['best_seed']}: fitness {summary['fitness']:.4f}, "
+             f"{summary['distance']:.2f} m at {summary['speed']:.2f} m/s, {fall} "
+             f"({summary['generations']} generations) -> {summary['out_dir']}")
+    _emit(args, human, summary)
+    return 0
+
+
+# ---------------------------------------------------------------- bench, report
+def cmd_bench(args: argparse.Namespace) -> int:
+    from gaitopt.bench import format_bench, run_bench
+    res = run_bench(worlds=args.worlds, seconds=args.seconds, baseline=args.baseline)
+    _emit(args, format_bench(res), res)
+    return 0
+
+
+def cmd_report(args: argparse.Namespace) -> int:
+    from gaitopt import usdeid
+    paths = [Path(p) for p in args.results]
+    out = Path(args.out) if args.out else paths[0] / "report"
+    if all(usdeid.is_usdeid_result(p) for p in paths):
+        res = usdeid.report(paths[0], out_dir=out)
+    else:
+        from gaitopt.report import report
+        res = report(paths, out_dir=out, log=_err, video=not args.no_video)
+    files = res.get("files", [])
+    _emit(args, f"report: {len(files)} files in {out}", res)
+    return 0
+
+
+def cmd_sweep(args: argparse.Namespace) -> int:
+    from gaitopt.sweep import cli_sweep
+    res, human = cli_sweep(args, log=(lambda m: None) if args.quiet else _err)
+    _emit(args, human, res)
+    return 0
+
+
+# ---------------------------------------------------------------- parser
+def _parser() -> argparse.ArgumentParser:
+    p = argparse.ArgumentParser(prog="gaitopt", description="Predictive gait simulation: "
+                                "H1922-like model in MuJoCo, reflex controller, CMA-ES.")
+    sub = p.add_subparsers(dest="command", required=True)
+
+    def add(name: str, fn, help: str) -> argparse.ArgumentParser:  # noqa: ANN001, A002
+        sp = sub.add_parser(name, help=help, description=help)
+        sp.set_defaults(fn=fn)
+        sp.add_argument("--json", action="store_true",
+                        help="print one JSON object as the last output line")
+        sp.add_argument("--quiet", action="store_true", help="no progress output")
+        return sp
+
+    sp = add("model", cmd_model, "Show a model: DOFs, muscles, mass, fibre lengths and "
+             "moment arms at the initial pose.")
+    sp.add_argument("model", nargs="?", default="h1922", help="MJCF path or 'h1922' (default)")
+    sp.add_argument("--init", help="SCONE .zml initial state (default InitStateH1922Gait10)")
+
+    sp = add("simulate", cmd_simulate, "Simulate a scenario from its parameter means or a "
+             ".par file's best values and summarise the gait.")
+    sp.add_argument("scenario")
+    sp.add_argument("--params", help="SCONE .par file (its best values are used)")
+    sp.add_argument("--duration", type=float, help="override simulation.duration [s]")
+    sp.add_argument("--out", help="folder for channels.csv, coordinates.sto, trajectory.npz")
+    sp.add_argument("--set", action="append", metavar="KEY=VALUE", help="override a scenario key")
+
+    sp = add("run", cmd_run, "Optimise a scenario with CMA-ES (seeds in lockstep).")
+    sp.add_argument("scenario", nargs="?")
+    sp.add_argument("--seeds", type=int, help="number of seeds (optimizer.seeds)")
+    sp.add_argument("--generations", type=int, help="max generations (optimizer.generations)")
+    sp.add_argument("--init", help="SCONE .par for the initial means (optimizer.init_file)")
+    sp.add_argument("--out", help="results folder (default results/<scenario>/<date.time>)")
+    sp.add_argument("--resume", metavar="DIR", help="continue a run folder from its checkpoint")
+    sp.add_argument("--set", action="append", metavar="KEY=VALUE", help="override a scenario key")
+
+    sp = add("bench", cmd_bench, "Wall time per 10 s of simulated gait: engine limit vs "
+             "closed loop at several world counts.")
+    sp.add_argument("--worlds", type=int, nargs="+", default=[1, 17, 510])
+    sp.add_argument("--seconds", type=float, default=2.0,
+                    help="simulated seconds per measurement (scaled to 10 s)")
+    sp.add_argument("--baseline", help="JSON from an earlier `gaitopt bench --json` to compare")
+
+    sp = add("report", cmd_report, "Evaluate results against experimental data: tables, "
+             "figures, index page, video.")
+    sp.add_argument("results", nargs="+", help="run or sweep folders")
+    sp.add_argument("--out", help="output folder (default <first result>/report)")
+    sp.add_argument("--no-video", action="store_true", help="skip the video")
+
+    sp = add("sweep", cmd_sweep, "Objective-weight sweep of the study (see README).")
+    sp.add_argument("what", choices=["weights"])
+    sp.add_argument("scenario", nargs="?", default=None)
+    sp.add_argument("--config", help="sweep YAML (weights, criteria, seeds, generations)")
+    sp.add_argument("--out", help="sweep folder")
+    sp.add_argument("--dry-run", action="store_true", help="list the runs and stop")
+    sp.add_argument("--executor", choices=["local", "dask"], default="local")
+    sp.add_argument("--scheduler", help="Dask scheduler address, e.g. tcp://127.0.0.1:8786")
+    sp.add_argument("--set", action="append", metavar="KEY=VALUE", help="override a scenario key")
+    return p
+
+
+def main(argv: list[str] | None = None) -> int:
+    args = _parser().parse_args(argv)
+    debug = os.environ.get("GAITOPT_DEBUG") == "1"
+    try:
+        if args.command == "run" and args.scenario and not args.resume:
+            from gaitopt import usdeid
+            from gaitopt.scenario import load_mapping
+            if usdeid.is_usdeid(load_mapping(args.scenario)):
+                log = (lambda m: None) if args.quiet else _err
+                res = usdeid.run(Path(args.scenario), overrides=list(args.set or []),
+                                 out_dir=Path(args.out) if args.out else None, log=log)
+                _emit(args, f"usdeid: results in {res['out_dir']}", res)
+                return 0
+        return args.fn(args)
+    except GaitoptError as e:
+        if debug:
+            raise
+        _err(f"gaitopt: {e}")
+        return 2
+    except KeyboardInterrupt:
+        _err("gaitopt: interrupted; the checkpoint was written (continue with --resume)")
+        return 130
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,305 @@
+"""Geyer-Herr reflexes in a gait state machine, vectorised over K worlds.
+
+The reflex list of a scenario (`ControllerSpec`) is compiled once into flat term
+arrays (`ReflexTable`): per term a source signal, delay, sign, offset, gain, clamp
+rule, gait-state mask and target. A control step is then a few numpy operations on
+(K x terms) arrays: no Python loop over worlds or reflexes (SCONE's
+GaitStateController, MuscleReflex, DofReflex and BodyOrientationReflex; facts in
+h1922-facts.md section 2).
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import enum
+
+import numpy as np
+
+from gaitopt.controller_spec import ControllerSpec, ReflexSpec
+from gaitopt.model import SIDES, Model
+from gaitopt.params import Param, ParamSpec
+from gaitopt.simulation import Observation
+
+__all__ = ["GaitState", "ReflexTable", "ReflexController", "build_table", "gait_transition",
+           "body_euler", "STATE_MASKS"]
+
+
+class GaitState(enum.IntEnum):
+    EARLY_STANCE = 0
+    LATE_STANCE = 1
+    LIFTOFF = 2
+    SWING = 3
+    LANDING = 4
+
+
+UNKNOWN = -1
+STATE_MASKS = {"all": 0b11111, "stance": 0b00011, "swing": 0b11100}
+_ALWAYS = -1  # leg index of terms active in every state (trunk)
+# facts frame (y up, z right) from MuJoCo's (z up, y left): v_f = C^T v_mj
+_C = np.array([[1.0, 0, 0], [0, 0, -1.0], [0, 1.0, 0]])
+BODIES = ("torso", "femur_r", "femur_l")
+
+
+def gait_transition(state: np.ndarray, load: np.ndarray, sag: np.ndarray, *,
+                    stance_threshold: np.ndarray, swing_threshold: np.ndarray,
+                    late_stance: float, liftoff: float, landing: float) -> np.ndarray:
+    """Next gait state per leg (K x 2) from leg load [BW] and sagittal foot position.
+
+    sag: foot COM minus pelvis COM along x, in leg lengths (K x 2). Thresholds on
+    load are per world (K,); position thresholds are in leg lengths.
+    """
+    st, sw = stance_threshold[:, None], swing_threshold[:, None]
+    stance_ok, swing_ok = load > st, load <= sw
+    late_ok, liftoff_ok, landing_ok = sag < late_stance, sag < liftoff, sag > landing
+    other = stance_ok[:, ::-1]
+    behind, ahead = sag < sag[:, ::-1], sag > sag[:, ::-1]
+    to_liftoff = other & behind
+    S = GaitState
+    unknown = np.where(stance_ok, np.where(to_liftoff, S.LIFTOFF,
+                                           np.where(late_ok, S.LATE_STANCE, S.EARLY_STANCE)),
+                       np.where(landing_ok, S.LANDING, S.SWING))
+    early = np.where(to_liftoff, S.LIFTOFF, np.where(late_ok, S.LATE_STANCE, S.EARLY_STANCE))
+    late = np.where(to_liftoff | liftoff_ok, S.LIFTOFF, S.LATE_STANCE)
+    lift = np.where(swing_ok, S.SWING, S.LIFTOFF)
+    swing = np.where(stance_ok & ahead, S.EARLY_STANCE,
+                     np.where(~stance_ok & landing_ok, S.LANDING, S.SWING))
+    land = np.where(stance_ok, S.EARLY_STANCE, S.LANDING)
+    return np.select([state == UNKNOWN, state == S.EARLY_STANCE, state == S.LATE_STANCE,
+                      state == S.LIFTOFF, state == S.SWING],
+                     [unknown, early, late, lift, swing], land).astype(np.int8)
+
+
+def body_euler(quat: np.ndarray, angvel: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Global orientation and angular velocity about the facts' (x, y, z) axes.
+
+    quat: (K x B x 4) MuJoCo world quaternions (w, x, y, z); angvel (K x B x 3).
+    Orientation is SCONE's y-z-x Euler angles of R = Ry(a) Rz(b) Rx(c) in the y-up
+    frame: returns (K x B x 3) angles (c, a, b) about (x, y, z), and the angular
+    velocity in the y-up frame (K x B x 3).
+    """
+    w, x, y, z = np.moveaxis(quat, -1, 0)
+    R = np.stack([
+        np.stack([1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w)], -1),
+        np.stack([2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w)], -1),
+        np.stack([2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y)], -1),
+    ], -2)
+    Rf = _C.T @ R @ _C
+    b = np.arcsin(np.clip(Rf[..., 1, 0], -1.0, 1.0))
+    a = np.arctan2(-Rf[..., 2, 0], Rf[..., 0, 0])
+    c = np.arctan2(-Rf[..., 1, 2], Rf[..., 1, 1])
+    return np.stack([c, a, b], -1), angvel @ _C
+
+
+@dataclasses.dataclass(frozen=True)
+class ReflexTable:
+    """A compiled reflex list: one entry per term (gain x bracket)."""
+
+    params: ParamSpec
+    nsignal: int
+    source: np.ndarray  # signal index per term
+    delay: np.ndarray  # delay per term [control steps]
+    mirror: np.ndarray  # +-1 applied to the signal (left-side mirroring)
+    sign: np.ndarray  # +1: signal - offset (muscle); -1: offset - signal (P/D)
+    clamp: np.ndarray  # bracket clamped at >= 0
+    gain: tuple[int | float, ...]  # parameter index (int) or fixed value (float)
+    offset: tuple[int | float, ...]
+    mask: np.ndarray  # 5-bit gait-state mask
+    leg: np.ndarray  # 0 right, 1 left, -1 always active
+    target: np.ndarray  # column in [muscles (22) | lumbar (3)]
+    offset_params: tuple[int, ...]  # index of each DOF's initial offset param, or -1
+    stance_threshold: int | float
+    spec: ControllerSpec
+
+
+class _Builder:
+    """Accumulates terms and parameters while compiling a ControllerSpec."""
+
+    def __init__(self, model: Model, spec: ControllerSpec, control_rate: float) -> None:
+        self.model, self.spec, self.rate = model, spec, control_rate
+        nm, nv = model.nmuscle, model.mj.nv
+        self.sig = {"F": 0, "L": nm, "V": 2 * nm, "P": 3 * nm, "D": 3 * nm + nv,
+                    "ori": 3 * nm + 2 * nv, "angvel": 3 * nm + 2 * nv + 9}
+        self.one = 3 * nm + 2 * nv + 18
+        self.params: list[Param] = []
+        self.index: dict[str, int] = {}
+        self.cols = {k: [] for k in ("source", "delay", "mirror", "sign", "clamp", "gain",
+                                     "offset", "mask", "leg", "target")}
+
+    def value(self, v: Param | float, name: str) -> int | float:
+        if isinstance(v, Param):
+            if name not in self.index:  # symmetric legs share one parameter
+                self.index[name] = len(self.params)
+                self.params.append(dataclasses.replace(v, name=name))
+            return self.index[name]
+        return float(v)
+
+    def term(self, *, source: int, delay: int, mirror: float, sign: float, clamp: bool,
+             gain: int | float, offset: int | float, mask: int, leg: int, target: int) -> None:
+        for k, v in locals().items():
+            if k != "self":
+                self.cols[k].append(v)
+
+
+def _prefix(r: ReflexSpec, side: str | None, symmetric: bool) -> str:
+    tgt = r.target if (symmetric or side is None) else f"{r.target}_{side}"
+    src = "" if r.source in (None, r.target) else f"-{r.source}"
+    return f"{r.scope}.{tgt}{src}"
+
+
+def _add_reflex(bld: _Builder, r: ReflexSpec, side: str | None, leg: int) -> None:
+    model, spec = bld.model, bld.spec
+    name = _prefix(r, side, spec.symmetric)
+    delay = round(r.delay * bld.rate)
+    nm = model.nmuscle
+    if side is None:
+        target = nm + list(model.lumbar_dofs).index(model.dof(r.target))
+    else:
+        target = model.muscle(f"{r.target}_{side}")
+    base = dict(delay=delay, mask=r.mask, leg=leg, target=target)
+    gains = {k: bld.value(v, f"{name}.{k}") for k, v in r.gains.items()}
+    offs = {k: bld.value(v, f"{name}.{k}") for k, v in r.offsets.items()}
+    if "C0" in gains:
+        bld.term(source=bld.one, mirror=1.0, sign=1.0, clamp=False, gain=gains["C0"],
+                 offset=0.0, **base)
+    if r.kind == "muscle":
+        src = model.muscle(f"{r.source or r.target}_{side}")
+        for g, ch, o in (("KF", "F", "F0"), ("KL", "L", "L0"), ("KV", "V", "V0")):
+            if g in gains:
+                bld.term(source=bld.sig[ch] + src, mirror=1.0, sign=1.0,
+                         clamp=not r.allow_neg[ch], gain=gains[g], offset=offs[o], **base)
+        return
+    if r.kind == "dof":
+        dof = r.source if r.source in model.dof_names else f"{r.source}_{side}"
+        j = model.dof(dof)
+        mirror = -1.0 if (r.mirror_left and side == "l") else 1.0
+        chans = (("KP", bld.sig["P"] + j, "P0"), ("KV", bld.sig["D"] + j, "V0"))
+    else:  # body orientation
+        body = r.source
+        if body.endswith("_o"):
+            body = f"{body[:-2]}_{'l' if side == 'r' else 'r'}"
+        elif body not in BODIES:
+            body = f"{body}_{side}"
+        is_left = body.endswith("_l") or (body == "torso" and side == "l")
+        axis = "xyz".index(r.axis)
+        mirror = -1.0 if (is_left and axis in (0, 1)) else 1.0
+        b = BODIES.index(body)
+        chans = (("KP", bld.sig["ori"] + 3 * b + axis, "P0"),
+                 ("KV", bld.sig["angvel"] + 3 * b + axis, "V0"))
+    for g, src, o in chans:
+        if g in gains:
+            bld.term(source=src, mirror=mirror, sign=-1.0, clamp=False, gain=gains[g],
+                     offset=offs[o], **base)
+
+
+def build_table(model: Model, spec: ControllerSpec, *, control_rate: float,
+                initial_offsets: dict[str, Param | float]) -> ReflexTable:
+    """Compile the scenario's controller and initial offsets into a ReflexTable.
+
+    Parameter order: initial-state offsets, the stance load threshold, then the
+    reflexes in scenario order (SCONE's .par order).
+    """
+    bld = _Builder(model, spec, control_rate)
+    offset_params = [-1] * model.mj.nv
+    for dof, v in initial_offsets.items():
+        ix = bld.value(v, f"{dof}.offset")
+        offset_params[model.dof(dof)] = ix if isinstance(ix, int) else -1
+    thr = bld.value(spec.stance_load_threshold, "stance_load_threshold")
+    for r in spec.reflexes:
+        legs = [(None, _ALWAYS)] if r.target in model.dof_names else list(zip(SIDES, (0, 1)))
+        for side, leg in legs:
+            _add_reflex(bld, r, side, leg)
+    c = bld.cols
+    arr = {k: np.asarray(c[k], dtype=float if k in ("mirror", "sign") else int)
+           for k in ("source", "delay", "mirror", "sign", "mask", "leg", "target")}
+    return ReflexTable(params=ParamSpec(tuple(bld.params)), nsignal=bld.one + 1,
+                       clamp=np.asarray(c["clamp"], bool), gain=tuple(c["gain"]),
+                       offset=tuple(c["offset"]), offset_params=tuple(offset_params),
+                       stance_threshold=thr, spec=spec, **arr)
+
+
+def _resolve(values: tuple[int | float, ...], theta: np.ndarray) -> np.ndarray:
+    """(K x n) per-world values of parameter indices or fixed numbers."""
+    out = np.empty((theta.shape[0], len(values)))
+    for i, v in enumerate(values):  # once per simulation, not per step
+        out[:, i] = theta[:, v] if isinstance(v, int) else v
+    return out
+
+
+class ReflexController:
+    """The compiled reflex controller for K worlds with parameters theta (K x P)."""
+
+    def __init__(self, model: Model, table: ReflexTable, theta: np.ndarray, *,
+                 control_rate: float) -> None:
+        theta = np.atleast_2d(np.asarray(theta, float))
+        if theta.shape[1] != len(table.params):
+            raise ValueError(f"ReflexController(): theta: trailing dimension must be "
+                             f"{len(table.params)}, got {theta.shape[1]}")
+        self.model, self.t = model, table
+        K = theta.shape[0]
+        self.gain, self.off = _resolve(table.gain, theta), _resolve(table.offset, theta)
+        self.stance_thr = _resolve((table.stance_threshold,), theta)[:, 0]
+        spec = table.spec
+        self.swing_thr = (self.stance_thr if spec.swing_load_threshold is None
+                          else np.full(K, spec.swing_load_threshold))
+        self.depth = int(table.delay.max(initial=0)) + 1
+        self.buf = np.zeros((self.depth, K, table.nsignal))
+        self.n = 0
+        self.state = np.full((K, 2), UNKNOWN, np.int8)
+        ntarget = model.nmuscle + 3
+        self.route = np.zeros((len(table.target), ntarget))
+        self.route[np.arange(len(table.target)), table.target] = 1.0
+        self.always = table.leg < 0
+        self.leg = np.where(self.always, 0, table.leg)
+        s = model.sensor
+        self._quat = [s[f"{b}_quat"] for b in BODIES]
+        self._angvel = [s[f"{b}_angvel"] for b in BODIES]
+
+    @property
+    def gait_state(self) -> np.ndarray:
+        return self.state
+
+    def _signals(self, obs: Observation) -> np.ndarray:
+        sd = obs.sensordata
+        quat = np.stack([sd[:, q] for q in self._quat], 1)
+        angvel = np.stack([sd[:, w] for w in self._angvel], 1)
+        ori, omega = body_euler(quat, angvel)
+        K = sd.shape[0]
+        return np.concatenate([obs.force, obs.fiber_length, obs.fiber_velocity, obs.qpos,
+                               obs.qvel, ori.reshape(K, 9), omega.reshape(K, 9),
+                               np.ones((K, 1))], axis=1)
+
+    def _update_state(self, obs: Observation) -> None:
+        m, s, sd = self.model, self.model.sensor, obs.sensordata
+        load = np.linalg.norm(obs.grf, axis=2) / m.body_weight
+        pelvis_x = sd[:, s["pelvis_pos"]][:, 0]
+        sag = np.stack([sd[:, s["calcn_r_pos"]][:, 0], sd[:, s["calcn_l_pos"]][:, 0]], 1)
+        sag = (sag - pelvis_x[:, None]) / m.leg_length
+        sp = self.t.spec
+        self.state = gait_transition(self.state, load, sag, stance_threshold=self.stance_thr,
+                                     swing_threshold=self.swing_thr,
+                                     late_stance=sp.late_stance_threshold,
+                                     liftoff=sp.liftoff_threshold, landing=sp.landing_threshold)
+
+    def _output(self) -> tuple[np.ndarray, np.ndarray]:
+        t = self.t
+        slot = (self.n - t.delay) % self.depth
+        x = t.mirror * self.buf[slot, :, t.source].T  # (K x terms)
+        x = t.sign * (x - self.off)
+        x = np.where(t.clamp, np.maximum(x, 0.0), x)
+        active = self.always | (((t.mask >> self.state[:, self.leg]) & 1) == 1)
+        out = (self.gain * x * active) @ self.route
+        nm = self.model.nmuscle
+        return np.clip(out[:, :nm], 0.01, 1.0), np.clip(out[:, nm:], -1000.0, 1000.0)
+
+    def reset(self, obs: Observation) -> tuple[np.ndarray, np.ndarray]:
+        self.buf[:] = self._signals(obs)[None]
+        self.n = 0
+        self.state[:] = UNKNOWN
+        self._update_state(obs)
+        return self._output()
+
+    def step(self, obs: Observation) -> tuple[np.ndarray, np.ndarray]:
+        self.n += 1
+        self.buf[self.n % self.depth] = self._signals(obs)
+        self._update_state(obs)
+        return self._output()

@@ -1,0 +1,50 @@
+"""User-facing errors: one line, exit code 2 (see cli.main)."""
+
+from __future__ import annotations
+
+import difflib
+from collections.abc import Iterable
+
+__all__ = [
+    "GaitoptError",
+    "ScenarioError",
+    "ModelError",
+    "DataError",
+    "ResumeError",
+    "did_you_mean",
+]
+
+
+class GaitoptError(Exception):
+    """Bad input from the user. The CLI prints only the message and exits 2."""
+
+
+class ScenarioError(GaitoptError):
+    """A malformed scenario, override or parameter file."""
+
+
+class ModelError(GaitoptError):
+    """A missing or malformed model file, or an unknown model name."""
+
+
+class DataError(GaitoptError):
+    """Missing or malformed data (reference curves, trajectories, results)."""
+
+
+class ResumeError(GaitoptError):
+    """A results folder that cannot be resumed."""
+
+
+def did_you_mean(name: str, choices: Iterable[str]) -> str:
+    """Suffix suggesting the closest valid name, or listing the choices.
+
+    >>> did_you_mean('solues', ['soleus', 'vasti'])
+    " (did you mean 'soleus'?)"
+    """
+    choices = list(choices)
+    close = difflib.get_close_matches(name, choices, n=1, cutoff=0.6)
+    if close:
+        return f" (did you mean '{close[0]}'?)"
+    if len(choices) <= 12:
+        return " (valid: " + ", ".join(choices) + ")"
+    return ""

@@ -1,0 +1,218 @@
+"""Objective terms over K recorded worlds, and the fitness J of a candidate batch.
+
+Each criterion is a pure function of a `Trajectory` returning a raw cost (K,);
+`fitness` applies the normalisation, weights and penalties in one place (SCONE's
+Measure split). Criteria (the study's section 2.3; Veerkamp et al. 2021):
+
+- CoT: Umberger metabolic energy (Uchida 2016 form, h1922-facts.md section 4.3)
+  integrated over time / (distance x body mass) [J/(kg m)].
+- MusAct: integral of the sum of squared activations / distance [s/m].
+- HeadStab: integral of |a_x| + |a_y| + |a_z| at the head centre / distance [m/s / m].
+- FGImpact: integral of the summed |dGRF/dt| of both feet, 3 axes, in body weights
+  / distance [BW/m].
+- ExpTrack: mean RMSE/SD against the reference curves (gaitopt.evaluation).
+
+Distance is the forward COM displacement while alive, at least `min_distance`
+(SCONE's EffortMeasure default 1 m), so a fall at the start cannot divide by ~0.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+from collections.abc import Callable
+from importlib import resources
+
+import numpy as np
+
+from gaitopt.errors import ScenarioError, did_you_mean
+from gaitopt.evaluation import EvaluationConfig, exptrack_cost
+from gaitopt.model import Model, active_force, force_length
+from gaitopt.trajectory import Trajectory
+
+__all__ = ["ObjectiveConfig", "CRITERIA", "criteria", "fitness", "Fitness", "metabolic_power",
+           "cost_of_transport", "muscle_activity", "head_stability", "foot_ground_impact",
+           "default_normalisation"]
+
+SPECIFIC_TENSION = 0.25e6  # Pa (SCONE EffortMeasure)
+MUSCLE_DENSITY = 1059.7  # kg/m^3
+BASAL = 1.2  # W/kg (Uchida 2016)
+
+
+def default_normalisation() -> dict[str, float]:
+    """The study's normalisation factors (packaged objective-normalisation.csv)."""
+    text = (resources.files("gaitopt") / "data" / "objective-normalisation.csv").read_text()
+    rows = [line.split(",") for line in text.strip().splitlines()[1:]]
+    return {r[0]: float(r[1]) for r in rows}
+
+
+@dataclasses.dataclass(frozen=True)
+class ObjectiveConfig:
+    """Scenario section `objective`: weights of the criteria and the penalties."""
+
+    weights: dict[str, float] = dataclasses.field(default_factory=lambda: {"CoT": 1.0})
+    normalisation: dict[str, float] = dataclasses.field(default_factory=default_normalisation)
+    fall_penalty: float = 100.0  # x fraction of the duration missed by a fall
+    min_speed: float = 0.75  # m/s
+    speed_penalty: float = 100.0  # x relative shortfall below min_speed
+    ankle_limit: float = 60.0  # deg, |ankle_angle| beyond this is penalised
+    ankle_penalty: float = 0.1  # x time-mean of the squared excess [deg^2] (SCONE DofKnee1)
+    failure_fitness: float = 1000.0  # a diverged simulation
+    min_distance: float = 1.0  # m
+    slow_twitch_ratio: float = 0.5
+
+    @classmethod
+    def from_mapping(cls, d: dict, *, where: str) -> ObjectiveConfig:
+        fields = {f.name for f in dataclasses.fields(cls)}
+        kw = {}
+        for k, v in d.items():
+            if k not in fields:
+                raise ScenarioError(f"{where}.{k}: unknown key{did_you_mean(k, sorted(fields))}")
+            if k in ("weights", "normalisation"):
+                if not isinstance(v, dict):
+                    raise ScenarioError(f"{where}.{k}: expected a mapping of criterion to number")
+                for c, w in v.items():
+                    if c not in CRITERIA:
+                        raise ScenarioError(f"{where}.{k}.{c}: unknown criterion"
+                                            f"{did_you_mean(str(c), CRITERIA)}")
+                    if isinstance(w, bool) or not isinstance(w, int | float) or w < 0:
+                        raise ScenarioError(f"{where}.{k}.{c}: expected a number >= 0, got {w!r}")
+                v = {c: float(w) for c, w in v.items()}
+                if k == "normalisation":
+                    v = {**default_normalisation(), **v}
+            elif isinstance(v, bool) or not isinstance(v, int | float):
+                raise ScenarioError(f"{where}.{k}: expected a number, got {v!r}")
+            kw[k] = v
+        out = cls(**kw)
+        missing = [c for c in out.weights if c != "ExpTrack" and c not in out.normalisation]
+        if missing:
+            raise ScenarioError(f"{where}.normalisation: no factor for {missing[0]}")
+        return out
+
+
+def _alive_dt(traj: Trajectory) -> np.ndarray:
+    """(K x T) integration weights: dt for alive samples, 0 after a world stopped."""
+    dt = np.diff(traj.time, prepend=traj.time[0])
+    return dt[None, :] * traj.alive
+
+
+def distance(traj: Trajectory, *, min_distance: float = 1.0) -> np.ndarray:
+    """Forward COM displacement while alive [m] (K,), at least min_distance."""
+    x = traj.com_pos[:, :, 0]
+    last = np.maximum(traj.alive.sum(axis=1) - 1, 0)
+    d = x[np.arange(traj.nworld), last] - x[:, 0]
+    return np.maximum(d, min_distance)
+
+
+def metabolic_power(model: Model, u: np.ndarray, a: np.ndarray, L: np.ndarray, V: np.ndarray,
+                    *, slow_twitch_ratio: float = 0.5) -> np.ndarray:
+    """Umberger/Uchida 2016 metabolic power of each muscle [W] (... x 22).
+
+    u excitation, a activation, L fibre length [l_opt], V fibre velocity [l_opt/s,
+    lengthening positive]. Basal metabolism is not included.
+    """
+    S, r = 1.5, slow_twitch_ratio
+    mass = model.fmax / SPECIFIC_TENSION * MUSCLE_DENSITY * model.lopt
+    A = np.where(u > a, u, 0.5 * (u + a))
+    s, c = np.sin(0.5 * math.pi * u), 1.0 - np.cos(0.5 * math.pi * u)
+    rr = r * s / np.maximum(r * s + (1.0 - r) * c, 1e-12)
+    vmax = 10.0
+    alpha_s, alpha_f = 100.0 / (vmax / 2.5), 153.0 / vmax
+    g = model.mj.actuator_gainprm[model.muscle_ids]
+    fl = force_length(L, g[:, 4], g[:, 5])
+    long = L > 1.0
+    am = S * A ** 0.6 * (128.0 * (1.0 - rr) + 25.0)
+    am = np.where(long, am * (0.4 + 0.6 * fl), am)
+    short = S * A ** 2 * (np.minimum(-alpha_s * V, 100.0) * rr - alpha_f * V * (1.0 - rr))
+    lengthen = S * A * 4.0 * alpha_s * V
+    sh = np.where(V <= 0.0, short, lengthen)
+    sh = np.where(long, sh * fl, sh)
+    work = -active_force(model, a, L, V) * V * model.lopt / mass
+    sh = np.where(am + sh + work < 0.0, -am - work, sh)
+    heat = np.maximum(am + sh, 1.0)
+    return (heat + work) * mass
+
+
+def cost_of_transport(model: Model, traj: Trajectory, *, slow_twitch_ratio: float = 0.5,
+                      min_distance: float = 1.0) -> np.ndarray:
+    """CoT [J/(kg m)] (K,), basal rate included."""
+    p = metabolic_power(model, traj.excitation, traj.activation, traj.fiber_length,
+                        traj.fiber_velocity, slow_twitch_ratio=slow_twitch_ratio).sum(axis=2)
+    energy = ((p + BASAL * model.body_mass) * _alive_dt(traj)).sum(axis=1)
+    return energy / (model.body_mass * distance(traj, min_distance=min_distance))
+
+
+def muscle_activity(traj: Trajectory, *, min_distance: float = 1.0) -> np.ndarray:
+    """MusAct: integral of the sum of squared activations / distance (K,)."""
+    a2 = (traj.activation ** 2).sum(axis=2)
+    return (a2 * _alive_dt(traj)).sum(axis=1) / distance(traj, min_distance=min_distance)
+
+
+def head_stability(traj: Trajectory, *, min_distance: float = 1.0) -> np.ndarray:
+    """HeadStab: integral of |a_x|+|a_y|+|a_z| of the head centre / distance (K,)."""
+    a = np.abs(traj.head_acc).sum(axis=2)
+    return (a * _alive_dt(traj)).sum(axis=1) / distance(traj, min_distance=min_distance)
+
+
+def foot_ground_impact(traj: Trajectory, *, min_distance: float = 1.0) -> np.ndarray:
+    """FGImpact: integral of sum |dGRF/dt| (2 feet x 3 axes) in BW / distance (K,).
+
+    The integral of |dF/dt| over a sampled signal is the sum of |Delta F|.
+    """
+    grf = traj.grf.reshape(traj.grf.shape[0], traj.grf.shape[1], 6) / traj.body_weight
+    dF = np.abs(np.diff(grf, axis=1)).sum(axis=2) * traj.alive[:, 1:]
+    return dF.sum(axis=1) / distance(traj, min_distance=min_distance)
+
+
+CRITERIA = ("CoT", "MusAct", "HeadStab", "FGImpact", "ExpTrack")
+
+
+def criteria(model: Model, traj: Trajectory, names: tuple[str, ...], *, config: ObjectiveConfig,
+             evaluation: EvaluationConfig) -> dict[str, np.ndarray]:
+    """Raw values of the named criteria (each (K,))."""
+    md = config.min_distance
+    fns: dict[str, Callable[[], np.ndarray]] = {
+        "CoT": lambda: cost_of_transport(model, traj, slow_twitch_ratio=config.slow_twitch_ratio,
+                                         min_distance=md),
+        "MusAct": lambda: muscle_activity(traj, min_distance=md),
+        "HeadStab": lambda: head_stability(traj, min_distance=md),
+        "FGImpact": lambda: foot_ground_impact(traj, min_distance=md),
+        "ExpTrack": lambda: exptrack_cost(traj, config=evaluation),
+    }
+    return {n: fns[n]() for n in names}
+
+
+@dataclasses.dataclass(frozen=True)
+class Fitness:
+    """Fitness of K worlds: total J and its parts, each (K,)."""
+
+    total: np.ndarray
+    terms: dict[str, np.ndarray]  # weighted, normalised criteria and penalties
+    raw: dict[str, np.ndarray]  # raw criterion values
+    speed: np.ndarray
+    distance: np.ndarray
+    fell: np.ndarray
+    diverged: np.ndarray
+    end_time: np.ndarray
+
+
+def fitness(model: Model, traj: Trajectory, *, config: ObjectiveConfig, duration: float,
+            evaluation: EvaluationConfig) -> Fitness:
+    """J = penalties + sum_i w_i criterion_i / normalisation_i, per world (K,)."""
+    names = tuple(c for c, w in config.weights.items() if w > 0)
+    raw = criteria(model, traj, names, config=config, evaluation=evaluation)
+    terms = {c: config.weights[c] * raw[c] / config.normalisation.get(c, 1.0) for c in names}
+    dist = distance(traj, min_distance=0.0)
+    speed = dist / np.maximum(traj.end_time, 1e-9)
+    terms["fall"] = config.fall_penalty * np.clip(1.0 - traj.end_time / duration, 0.0, 1.0)
+    terms["speed"] = config.speed_penalty * np.maximum(0.0, 1.0 - speed / config.min_speed)
+    ankle = np.degrees(np.stack([traj.dof("ankle_angle_r"), traj.dof("ankle_angle_l")], -1))
+    excess = np.maximum(np.abs(ankle) - config.ankle_limit, 0.0) ** 2
+    w = _alive_dt(traj)
+    terms["ankle"] = config.ankle_penalty * (excess.sum(-1) * w).sum(1) / np.maximum(
+        w.sum(1), 1e-9)
+    total = sum(terms.values())
+    total = np.where(traj.diverged | ~np.isfinite(total), config.failure_fitness, total)
+    return Fitness(total=total, terms=terms, raw=raw, speed=speed, distance=dist,
+                   fell=traj.fell.copy(), diverged=traj.diverged.copy(),
+                   end_time=traj.end_time.copy())

@@ -1,0 +1,224 @@
+"""S seeds of CMA-ES (pycma) advancing in lockstep over one batched evaluation.
+
+Each generation asks every running seed for lambda candidates, stacks them into
+one (S*lambda x P) array, evaluates it with one call of the `evaluate` callable
+passed in (so the optimiser never imports MuJoCo and can be tested on
+Rosenbrock), splits the costs and tells each seed. Each seed draws from its own
+`np.random.Generator` (pycma's `randn` option), so interleaved seeds give the same
+histories as separate runs, and the whole state pickles into a checkpoint.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import enum
+import math
+import pickle
+import time
+from collections.abc import Callable
+from pathlib import Path
+
+import cma
+import numpy as np
+
+from gaitopt.errors import ResumeError, ScenarioError, did_you_mean
+
+__all__ = ["OptimizerConfig", "StopReason", "GenerationLog", "LockstepCMA", "Evaluate"]
+
+# evaluate(X (K x P)) -> (cost (K,), failed (K,) bool, extras dict of (K,) arrays)
+Evaluate = Callable[[np.ndarray], tuple[np.ndarray, np.ndarray, dict[str, np.ndarray]]]
+
+
+@dataclasses.dataclass(frozen=True)
+class OptimizerConfig:
+    """Scenario section `optimizer`."""
+
+    seeds: int = 30
+    first_seed: int = 1  # seeds are first_seed, first_seed + 1, ...
+    generations: int = 2000
+    popsize: int = 0  # 0: 4 + floor(3 ln P)
+    sigma: float = 1.0  # multiplies the per-parameter std
+    init_file: str = ""  # a SCONE .par: means (and stds) for the parameters
+    init_use_best: bool = False  # use the .par's best column instead of its mean
+    init_std: str = "scenario"  # 'scenario': keep scenario stds; 'par': .par std x factor
+    init_std_factor: float = 1.0
+    stop_window: int = 500  # generations over which progress is measured
+    min_progress: float = 1e-5  # stop when relative improvement per generation is below
+    checkpoint_every: int = 10  # generations
+
+    @classmethod
+    def from_mapping(cls, d: dict, *, where: str) -> OptimizerConfig:
+        fields = {f.name: f for f in dataclasses.fields(cls)}
+        for k, v in d.items():
+            if k not in fields:
+                raise ScenarioError(f"{where}.{k}: unknown key{did_you_mean(k, list(fields))}")
+            t = type(fields[k].default)
+            ok = isinstance(v, str) if t is str else (
+                isinstance(v, int) and not isinstance(v, bool) if t is int
+                else isinstance(v, int | float) and not isinstance(v, bool) if t is float
+                else isinstance(v, bool))
+            if not ok:
+                raise ScenarioError(f"{where}.{k}: expected {t.__name__}, got {v!r}")
+        c = cls(**{k: (float(v) if type(fields[k].default) is float else v) for k, v in d.items()})
+        for k in ("seeds", "generations", "checkpoint_every", "stop_window"):
+            if getattr(c, k) < 1:
+                raise ScenarioError(f"{where}.{k}: expected a positive integer, got {getattr(c, k)}")
+        if c.popsize < 0 or c.sigma <= 0:
+            raise ScenarioError(f"{where}: popsize must be >= 0 and sigma > 0")
+        if c.init_std not in ("scenario", "par"):
+            raise ScenarioError(f"{where}.init_std: expected 'scenario' or 'par', got {c.init_std!r}")
+        return c
+
+    def lam(self, nparam: int) -> int:
+        return self.popsize or 4 + int(math.floor(3 * math.log(nparam)))
+
+
+class StopReason(enum.Enum):
+    RUNNING = "running"
+    MAX_GENERATIONS = "max_generations"
+    NO_PROGRESS = "no_progress"
+    CMA = "cma"  # one of pycma's own termination criteria (tolfun, tolx, ...)
+
+
+@dataclasses.dataclass(frozen=True)
+class GenerationLog:
+    """One generation of one seed."""
+
+    seed: int
+    generation: int
+    best: float  # best of this generation
+    median: float
+    best_so_far: float
+    sigma: float
+    evaluations: int
+    failed: int  # failed simulations in this generation
+
+
+class _Randn:
+    """pycma `randn` drawing from a seed's own Generator (picklable)."""
+
+    def __init__(self, seed: int) -> None:
+        self.rng = np.random.default_rng(seed)
+
+    def __call__(self, *shape: int) -> np.ndarray:
+        return self.rng.standard_normal(shape)
+
+
+def _bounds(v: np.ndarray) -> list[float | None]:
+    return [None if not np.isfinite(x) else float(x) for x in v]
+
+
+class LockstepCMA:
+    """pycma ask/tell over several seeds whose candidates are evaluated together."""
+
+    def __init__(self, mean: np.ndarray, std: np.ndarray, lower: np.ndarray, upper: np.ndarray,
+                 *, config: OptimizerConfig) -> None:
+        self.config = config
+        P = len(mean)
+        self.lam = config.lam(P)
+        self.seeds = list(range(config.first_seed, config.first_seed + config.seeds))
+        bounded = np.isfinite(lower).any() or np.isfinite(upper).any()
+        self.es = {}
+        for s in self.seeds:
+            opts = {"seed": np.nan, "randn": _Randn(s), "popsize": self.lam, "CMA_stds": std,
+                    "verbose": -9, "maxiter": config.generations, "tolflatfitness": 10**9,
+                    "verb_log": 0, "verb_disp": 0}
+            if bounded:
+                opts["bounds"] = [_bounds(lower), _bounds(upper)]
+            self.es[s] = cma.CMAEvolutionStrategy(mean, config.sigma, opts)
+        self.generation = 0
+        self.history: dict[int, list[GenerationLog]] = {s: [] for s in self.seeds}
+        self.best_x = {s: np.array(mean, float) for s in self.seeds}
+        self.best_f = {s: math.inf for s in self.seeds}
+        self.best_extras: dict[int, dict] = {s: {} for s in self.seeds}
+        self.stop_reason = {s: StopReason.RUNNING for s in self.seeds}
+        self.failed_total = 0
+
+    @property
+    def running(self) -> list[int]:
+        return [s for s in self.seeds if self.stop_reason[s] is StopReason.RUNNING]
+
+    def _check_stop(self, s: int) -> None:
+        c, h = self.config, self.history[s]
+        if self.generation >= c.generations:
+            self.stop_reason[s] = StopReason.MAX_GENERATIONS
+        elif len(h) > c.stop_window:
+            old, new = h[-1 - c.stop_window].best_so_far, h[-1].best_so_far
+            if (old - new) / max(abs(new), 1e-12) / c.stop_window < c.min_progress:
+                self.stop_reason[s] = StopReason.NO_PROGRESS
+        elif self.es[s].stop() and "maxiter" not in self.es[s].stop():
+            self.stop_reason[s] = StopReason.CMA
+
+    def step(self, evaluate: Evaluate) -> list[GenerationLog]:
+        """One generation of every running seed; returns their logs."""
+        run = self.running
+        X = {s: np.array(self.es[s].ask()) for s in run}
+        cost, failed, extras = evaluate(np.concatenate([X[s] for s in run]))
+        cost = np.asarray(cost, float)
+        if not np.isfinite(cost).all():
+            raise ValueError("evaluate() returned non-finite costs; map failures to a penalty")
+        self.generation += 1
+        logs = []
+        for i, s in enumerate(run):
+            sl = slice(i * self.lam, (i + 1) * self.lam)
+            f = cost[sl]
+            self.es[s].tell(list(X[s]), f.tolist())
+            j = int(np.argmin(f))
+            if f[j] < self.best_f[s]:
+                self.best_f[s], self.best_x[s] = float(f[j]), X[s][j].copy()
+                self.best_extras[s] = {k: v[sl][j].item() for k, v in extras.items()}
+            nfail = int(np.asarray(failed)[sl].sum())
+            self.failed_total += nfail
+            log = GenerationLog(seed=s, generation=self.generation, best=float(f[j]),
+                                median=float(np.median(f)), best_so_far=self.best_f[s],
+                                sigma=float(self.es[s].sigma),
+                                evaluations=self.generation * self.lam, failed=nfail)
+            self.history[s].append(log)
+            logs.append(log)
+            self._check_stop(s)
+        return logs
+
+    @property
+    def best_seed(self) -> int:
+        return min(self.seeds, key=lambda s: self.best_f[s])
+
+    def dumps(self) -> bytes:
+        """The whole state (CMA states and RNGs) as bytes."""
+        return pickle.dumps(self, protocol=pickle.HIGHEST_PROTOCOL)
+
+    @staticmethod
+    def load(path: Path) -> LockstepCMA:
+        if not path.is_file():
+            raise ResumeError(f"{path}: no checkpoint to resume from")
+        try:
+            with open(path, "rb") as f:
+                obj = pickle.load(f)
+        except (pickle.UnpicklingError, EOFError, AttributeError) as e:
+            raise ResumeError(f"{path}: unreadable checkpoint ({e})") from None
+        if not isinstance(obj, LockstepCMA):
+            raise ResumeError(f"{path}: not a gaitopt checkpoint")
+        return obj
+
+    def run(self, evaluate: Evaluate, *, on_generation: Callable[[list[GenerationLog], float],
+                                                                  None] | None = None,
+            checkpoint: Callable[[bytes], None] | None = None) -> None:
+        """Step until every seed stopped; checkpoint every N generations and on Ctrl-C.
+
+        On an interrupt the checkpoint is the state at the start of the unfinished
+        generation, so a resumed run repeats that generation exactly.
+        """
+        snap = self.dumps() if checkpoint else b""
+        try:
+            while self.running:
+                t0 = time.perf_counter()
+                logs = self.step(evaluate)
+                if on_generation:
+                    on_generation(logs, time.perf_counter() - t0)
+                if checkpoint:
+                    snap = self.dumps()
+                    if self.generation % self.config.checkpoint_every == 0 or not self.running:
+                        checkpoint(snap)
+        except KeyboardInterrupt:
+            if checkpoint:
+                checkpoint(snap)
+            raise

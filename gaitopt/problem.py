@@ -1,0 +1,91 @@
+"""A scenario as an optimisation problem: parameters, batch simulation, fitness.
+
+`build_problem` compiles the model and the reflex table once; `Problem.simulate`
+runs any (K x P) batch of parameter vectors in one lockstep simulation, and
+`Problem.evaluate` turns it into the fitness the optimiser minimises.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+
+import numpy as np
+
+from gaitopt.controller import ReflexController, ReflexTable, build_table
+from gaitopt.errors import ScenarioError
+from gaitopt.model import Model, load_model
+from gaitopt.objectives import Fitness, fitness
+from gaitopt.params import ParamSpec, read_par
+from gaitopt.scenario import Scenario, check_dof_names
+from gaitopt.simulation import SimConfig, initial_state, simulate
+from gaitopt.trajectory import Trajectory
+
+__all__ = ["Problem", "build_problem"]
+
+
+@dataclasses.dataclass(frozen=True, eq=False)
+class Problem:
+    """Everything needed to evaluate parameter vectors of one scenario."""
+
+    scenario: Scenario
+    model: Model
+    table: ReflexTable
+    params: ParamSpec  # the table's parameters, with an init file applied
+    skipped: tuple[str, ...]  # names in the init file that the scenario does not have
+
+    def initial_qpos(self, theta: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Initial (qpos, qvel) for each parameter vector, (K x nv) each."""
+        ist = self.scenario.initial_state
+        offsets = np.zeros((theta.shape[0], self.model.mj.nv))
+        for j, ix in enumerate(self.table.offset_params):
+            if ix >= 0:
+                offsets[:, j] = theta[:, ix]
+        for dof, v in ist.offsets.items():  # fixed offsets
+            if isinstance(v, float):
+                offsets[:, self.model.dof(dof)] = v
+        return initial_state(self.model, ist.positions, ist.velocities, theta.shape[0], offsets)
+
+    def simulate(self, theta: np.ndarray, *, duration: float | None = None,
+                 record_rate: float | None = None) -> Trajectory:
+        """Simulate K parameter vectors (K x P) in one batch."""
+        theta = np.atleast_2d(np.asarray(theta, float))
+        if theta.shape[1] != len(self.params):
+            raise ScenarioError(f"simulate(): params: trailing dimension must be "
+                                f"{len(self.params)}, got {theta.shape[1]}")
+        sim = self.scenario.simulation
+        changes = {k: v for k, v in (("duration", duration), ("record_rate", record_rate))
+                   if v is not None}
+        sim = dataclasses.replace(sim, **changes) if changes else sim
+        ctrl = ReflexController(self.model, self.table, theta, control_rate=sim.control_rate)
+        qpos, qvel = self.initial_qpos(theta)
+        return simulate(self.model, ctrl, qpos, qvel, config=sim)
+
+    def fitness(self, traj: Trajectory) -> Fitness:
+        scn = self.scenario
+        return fitness(self.model, traj, config=scn.objective, duration=scn.simulation.duration,
+                       evaluation=scn.evaluation)
+
+    def evaluate(self, theta: np.ndarray) -> tuple[np.ndarray, np.ndarray, dict[str, np.ndarray]]:
+        """The optimiser's callable: (cost (K,), failed (K,), extras of (K,) arrays)."""
+        fit = self.fitness(self.simulate(theta))
+        extras = {"speed": fit.speed, "end_time": fit.end_time, "fell": fit.fell,
+                  **{f"J.{k}": v for k, v in fit.terms.items()}}
+        return fit.total, fit.diverged, extras
+
+
+def build_problem(scenario: Scenario, *, init_file: str | None = None) -> Problem:
+    """Compile the scenario's model and controller; apply the optimiser's init file."""
+    model = load_model(scenario.model)
+    check_dof_names(scenario, model.dof_names)
+    sim: SimConfig = scenario.simulation
+    sim.substeps(model.mj.opt.timestep)
+    table = build_table(model, scenario.controller, control_rate=sim.control_rate,
+                        initial_offsets=scenario.initial_state.offsets)
+    spec, skipped = table.params, []
+    opt = scenario.optimizer
+    path = init_file or opt.init_file
+    if path:
+        spec, skipped = spec.with_init(read_par(path), use_best=opt.init_use_best,
+                                       std_factor=opt.init_std_factor, std=opt.init_std)
+    return Problem(scenario=scenario, model=model, table=table, params=spec,
+                   skipped=tuple(skipped))

@@ -1,0 +1,139 @@
+"""Result folders: atomic writes, per-seed histories, .par, .sto, summary, resume.
+
+A run folder is self-contained: `scenario.yaml` (resolved), `overrides.txt`,
+`versions.json`, `checkpoint.pkl`, `seeds/<seed>/history.csv` and `best.par`,
+and, when finished, `best.par`, `summary.json`, `trajectory.npz`, `model.xml`,
+`coordinates.sto` and `run.log`.
+"""
+
+from __future__ import annotations
+
+import csv
+import datetime
+import io
+import json
+import os
+import platform
+from importlib import metadata
+from pathlib import Path
+
+import numpy as np
+import yaml
+
+from gaitopt.errors import ResumeError
+from gaitopt.optimiser import LockstepCMA
+from gaitopt.params import ParamSpec, write_par
+from gaitopt.trajectory import Trajectory
+
+__all__ = ["new_run_dir", "write_text", "write_run_header", "write_seed_files",
+           "write_sto", "write_channels_csv", "versions", "open_resume", "CHECKPOINT"]
+
+CHECKPOINT = "checkpoint.pkl"
+
+
+def write_text(path: Path, text: str | bytes) -> None:
+    """Write a file atomically (temporary file, then rename)."""
+    tmp = path.with_name(path.name + ".tmp")
+    if isinstance(text, bytes):
+        tmp.write_bytes(text)
+    else:
+        tmp.write_text(text)
+    os.replace(tmp, path)
+
+
+def new_run_dir(root: Path, name: str) -> Path:
+    """`root/<name>/<YYMMDD.HHMMSS>`, never an existing folder."""
+    stamp = datetime.datetime.now().strftime("%y%m%d.%H%M%S")
+    base = root / name / stamp
+    path, n = base, 1
+    while path.exists():
+        path, n = base.with_name(f"{base.name}.{n}"), n + 1
+    path.mkdir(parents=True)
+    return path
+
+
+def versions() -> dict[str, str]:
+    out = {"python": platform.python_version()}
+    for pkg in ("gaitopt", "mujoco", "cma", "numpy"):
+        try:
+            out[pkg] = metadata.version(pkg)
+        except metadata.PackageNotFoundError:
+            out[pkg] = "unknown"
+    return out
+
+
+def write_run_header(path: Path, mapping: dict, overrides: list[str]) -> None:
+    write_text(path / "scenario.yaml", yaml.safe_dump(mapping, sort_keys=False, width=100))
+    write_text(path / "overrides.txt", "".join(o + "\n" for o in overrides))
+    write_text(path / "versions.json", json.dumps(versions(), indent=2) + "\n")
+
+
+def write_seed_files(path: Path, opt: LockstepCMA, spec: ParamSpec) -> None:
+    """Per seed: history.csv and best.par (SCONE format)."""
+    for s in opt.seeds:
+        d = path / "seeds" / f"{s:03d}"
+        d.mkdir(parents=True, exist_ok=True)
+        buf = io.StringIO()
+        w = csv.writer(buf)
+        w.writerow(["generation", "best", "median", "best_so_far", "sigma", "evaluations",
+                    "failed"])
+        for h in opt.history[s]:
+            w.writerow([h.generation, f"{h.best:.10g}", f"{h.median:.10g}",
+                        f"{h.best_so_far:.10g}", f"{h.sigma:.6g}", h.evaluations, h.failed])
+        write_text(d / "history.csv", buf.getvalue())
+        es = opt.es[s]
+        write_par(d / "best.par", spec, opt.best_x[s], mean=np.asarray(es.result.xfavorite),
+                  std=np.asarray(es.result.stds))
+
+
+def write_sto(path: Path, traj: Trajectory, *, world: int = 0) -> None:
+    """OpenSim storage (.sto) of the coordinates of one world (rad, m)."""
+    alive = traj.alive[world]
+    t, q = traj.time[alive], traj.qpos[world, alive]
+    lines = ["gaitopt coordinates", "version=1", f"nRows={len(t)}",
+             f"nColumns={1 + len(traj.dof_names)}", "inDegrees=no", "endheader",
+             "\t".join(("time",) + traj.dof_names)]
+    lines += ["\t".join([f"{ti:.5f}"] + [f"{v:.8g}" for v in row]) for ti, row in zip(t, q)]
+    write_text(path, "\n".join(lines) + "\n")
+
+
+def write_channels_csv(path: Path, traj: Trajectory, *, world: int = 0) -> None:
+    """All recorded channels of one world as CSV (one column per scalar channel)."""
+    alive = traj.alive[world]
+    cols: dict[str, np.ndarray] = {"time": traj.time[alive]}
+    for i, n in enumerate(traj.dof_names):
+        cols[f"{n}"] = traj.qpos[world, alive, i]
+        cols[f"{n}_u"] = traj.qvel[world, alive, i]
+    for f in ("excitation", "activation", "force", "fiber_length", "fiber_velocity"):
+        for i, m in enumerate(traj.muscle_names):
+            cols[f"{m}.{f}"] = getattr(traj, f)[world, alive, i]
+    for j, foot in enumerate(("r", "l")):
+        for a, ax in enumerate("xyz"):
+            cols[f"grf_{foot}_{ax}"] = traj.grf[world, alive, j, a]
+    for f in ("head_acc", "com_pos", "com_vel"):
+        for a, ax in enumerate("xyz"):
+            cols[f"{f}_{ax}"] = getattr(traj, f)[world, alive, a]
+    for f in ("actuator_moment", "passive_moment"):
+        for i, n in enumerate(traj.dof_names):
+            cols[f"{n}.{f}"] = getattr(traj, f)[world, alive, i]
+    for j, leg in enumerate(("r", "l")):
+        cols[f"gait_state_{leg}"] = traj.gait_state[world, alive, j]
+    buf = io.StringIO()
+    w = csv.writer(buf)
+    w.writerow(cols)
+    for row in zip(*cols.values()):
+        w.writerow([f"{v:.7g}" for v in row])
+    write_text(path, buf.getvalue())
+
+
+def open_resume(path: Path) -> tuple[dict, list[str], LockstepCMA]:
+    """The resolved scenario, overrides and checkpoint of an unfinished run folder."""
+    if not path.is_dir():
+        raise ResumeError(f"{path}: no such results folder")
+    scn = path / "scenario.yaml"
+    if not scn.is_file():
+        raise ResumeError(f"{path}: not a gaitopt run folder (no scenario.yaml)")
+    mapping = yaml.safe_load(scn.read_text())
+    ov = path / "overrides.txt"
+    overrides = ov.read_text().split() if ov.is_file() else []
+    return mapping, overrides, LockstepCMA.load(path / CHECKPOINT)

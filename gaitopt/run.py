@@ -1,0 +1,150 @@
+"""`gaitopt run`: optimise a scenario with lockstep CMA-ES into a results folder.
+
+Composes problem -> optimiser -> results. Progress goes to a `log` callable (the
+CLI prints it to stderr) and to `run.log` in the folder. Finished work is never
+lost: checkpoints every N generations and on Ctrl-C; `resume` continues from one.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import json
+import math
+import time
+from collections.abc import Callable
+from pathlib import Path
+
+import numpy as np
+
+from gaitopt.optimiser import GenerationLog, LockstepCMA
+from gaitopt.params import write_par
+from gaitopt.problem import Problem, build_problem
+from gaitopt.results import (CHECKPOINT, new_run_dir, open_resume, write_channels_csv,
+                             write_run_header, write_seed_files, write_sto, write_text)
+from gaitopt.scenario import Scenario, load_scenario, scenario_from_mapping
+
+__all__ = ["run_scenario", "resume_run", "finish", "Progress"]
+
+
+class Progress:
+    """Reporter: one status line per generation to `log` and to run.log."""
+
+    def __init__(self, opt: LockstepCMA, folder: Path, log: Callable[[str], None],
+                 sim_seconds: float) -> None:
+        self.opt, self.log, self.sim_seconds = opt, log, sim_seconds
+        self.file = open(folder / "run.log", "a")  # noqa: SIM115 (closed in close())
+        self.t_start = time.perf_counter()
+        self.gen0 = opt.generation
+
+    def __call__(self, logs: list[GenerationLog], wall: float) -> None:
+        o = self.opt
+        best = min(o.best_f.values())
+        med = float(np.median([g.median for g in logs]))
+        nev = len(logs) * o.lam
+        fails = sum(g.failed for g in logs)
+        done = o.generation - self.gen0
+        per_gen = (time.perf_counter() - self.t_start) / max(done, 1)
+        left = (o.config.generations - o.generation) * per_gen
+        line = (f"gen {o.generation:5d}/{o.config.generations}  best {best:10.4f}  "
+                f"median {med:10.4f}  sigma {np.mean([g.sigma for g in logs]):.3g}  "
+                f"seeds {len(o.running):2d}/{len(o.seeds)}  {nev / wall:6.1f} ev/s  "
+                f"fail {fails}  left <= {left / 60:.1f} min")
+        self.log(line)
+        self.file.write(line + "\n")
+        self.file.flush()
+
+    def close(self) -> None:
+        self.file.close()
+
+
+def _start(problem: Problem, scenario: Scenario) -> LockstepCMA:
+    spec = problem.params
+    return LockstepCMA(spec.mean, spec.std, spec.lower, spec.upper, config=scenario.optimizer)
+
+
+def finish(problem: Problem, opt: LockstepCMA, folder: Path) -> dict:
+    """Write per-seed files, the best seed's .par, trajectory and summary.json."""
+    spec = problem.params
+    write_seed_files(folder, opt, spec)
+    s = opt.best_seed
+    x = opt.best_x[s]
+    write_par(folder / "best.par", spec, x)
+    traj = problem.simulate(x[None])
+    fit = problem.fitness(traj)
+    traj.save(folder / "trajectory.npz")
+    write_sto(folder / "coordinates.sto", traj)
+    write_channels_csv(folder / "channels.csv", traj)
+    model_xml = folder / "model.xml"
+    if problem.model.source == "h1922":
+        from gaitopt.h1922 import build_xml
+        write_text(model_xml, build_xml())
+    else:
+        write_text(model_xml, Path(problem.model.source).read_text())
+    summary = {
+        "scenario": problem.scenario.name, "best_seed": s, "fitness": float(fit.total[0]),
+        "terms": {k: float(v[0]) for k, v in fit.terms.items()},
+        "criteria": {k: float(v[0]) for k, v in fit.raw.items()},
+        "distance": float(fit.distance[0]), "speed": float(fit.speed[0]),
+        "fell": bool(fit.fell[0]), "end_time": float(fit.end_time[0]),
+        "duration": problem.scenario.simulation.duration,
+        "generations": opt.generation, "evaluations": opt.generation * opt.lam * len(opt.seeds),
+        "failed_simulations": opt.failed_total,
+        "seeds": {str(k): {"best": opt.best_f[k], "stop": opt.stop_reason[k].value,
+                           "generations": len(opt.history[k])} for k in opt.seeds},
+        "skipped_init_names": list(problem.skipped),
+        "out_dir": str(folder),
+    }
+    if not math.isclose(summary["fitness"], opt.best_f[s], rel_tol=1e-9, abs_tol=1e-9):
+        summary["note"] = "re-simulated fitness differs from the optimiser's record"
+    write_text(folder / "summary.json", json.dumps(summary, indent=2) + "\n")
+    return summary
+
+
+def _optimise(problem: Problem, opt: LockstepCMA, folder: Path, log: Callable[[str], None]
+              ) -> dict:
+    progress = Progress(opt, folder, log, problem.scenario.simulation.duration)
+    try:
+        opt.run(problem.evaluate, on_generation=progress,
+                checkpoint=lambda b: write_text(folder / CHECKPOINT, b))
+    finally:
+        write_seed_files(folder, opt, problem.params)
+        progress.close()
+    return finish(problem, opt, folder)
+
+
+def run_scenario(path: Path, *, overrides: list[str], out_root: Path | None = None,
+                 out_dir: Path | None = None, log: Callable[[str], None] = print) -> dict:
+    """Optimise a scenario into a new results folder; returns the summary."""
+    scenario = load_scenario(path, overrides)
+    problem = build_problem(scenario)
+    if out_dir is None:
+        out_dir = new_run_dir(out_root or Path("results"), scenario.name)
+    else:
+        out_dir.mkdir(parents=True, exist_ok=True)
+    write_run_header(out_dir, scenario.mapping, overrides)
+    opt = _start(problem, scenario)
+    log(f"{scenario.path}: {len(problem.params)} parameters, {len(opt.seeds)} seeds x "
+        f"lambda {opt.lam}, up to {scenario.optimizer.generations} generations -> {out_dir}")
+    if problem.skipped:
+        log(f"init file: skipped {len(problem.skipped)} unknown names: "
+            + ", ".join(problem.skipped))
+    return _optimise(problem, opt, out_dir, log)
+
+
+def resume_run(folder: Path, *, log: Callable[[str], None] = print,
+               generations: int | None = None) -> dict:
+    """Continue an interrupted run from its checkpoint; same result as uninterrupted."""
+    mapping, _, opt = open_resume(folder)
+    scenario = scenario_from_mapping(mapping, path=folder / "scenario.yaml")
+    if generations is not None:
+        cfg = dataclasses.replace(opt.config, generations=generations)
+        opt.config = cfg
+        for s in opt.seeds:
+            opt.es[s].opts["maxiter"] = generations
+        for s in opt.seeds:  # seeds stopped only by the old limit run on
+            if opt.stop_reason[s].value == "max_generations" and opt.generation < generations:
+                from gaitopt.optimiser import StopReason
+                opt.stop_reason[s] = StopReason.RUNNING
+    problem = build_problem(scenario)
+    log(f"resuming {folder} at generation {opt.generation}")
+    return _optimise(problem, opt, folder, log)

@@ -1,0 +1,312 @@
+"""Lockstep simulation of K worlds of one model under a vectorised controller.
+
+The only module that steps MuJoCo. `simulate` puts every world on the ground (the
+pelvis height at which the feet carry body weight, as SCONE's `initial_load = 1`),
+then alternates one vectorised controller call for all worlds with `nsub` physics
+substeps of `mujoco.batch.Batch` in C. Worlds that fall (COM below
+`fall_fraction` x its initial height) or diverge stop being stepped; their
+recorded samples repeat the last values with `alive` False.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+from typing import Protocol
+
+import mujoco
+import mujoco.batch
+import numpy as np
+
+from gaitopt.errors import GaitoptError
+from gaitopt.model import Model
+from gaitopt.trajectory import Trajectory
+
+__all__ = ["SimConfig", "Observation", "Controller", "ConstantController", "simulate",
+           "initial_state"]
+
+_VEL = mujoco.mjtStage.mjSTAGE_VEL.value
+_ACC = mujoco.mjtStage.mjSTAGE_ACC.value
+_G = np.array([0.0, 0.0, 9.81])
+
+
+@dataclasses.dataclass(frozen=True)
+class SimConfig:
+    """Simulation settings (scenario section `simulation`)."""
+
+    duration: float = 10.0  # simulated time [s]
+    control_rate: float = 200.0  # controller calls per second [Hz]
+    record_rate: float = 200.0  # recorded samples per second; divides control_rate
+    fall_fraction: float = 0.85  # fallen when COM height < this x initial COM height
+    initial_load: float = 1.0  # ground reaction at the start, in body weights
+    nthread: int = 0  # engine threads; 0: all cores
+
+    def substeps(self, timestep: float) -> int:
+        n = round(1.0 / (self.control_rate * timestep))
+        if n < 1 or abs(n * timestep * self.control_rate - 1.0) > 1e-9:
+            raise GaitoptError(f"simulation.control_rate: {self.control_rate} Hz is not a "
+                               f"whole number of {timestep * 1000:g} ms timesteps")
+        return n
+
+    def record_every(self) -> int:
+        n = round(self.control_rate / self.record_rate)
+        if n < 1 or abs(n * self.record_rate - self.control_rate) > 1e-9:
+            raise GaitoptError(f"simulation.record_rate: {self.record_rate} Hz must divide "
+                               f"control_rate {self.control_rate} Hz")
+        return n
+
+
+@dataclasses.dataclass(frozen=True)
+class Observation:
+    """What the controller sees at one control step, for all K worlds.
+
+    qpos, qvel (K x 19); force (K x 22) normalised F/Fmax; fiber_length (K x 22)
+    in l_opt; fiber_velocity (K x 22) in l_opt/s; grf (K x 2 x 3) [N] (right, left
+    foot, world frame); sensordata (K x nsensordata), named by `Model.sensor`.
+    """
+
+    time: float
+    qpos: np.ndarray
+    qvel: np.ndarray
+    force: np.ndarray
+    fiber_length: np.ndarray
+    fiber_velocity: np.ndarray
+    grf: np.ndarray
+    sensordata: np.ndarray
+
+
+class Controller(Protocol):
+    """A vectorised controller: one call computes the inputs of all K worlds."""
+
+    def reset(self, obs: Observation) -> tuple[np.ndarray, np.ndarray]:
+        """Start a simulation; return (excitation (K x 22), lumbar torque (K x 3))."""
+        ...
+
+    def step(self, obs: Observation) -> tuple[np.ndarray, np.ndarray]:
+        """One control step; return (excitation (K x 22), lumbar torque (K x 3))."""
+        ...
+
+    @property
+    def gait_state(self) -> np.ndarray | None:
+        """Current gait state per leg (K x 2), or None if the controller has none."""
+        ...
+
+
+class ConstantController:
+    """Fixed excitations and no lumbar torque (benchmarks, tests)."""
+
+    def __init__(self, nworld: int, nmuscle: int, excitation: float = 0.01) -> None:
+        self._u = np.full((nworld, nmuscle), excitation)
+        self._tau = np.zeros((nworld, 3))
+
+    def reset(self, obs: Observation) -> tuple[np.ndarray, np.ndarray]:
+        return self._u, self._tau
+
+    def step(self, obs: Observation) -> tuple[np.ndarray, np.ndarray]:
+        return self._u, self._tau
+
+    @property
+    def gait_state(self) -> None:
+        return None
+
+
+def initial_state(model: Model, positions: dict[str, float], velocities: dict[str, float],
+                  nworld: int, offsets: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray]:
+    """Per-world (qpos, qvel), each (K x nv), from named values plus per-world offsets.
+
+    offsets: (K x nv) added to qpos (e.g. the optimised `<dof>.offset` parameters).
+    """
+    q0, v0 = np.zeros(model.mj.nq), np.zeros(model.mj.nv)
+    for k, v in positions.items():
+        q0[model.dof(k)] = v
+    for k, v in velocities.items():
+        v0[model.dof(k)] = v
+    qpos, qvel = np.tile(q0, (nworld, 1)), np.tile(v0, (nworld, 1))
+    if offsets is not None:
+        qpos += offsets
+    return qpos, qvel
+
+
+class _Bound:
+    """Live (K x ...) views of the batch's fields that the loop reads."""
+
+    def __init__(self, b: mujoco.batch.Batch) -> None:
+        for f in ("qpos", "qvel", "act", "ctrl", "actuator_length", "actuator_velocity",
+                  "actuator_force", "sensordata", "geom_xpos", "qfrc_actuator", "qfrc_spring",
+                  "qfrc_damper"):
+            setattr(self, f, b.bind(f))
+
+
+def _grf(model: Model, bound: _Bound) -> np.ndarray:
+    """Ground reaction force on each foot (K x 2 x 3) [N]."""
+    s = model.sensor
+    return np.stack([bound.sensordata[:, s["grf_r"]], bound.sensordata[:, s["grf_l"]]], axis=1)
+
+
+def _place_on_ground(b: mujoco.batch.Batch, bound: _Bound, model: Model, qpos: np.ndarray,
+                     load: float) -> np.ndarray:
+    """Pelvis heights (K,) at which the static vertical GRF is `load` body weights.
+
+    MuJoCo's soft contacts scale their force with the effective mass at the contact,
+    so the search holds the body rigid (a huge armature on every rotational DOF):
+    the feet then carry the whole body as SCONE's penalty contact does, whatever
+    the pose. The armature is restored afterwards.
+    """
+    ty = model.dof("pelvis_ty")
+    bound.qpos[:], bound.qvel[:] = qpos, 0.0
+    b.forward(stage=mujoco.mjtStage.mjSTAGE_POS.value)
+    m = model.mj
+    feet = np.flatnonzero(np.isin(m.geom_bodyid, model.foot_bodies) & (m.geom_contype > 0))
+    bottom = (bound.geom_xpos[:, feet, 2] - m.geom_size[feet, 0]).min(axis=1)
+    touch = qpos[:, ty] - bottom  # pelvis height at which the lowest sphere touches
+    lo, hi = touch - 0.05, touch + 0.001
+    target = load * model.body_weight
+    armature = b.expand("dof_armature")
+    saved = armature.copy()
+    rigid = np.array([m.jnt_type[m.dof_jntid[j]] == mujoco.mjtJoint.mjJNT_HINGE
+                      for j in range(m.nv)])
+    armature[:, rigid] = 1e6
+    for _ in range(40):  # bisection, vectorised over worlds: 0.3 m / 2^40
+        mid = 0.5 * (lo + hi)
+        bound.qpos[:] = qpos
+        bound.qpos[:, ty] = mid
+        b.forward(stage=_ACC)
+        fz = _grf(model, bound)[:, :, 2].sum(axis=1)
+        too_low = fz > target  # pushed into the ground: raise
+        lo = np.where(too_low, mid, lo)
+        hi = np.where(too_low, hi, mid)
+    armature[:] = saved
+    return 0.5 * (lo + hi)
+
+
+def _observe(model: Model, bound: _Bound, t: float) -> Observation:
+    mi = model.muscle_ids
+    return Observation(
+        time=t, qpos=bound.qpos, qvel=bound.qvel,
+        force=-bound.actuator_force[:, mi] / model.fmax,
+        fiber_length=(bound.actuator_length[:, mi] - model.lslack) / model.lopt,
+        fiber_velocity=bound.actuator_velocity[:, mi] / model.lopt,
+        grf=_grf(model, bound), sensordata=bound.sensordata)
+
+
+class _Recorder:
+    """Preallocated (K x T x ...) channels, filled every `every` control steps."""
+
+    def __init__(self, model: Model, nworld: int, nsample: int) -> None:
+        K, T, nv, nm = nworld, nsample, model.mj.nv, model.nmuscle
+        shapes = {"qpos": (nv,), "qvel": (nv,), "excitation": (nm,), "activation": (nm,),
+                  "force": (nm,), "fiber_length": (nm,), "fiber_velocity": (nm,),
+                  "grf": (2, 3), "head_acc": (3,), "com_pos": (3,), "com_vel": (3,),
+                  "actuator_moment": (nv,), "passive_moment": (nv,)}
+        self.ch = {k: np.zeros((K, T) + s) for k, s in shapes.items()}
+        self.ch["gait_state"] = np.full((K, T, 2), -1, dtype=np.int8)
+        self.ch["alive"] = np.zeros((K, T), dtype=bool)
+        self.time = np.zeros(T)
+        m = model.mj
+        self._limit = np.zeros((len(model.limit_ids), nv))
+        self._limit[np.arange(len(model.limit_ids)), model.limit_dofs] = 1.0
+        self._damping = m.dof_damping.copy()
+
+    def record(self, i: int, t: float, model: Model, bound: _Bound, obs: Observation,
+               u: np.ndarray, state: np.ndarray | None, alive: np.ndarray) -> None:
+        c, s, mi = self.ch, model.sensor, model.muscle_ids
+        self.time[i] = t
+        c["qpos"][:, i], c["qvel"][:, i] = bound.qpos, bound.qvel
+        c["excitation"][:, i] = u
+        c["activation"][:, i] = bound.act[:, model.mj.actuator_actadr[mi]]
+        c["force"][:, i] = -bound.actuator_force[:, mi]
+        c["fiber_length"][:, i], c["fiber_velocity"][:, i] = obs.fiber_length, obs.fiber_velocity
+        c["grf"][:, i] = obs.grf
+        c["head_acc"][:, i] = bound.sensordata[:, s["head_acc"]] - _G
+        c["com_pos"][:, i] = bound.sensordata[:, s["com_pos"]]
+        c["com_vel"][:, i] = bound.sensordata[:, s["com_vel"]]
+        limit = bound.actuator_force[:, model.limit_ids] @ self._limit
+        joint_damping = -self._damping * bound.qvel
+        c["passive_moment"][:, i] = limit + bound.qfrc_spring + joint_damping
+        c["actuator_moment"][:, i] = bound.qfrc_actuator - limit + bound.qfrc_damper - joint_damping
+        if state is not None:
+            c["gait_state"][:, i] = state
+        c["alive"][:, i] = alive
+
+    def hold(self, i: int, dead: np.ndarray) -> None:
+        """Repeat the previous sample for worlds that stopped."""
+        if i == 0 or not dead.any():
+            return
+        for k, v in self.ch.items():
+            if k != "alive":
+                v[dead, i] = v[dead, i - 1]
+
+
+def simulate(model: Model, controller: Controller, qpos: np.ndarray, qvel: np.ndarray, *,
+             config: SimConfig = SimConfig()) -> Trajectory:
+    """Simulate K worlds in lockstep and record them.
+
+    Args:
+      model: the compiled model.
+      controller: vectorised over the K worlds.
+      qpos: initial coordinates (K x nv); pelvis_ty is replaced by the height at
+        which the feet carry `config.initial_load` body weights.
+      qvel: initial velocities (K x nv).
+      config: durations and rates.
+
+    Returns:
+      The recorded `Trajectory` (K x T x ...), T = duration x record_rate + 1.
+    """
+    m = model.mj
+    qpos, qvel = np.ascontiguousarray(qpos, float), np.ascontiguousarray(qvel, float)
+    if qpos.ndim != 2 or qpos.shape[1] != m.nq or qvel.shape != (qpos.shape[0], m.nv):
+        raise GaitoptError(f"simulate(): qpos and qvel must be (K x {m.nq}), got "
+                           f"{qpos.shape} and {qvel.shape}")
+    K = qpos.shape[0]
+    nsub, every = config.substeps(m.opt.timestep), config.record_every()
+    nctrl = round(config.duration * config.control_rate)
+    dt_ctrl = 1.0 / config.control_rate
+    b = mujoco.batch.Batch(m, nsim=K, nthread=config.nthread, persistent=True)
+    bound = _Bound(b)
+    b.reset(stage=mujoco.mjtStage.mjSTAGE_NONE.value)
+    warnings0 = b.warning[:, :, 0].sum(axis=1)
+    qpos = qpos.copy()
+    qpos[:, model.dof("pelvis_ty")] = _place_on_ground(b, bound, model, qpos, config.initial_load)
+    bound.qpos[:], bound.qvel[:], bound.act[:] = qpos, qvel, 0.0
+    b.forward(stage=_ACC)
+    obs = _observe(model, bound, 0.0)
+    u, tau = controller.reset(obs)
+    bound.act[:, m.actuator_actadr[model.muscle_ids]] = np.clip(u, 0.01, 1.0)  # start activations at the excitations
+    b.forward(stage=_ACC)
+    com0 = bound.sensordata[:, model.sensor["com_pos"]][:, 2].copy()
+    rec = _Recorder(model, K, nctrl // every + 1)
+    alive = np.ones(K, bool)
+    fell, diverged = np.zeros(K, bool), np.zeros(K, bool)
+    end_time = np.full(K, nctrl * dt_ctrl)
+    rec.record(0, 0.0, model, bound, obs, u, controller.gait_state, alive)
+    for n in range(1, nctrl + 1):
+        bound.ctrl[:, model.muscle_ids] = u
+        bound.ctrl[:, model.lumbar_ids] = tau
+        ids = np.flatnonzero(alive)
+        try:
+            b.step(ids=ids, nstep=nsub, stage=_VEL)
+        except mujoco.batch.SimulationError:
+            diverged[ids[b.status[ids] != 0]] = True
+        t = n * dt_ctrl
+        warnings = b.warning[:, :, 0].sum(axis=1)  # MuJoCo resets a world that blows up
+        ok = (np.isfinite(bound.qpos).all(axis=1) & np.isfinite(bound.qvel).all(axis=1)
+              & (warnings == warnings0))
+        diverged |= alive & ~ok
+        com_z = bound.sensordata[:, model.sensor["com_pos"]][:, 2]
+        fell |= alive & ok & (com_z < config.fall_fraction * com0)
+        stopped = alive & (fell | diverged)
+        end_time[stopped] = t
+        alive &= ~stopped
+        obs = _observe(model, bound, t)
+        u, tau = controller.step(obs)
+        if n % every == 0:
+            i = n // every
+            rec.record(i, t, model, bound, obs, u, controller.gait_state, alive)
+            rec.hold(i, ~alive)
+        if not alive.any():
+            for j in range(n // every + 1, len(rec.time)):
+                rec.time[j] = j * every * dt_ctrl
+                rec.hold(j, ~alive)
+            break
+    return Trajectory(dof_names=model.dof_names, muscle_names=model.muscle_names,
+                      body_mass=model.body_mass, time=rec.time, fell=fell, diverged=diverged,
+                      end_time=end_time, **rec.ch)

@@ -1,0 +1,126 @@
+"""The H1922-like model: structure, moment-arm signs, fibre lengths, muscle force."""
+
+import math
+import subprocess
+import sys
+
+import mujoco
+import numpy as np
+import pytest
+
+from gaitopt import h1922
+from gaitopt.model import MUSCLE_BASE_NAMES, default_init_state, load_model, model_facts
+from tests.conftest import ROOT
+
+
+def test_structure(model):
+    m = model.mj
+    assert m.nv == 19 and m.nq == 19
+    assert model.muscle_names == tuple(f"{b}_{s}" for s in "rl" for b in MUSCLE_BASE_NAMES)
+    assert abs(model.body_mass - 74.53) < 0.5
+    contact = [mujoco.mj_id2name(m, mujoco.mjtObj.mjOBJ_GEOM, g) for g in range(m.ngeom)
+               if m.geom_contype[g] and m.geom_bodyid[g] != 0]
+    assert sorted(contact) == sorted(f"{g}_{s}" for g in ("heel", "toe_lat", "toe_med")
+                                     for s in "rl")
+    for obj, n in ((mujoco.mjtObj.mjOBJ_BODY, m.nbody), (mujoco.mjtObj.mjOBJ_JOINT, m.njnt),
+                   (mujoco.mjtObj.mjOBJ_ACTUATOR, m.nu), (mujoco.mjtObj.mjOBJ_SENSOR, m.nsensor)):
+        assert all(mujoco.mj_id2name(m, obj, i) for i in range(1, n)), obj
+
+
+def test_committed_xml_matches_builder():
+    assert (ROOT / "models" / "h1922.xml").read_text() == h1922.build_xml()
+
+
+def test_muscle_parameters_round_trip(model):
+    for i, name in enumerate(model.muscle_names):
+        fmax, lopt, lslack, pen, _ = h1922.MUSCLES[name[:-2]]
+        assert model.fmax[i] == pytest.approx(fmax, rel=1e-6)
+        assert model.lopt[i] == pytest.approx(lopt, rel=1e-5)
+        assert model.lslack[i] == pytest.approx(lslack, rel=1e-5)
+        assert model.pennation[i] == pytest.approx(pen)
+
+
+# (muscle, DOF, sign of the moment arm): positive drives the coordinate positive.
+# knee_angle is negative in flexion; ankle_angle positive in dorsiflexion.
+SIGNS = [("hamstrings", "hip_flexion", -1), ("hamstrings", "knee_angle", -1),
+         ("rect_fem", "hip_flexion", +1), ("rect_fem", "knee_angle", +1),
+         ("vasti", "knee_angle", +1), ("gastroc", "knee_angle", -1),
+         ("gastroc", "ankle_angle", -1), ("soleus", "ankle_angle", -1),
+         ("tib_ant", "ankle_angle", +1), ("iliopsoas", "hip_flexion", +1),
+         ("glut_max", "hip_flexion", -1), ("glut_med", "hip_adduction", -1),
+         ("add_mag", "hip_adduction", +1), ("bifemsh", "knee_angle", -1)]
+
+
+@pytest.mark.parametrize("muscle,dof,sign", SIGNS)
+@pytest.mark.parametrize("side", "rl")
+def test_moment_arm_signs_at_initial_pose(model, muscle, dof, sign, side):
+    facts = model_facts(model, default_init_state()[0])
+    arms = {m["name"]: m["moment_arms"] for m in facts["muscles"]}[f"{muscle}_{side}"]
+    assert np.sign(arms[f"{dof}_{side}"]) == sign
+    assert abs(arms[f"{dof}_{side}"]) > 0.005
+
+
+def test_left_right_mirror_symmetry(model):
+    facts = model_facts(model, {"pelvis_ty": 0.94, "knee_angle_r": -0.5, "knee_angle_l": -0.5,
+                                "hip_flexion_r": 0.3, "hip_flexion_l": 0.3})
+    arms = {m["name"]: m for m in facts["muscles"]}
+    for base in MUSCLE_BASE_NAMES:
+        r, l = arms[f"{base}_r"], arms[f"{base}_l"]
+        assert r["fiber_length_norm"] == pytest.approx(l["fiber_length_norm"], abs=1e-9)
+        assert {k[:-2]: v for k, v in r["moment_arms"].items()} == pytest.approx(
+            {k[:-2]: v for k, v in l["moment_arms"].items()}, abs=1e-9)
+
+
+def test_knee_extensor_wrap_keeps_moment_arm_in_flexion(model):
+    m, d = model.mj, mujoco.MjData(model.mj)
+    j = model.dof("knee_angle_r")
+    arms = []
+    for q in np.radians([-5, -45, -90, -115]):
+        d.qpos[:] = 0
+        d.qpos[j] = q
+        mujoco.mj_forward(m, d)
+        J = np.zeros((m.nu, m.nv))
+        mujoco.mju_sparse2dense(J, d.actuator_moment, d.moment_rownnz, d.moment_rowadr,
+                                d.moment_colind)
+        arms.append(-J[model.muscle_ids[model.muscle("vasti_r")], j])
+    assert min(arms) > 0.03  # the wrap cylinder holds the patellar path in front of the knee
+
+
+def test_fibre_lengths_at_initial_pose(model):
+    facts = model_facts(model, default_init_state()[0])
+    for m in facts["muscles"]:
+        assert 0.5 <= m["fiber_length_norm"] <= 1.6, m["name"]
+
+
+def test_muscle_force_against_hand_computation(model):
+    """vasti_r at a known fibre length, velocity and activation."""
+    m, d = model.mj, mujoco.MjData(model.mj)
+    i = model.muscle("vasti_r")
+    a_id = model.muscle_ids[i]
+    d.qpos[model.dof("knee_angle_r")] = -0.4
+    d.qvel[model.dof("knee_angle_r")] = -1.0  # flexing: vasti lengthen
+    d.act[m.actuator_actadr[a_id]] = 0.4
+    mujoco.mj_forward(m, d)
+    fmax, lopt, lslack, pen, _ = h1922.MUSCLES["vasti"]
+    L = (d.actuator_length[a_id] - lslack) / lopt
+    V = d.actuator_velocity[a_id] / (lopt * 10.0)
+    assert 0.615 < L < 1.0 and 0.0 < V < 0.5
+    fl = 1 - 0.5 * ((1 - L) / (1 - 0.615)) ** 2  # between the half point and the peak
+    fv = 1.5 - (0.5 - V) ** 2 / 0.5  # lengthening branch, fvmax 1.5
+    expected = -fmax * math.cos(pen) * 0.4 * fl * fv  # no passive force below l_opt
+    assert d.actuator_force[a_id] == pytest.approx(expected, rel=1e-9)
+
+
+def test_missing_and_malformed_model_files(tmp_path):
+    bad = tmp_path / "bad.xml"
+    bad.write_text("<mujoco><worldbody><body></mujoco>")
+    for path, text in ((tmp_path / "none.xml", "model file not found"), (bad, "malformed model")):
+        r = subprocess.run([sys.executable, "-m", "gaitopt.cli", "model", str(path)],
+                           capture_output=True, text=True)
+        assert r.returncode == 2
+        assert r.stderr.count("\n") == 1 and str(path) in r.stderr and text in r.stderr
+
+
+def test_load_model_from_path_equals_builtin():
+    a, b = load_model(ROOT / "models" / "h1922.xml"), load_model("h1922")
+    assert a.dof_names == b.dof_names and np.array_equal(a.fmax, b.fmax)

@@ -1,0 +1,101 @@
+"""The lockstep batch simulator: ground placement, weight bearing, falls, determinism."""
+
+import dataclasses
+
+import mujoco
+import numpy as np
+import pytest
+
+from gaitopt.model import default_init_state
+from gaitopt.simulation import ConstantController, SimConfig, initial_state, simulate
+
+
+def _stiff_joints(model):
+    """A copy of the model whose DOFs, except pelvis_ty, barely move (huge armature).
+
+    Armature adds to the mass matrix, so the vertical dynamics and the contact solve
+    stay consistent (heavy joint damping would not: Euler treats it implicitly).
+    """
+    mj = model.mj.__copy__()
+    mj.dof_armature[:] = 1e4
+    mj.dof_armature[model.dof("pelvis_ty")] = 0.0
+    return dataclasses.replace(model, mj=mj)
+
+
+def test_feet_carry_body_weight_after_settling(model):
+    held = _stiff_joints(model)
+    q, v = initial_state(held, {"knee_angle_r": -0.1, "knee_angle_l": -0.1}, {}, 1)
+    tr = simulate(held, ConstantController(1, 22, 0.01), q, v,
+                  config=SimConfig(duration=1.0, initial_load=0.8))
+    fz = tr.grf[0, :, :, 2].sum(axis=1)
+    assert not tr.fell[0]
+    assert fz[-20:].mean() == pytest.approx(model.body_weight, rel=0.05)
+    assert (tr.grf[0, -1, :, 2] > 0.4 * model.body_weight).all()  # both feet share it
+
+
+def test_initial_placement_puts_feet_on_the_ground(model):
+    """Each pose gets its own pelvis height: feet a few mm into the ground, no launch."""
+    pos, vel = default_init_state()
+    q, v = initial_state(model, pos, {}, 2)
+    q[1, model.dof("ankle_angle_r")] += 0.1  # a different pose needs a different height
+    tr = simulate(model, ConstantController(2, 22, 0.05), q, v, config=SimConfig(duration=0.1))
+    ty = tr.qpos[:, 0, model.dof("pelvis_ty")]
+    assert ty[0] != ty[1] and abs(ty[0] - pos["pelvis_ty"]) < 0.05
+    fz = tr.grf[:, :, :, 2].sum(axis=2)
+    assert (fz[:, 0] > 0).all() and fz.max() < 3 * model.body_weight
+
+
+def test_no_excitation_falls_and_is_detected(model):
+    pos, vel = default_init_state()
+    q, v = initial_state(model, pos, vel, 1)
+    tr = simulate(model, ConstantController(1, 22, 0.01), q, v, config=SimConfig(duration=2.0))
+    assert tr.fell[0] and not tr.diverged[0]
+    assert 0.05 < tr.end_time[0] < 2.0
+    stop = np.flatnonzero(~tr.alive[0])[0]
+    assert (tr.qpos[0, stop:] == tr.qpos[0, stop - 1]).all()  # held after the fall
+    com = tr.com_pos[0, :stop, 2]
+    assert com[-1] < 0.87 * com[0]
+
+
+def _three_worlds(model):
+    pos, vel = default_init_state()
+    off = np.zeros((3, 19))
+    off[1, model.dof("hip_flexion_r")] = 0.05
+    off[2, model.dof("knee_angle_l")] = -0.1
+    return initial_state(model, pos, vel, 3, off)
+
+
+def test_determinism_and_batch_equals_single_worlds(model):
+    q, v = _three_worlds(model)
+    cfg = SimConfig(duration=0.4)
+    a = simulate(model, ConstantController(3, 22, 0.05), q, v, config=cfg)
+    b = simulate(model, ConstantController(3, 22, 0.05), q, v, config=cfg)
+    for f in ("qpos", "qvel", "grf", "activation", "force", "head_acc"):
+        np.testing.assert_array_equal(getattr(a, f), getattr(b, f))
+    for k in range(3):
+        one = simulate(model, ConstantController(1, 22, 0.05), q[k:k + 1], v[k:k + 1], config=cfg)
+        np.testing.assert_array_equal(one.qpos[0], a.qpos[k])
+
+
+def test_divergent_world_is_isolated(model):
+    q, v = _three_worlds(model)
+    v[1, model.dof("knee_angle_r")] = 1e12  # blows up
+    tr = simulate(model, ConstantController(3, 22, 0.05), q, v, config=SimConfig(duration=0.2))
+    assert tr.diverged.tolist() == [False, True, False]
+    assert np.isfinite(tr.qpos[[0, 2]]).all()
+
+
+def test_recording_rate_and_shapes(model):
+    q, v = _three_worlds(model)
+    tr = simulate(model, ConstantController(3, 22), q, v,
+                  config=SimConfig(duration=0.1, record_rate=100.0))
+    assert tr.time.shape == (11,) and tr.qpos.shape == (3, 11, 19)
+    assert tr.grf.shape == (3, 11, 2, 3) and tr.activation.shape == (3, 11, 22)
+    np.testing.assert_allclose(np.diff(tr.time), 0.01)
+
+
+def test_bad_rates_are_reported():
+    with pytest.raises(Exception, match="control_rate"):
+        SimConfig(control_rate=300.0).substeps(0.0025)
+    with pytest.raises(Exception, match="record_rate"):
+        SimConfig(record_rate=70.0).record_every()
