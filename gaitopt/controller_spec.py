@@ -77,8 +77,9 @@ class ControllerSpec:
             if not isinstance(items, list):
                 raise ScenarioError(f"{where}.{section}: expected a list of reflexes")
             for i, r in enumerate(items):
-                reflexes.append(_reflex(r, where=f"{where}.{section}[{i}]", trunk=section == "trunk",
-                                        factor=factor, minimum=minimum))
+                reflexes.append(_reflex(r, where=f"{where}.{section}[{i}]",
+                                        trunk=section == "trunk", factor=factor,
+                                        minimum=minimum))
         kw = {}
         for k in ("swing_load_threshold", "late_stance_threshold", "liftoff_threshold",
                   "landing_threshold"):

@@ -30,7 +30,8 @@ MUSCLE_BASE_NAMES = ("hamstrings", "bifemsh", "glut_max", "iliopsoas", "rect_fem
 LUMBAR_DOFS = ("lumbar_extension", "lumbar_bending", "lumbar_rotation")
 GRAVITY = 9.81
 # sensors the simulator and controller read, by name (see gaitopt/h1922.py)
-SENSORS = ("grf_r", "grf_l", "head_acc", "com_pos", "com_vel", "pelvis_pos", "calcn_r_pos", "calcn_l_pos",
+SENSORS = ("grf_r", "grf_l", "head_acc", "com_pos", "com_vel", "pelvis_pos", "calcn_r_pos",
+           "calcn_l_pos",
            "torso_quat", "femur_r_quat", "femur_l_quat", "torso_angvel", "femur_r_angvel",
            "femur_l_angvel")
 

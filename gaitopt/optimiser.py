@@ -62,11 +62,13 @@ class OptimizerConfig:
         c = cls(**{k: (float(v) if type(fields[k].default) is float else v) for k, v in d.items()})
         for k in ("seeds", "generations", "checkpoint_every", "stop_window"):
             if getattr(c, k) < 1:
-                raise ScenarioError(f"{where}.{k}: expected a positive integer, got {getattr(c, k)}")
+                raise ScenarioError(f"{where}.{k}: expected a positive integer, "
+                                    f"got {getattr(c, k)}")
         if c.popsize < 0 or c.sigma <= 0:
             raise ScenarioError(f"{where}: popsize must be >= 0 and sigma > 0")
         if c.init_std not in ("scenario", "par"):
-            raise ScenarioError(f"{where}.init_std: expected 'scenario' or 'par', got {c.init_std!r}")
+            raise ScenarioError(f"{where}.init_std: expected 'scenario' or 'par', "
+                                f"got {c.init_std!r}")
         return c
 
     def lam(self, nparam: int) -> int:

@@ -19,8 +19,16 @@ import numpy as np
 from gaitopt.optimiser import GenerationLog, LockstepCMA
 from gaitopt.params import write_par
 from gaitopt.problem import Problem, build_problem
-from gaitopt.results import (CHECKPOINT, new_run_dir, open_resume, write_channels_csv,
-                             write_run_header, write_seed_files, write_sto, write_text)
+from gaitopt.results import (
+    CHECKPOINT,
+    new_run_dir,
+    open_resume,
+    write_channels_csv,
+    write_run_header,
+    write_seed_files,
+    write_sto,
+    write_text,
+)
 from gaitopt.scenario import Scenario, load_scenario, scenario_from_mapping
 
 __all__ = ["run_scenario", "resume_run", "finish", "Progress"]

@@ -270,7 +270,8 @@ def simulate(model: Model, controller: Controller, qpos: np.ndarray, qvel: np.nd
     b.forward(stage=_ACC)
     obs = _observe(model, bound, 0.0)
     u, tau = controller.reset(obs)
-    bound.act[:, m.actuator_actadr[model.muscle_ids]] = np.clip(u, 0.01, 1.0)  # start activations at the excitations
+    # activations start at the controller's first excitations (SCONE)
+    bound.act[:, m.actuator_actadr[model.muscle_ids]] = np.clip(u, 0.01, 1.0)
     b.forward(stage=_ACC)
     com0 = bound.sensordata[:, model.sensor["com_pos"]][:, 2].copy()
     rec = _Recorder(model, K, nctrl // every + 1)

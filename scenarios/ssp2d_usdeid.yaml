@@ -11,6 +11,9 @@ timing:
   intervals: 23
   reference_speed: 1.55
   reference_interval: 0.024
+  # 1.0: the 23 intervals span the SSP (literal); 0.76: they span a step (docs/usdeid.md)
+  ssp_fraction: 1.0
+  speed_rule: time_scaling   # the speed scales time only; hip_mean adds a hip-speed equality
 fourier:
   harmonics: 5
   window: 2.0
@@ -19,16 +22,21 @@ contact:
   friction: 1.0
   heel_off: 0.5
 constraints:
-  posture_tol_deg: 10.0
+  posture_tol_deg: 5.0
   clearance: 0.01
 cost:
   kind: fatigue
   exponent: 3.0
 optimizer:
   method: slsqp
-  max_iter: 150
-  continuation: false
+  max_iter: 200
+  continuation: true      # speed ladder: each speed starts from the previous, time-scaled
+  ladder_depth: 2
+  feasibility_tol: 1.0e-3
+  fallback: trust-constr
+  fallback_iter: 30
 validation:
   ssp_start_percent: 12.0
   ssp_end_percent: 50.0
   emg_on_threshold: 0.2
+  mse: range

@@ -65,10 +65,10 @@ def test_left_right_mirror_symmetry(model):
                                 "hip_flexion_r": 0.3, "hip_flexion_l": 0.3})
     arms = {m["name"]: m for m in facts["muscles"]}
     for base in MUSCLE_BASE_NAMES:
-        r, l = arms[f"{base}_r"], arms[f"{base}_l"]
-        assert r["fiber_length_norm"] == pytest.approx(l["fiber_length_norm"], abs=1e-9)
-        assert {k[:-2]: v for k, v in r["moment_arms"].items()} == pytest.approx(
-            {k[:-2]: v for k, v in l["moment_arms"].items()}, abs=1e-9)
+        right, left = arms[f"{base}_r"], arms[f"{base}_l"]
+        assert right["fiber_length_norm"] == pytest.approx(left["fiber_length_norm"], abs=1e-9)
+        assert {k[:-2]: v for k, v in right["moment_arms"].items()} == pytest.approx(
+            {k[:-2]: v for k, v in left["moment_arms"].items()}, abs=1e-9)
 
 
 def test_knee_extensor_wrap_keeps_moment_arm_in_flexion(model):

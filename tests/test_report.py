@@ -130,7 +130,8 @@ def test_report_scenario_errors_name_the_file(tmp_path):
         report([run], out_dir=tmp_path / "rep", video=False)
 
 
-SHIPPED = sorted(p.parent for p in (Path(__file__).parents[1] / "results").glob("*/summary.json"))
+SHIPPED = sorted(p.parent for p in (Path(__file__).parents[1] / "results" / "h1922_gait").glob(
+    "*/summary.json"))
 
 
 @pytest.mark.parametrize("run", SHIPPED, ids=[p.name for p in SHIPPED])

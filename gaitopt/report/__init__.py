@@ -3,7 +3,8 @@
 `report` scores every run (a `gaitopt run` folder, or each run of a `gaitopt sweep`
 folder) with `gaitopt.evaluation.evaluate` and writes into ``out_dir``: metrics.csv,
 metrics.md and metrics.json; waveform figures per category; bar charts of r and RMSE/SD
-per variable and per category; activations against EMG; sweep tables; index.md and
+per variable and per category; activations against EMG; sweep tables (and, for a
+`gaitopt sweep weights` folder, the study's comparison figures); index.md and
 index.html; and a video of the best gait (or a note saying why it was skipped).
 """
 
@@ -19,6 +20,7 @@ from gaitopt.evaluation import EvaluationConfig
 from gaitopt.report import figures
 from gaitopt.report.index import write_index
 from gaitopt.report.results import RunResult, Sweep, load_results
+from gaitopt.report.sweep_figures import sweep_figures
 from gaitopt.report.tables import (
     metric_rows,
     sweep_rows,
@@ -139,6 +141,9 @@ def report(results: list[Path], *, out_dir: Path, log: Callable[[str], None] = l
         figs = _figures(shown, out)
     else:
         notes.append("no result has enough gait cycles: waveform, bar and EMG figures skipped")
+    sweep_figs, sweep_notes = sweep_figures(sweeps, out)  # the study's Figs. 1-4, B2-B6
+    figs += sweep_figs
+    notes += sweep_notes
     if video:
         path, note = _video(ranked[0], out, fps=fps)
         notes.append(note)

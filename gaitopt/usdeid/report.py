@@ -19,7 +19,8 @@ from gaitopt.usdeid.reference import emg_on_off  # noqa: E402
 __all__ = ["report", "TABLE_COLUMNS"]
 
 TABLE_COLUMNS = (
-    ("speed", "speed [m/s]"), ("ssp_duration_s", "T_SSP [s]"), ("stop", "stop"),
+    ("speed", "speed [m/s]"), ("ssp_duration_s", "T_SSP [s]"),
+    ("mean_speed_m_s", "mean hip speed [m/s]"), ("stop", "stop"), ("feasible", "feasible"),
     ("iterations", "iter"), ("max_violation", "max viol."), ("cost", "cost"),
     ("sum_sq_torque_Nm2", "sum tau^2 [Nm^2]"), ("grf_ap_min_bw", "Fx min [BW]"),
     ("grf_ap_max_bw", "Fx max [BW]"), ("grf_vertical_max_bw", "Fz max [BW]"),
@@ -157,6 +158,26 @@ def _figures(summary: dict, runs: list[dict], out: Path) -> list[Path]:
     return files
 
 
+_MSE_TEXT = {
+    "range": "MSE = 100 mean((pred - ref)^2) / range(ref)^2 over the SSP nodes.",
+    "relative": "MSE = 100 sum((pred - ref)^2) / sum(ref^2) over the SSP nodes.",
+}
+
+
+def _alt_line(row: dict) -> list[str]:
+    alt = row.get("mse_alt")
+    if not alt:
+        return []
+    return [f"With the other definition ({alt['definition']}): angles {alt['overall']:.1f} %, "
+            f"horizontal GRF {alt['grf_ap']:.1f} %, vertical GRF {alt['grf_vertical']:.1f} %.",
+            ""]
+
+
+def _routes(rows: list[dict]) -> list[str]:
+    out = [f"- {r['speed']} m/s: {' -> '.join(r['route'])}" for r in rows if r.get("route")]
+    return ["Continuation route per speed:", "", *out, ""] if out else []
+
+
 def report(result_dir: Path, *, out_dir: Path) -> dict:
     """Write figures, ``metrics.csv``, ``metrics.md`` and ``index.md`` for a USDEID result.
 
@@ -173,10 +194,11 @@ def report(result_dir: Path, *, out_dir: Path) -> dict:
         w = csv.writer(fh)
         w.writerow([c for c, _ in TABLE_COLUMNS])
         for r in rows:
-            w.writerow([r[c] for c, _ in TABLE_COLUMNS])
+            w.writerow([r.get(c, "") for c, _ in TABLE_COLUMNS])
     lines = ["| " + " | ".join(h for _, h in TABLE_COLUMNS) + " |",
              "|" + "---|" * len(TABLE_COLUMNS)]
-    lines += ["| " + " | ".join(_fmt(r[c]) for c, _ in TABLE_COLUMNS) + " |" for r in rows]
+    lines += ["| " + " | ".join(_fmt(r.get(c, "")) for c, _ in TABLE_COLUMNS) + " |"
+              for r in rows]
     table = "\n".join(lines)
     (out / "metrics.md").write_text(table + "\n")
     first = rows[0]
@@ -193,9 +215,10 @@ def report(result_dir: Path, *, out_dir: Path) -> dict:
           f"At {first['speed']} m/s: joint-angle MSE {first['mse_angle_overall_pct']:.1f} % "
           f"(paper 7 %), horizontal GRF {first['mse_grf_ap_pct']:.1f} % (paper 11 %), "
           f"vertical GRF {first['mse_grf_vertical_pct']:.1f} % (paper 1 %). "
-          "MSE = 100 mean((pred - ref)^2) / range(ref)^2 over the SSP nodes.", "",
+          f"{_MSE_TEXT[first.get('mse_definition', 'range')]}", "", *_alt_line(first),
           "Per-joint angle MSE [%]: " + ", ".join(
-              f"{k} {v:.1f}" for k, v in first["mse_angle_pct"].items()), "", table, ""]
+              f"{k} {v:.1f}" for k, v in first["mse_angle_pct"].items()), "",
+          *_routes(rows), table, ""]
     md += [f"![{f.stem}]({f.name})" for f in files]
     (out / "index.md").write_text("\n".join(md) + "\n")
     written = [str(f) for f in files] + [str(out / n) for n in ("metrics.csv", "metrics.md",

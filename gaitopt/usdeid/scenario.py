@@ -46,7 +46,7 @@ class TimingCfg:
     intervals: int = 23  # 24 nodes span 23 intervals (nodes at both SSP ends)
     reference_speed: float = 1.55
     reference_interval: float = 0.024
-    ssp_fraction: float = 0.76  # SSP share of the node span; 0.76 = (50-12)/50: span = a step
+    ssp_fraction: float = 1.0  # SSP share of the node span; 0.76 = (50-12)/50: span = a step
     speed_rule: str = "time_scaling"  # time_scaling | hip_mean
 
 

@@ -1,0 +1,101 @@
+"""The study's comparison figures for a `gaitopt sweep weights` folder.
+
+Read from the sweep folder's files only (sweep.csv: ``run_id``, ``kind``, ``form``;
+selection.json: the best weighting per form, the overall best and ExpTrack):
+
+- Fig. 1, B2, B3: the single criteria: r and RMSE/SD per category and overall, and
+  per variable.
+- Fig. 2, B5, B6: the same for the best weighting of each objective form (the base
+  criterion alone first).
+- Fig. 3, 4: waveforms of the overall best combination against ExpTrack, and their
+  r and RMSE/SD per category and overall.
+
+Runs without a score (too few gait cycles) are left out, with a note.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import json
+from pathlib import Path
+
+from gaitopt.report import figures
+from gaitopt.report.results import RunResult, Sweep
+
+__all__ = ["sweep_figures", "is_weight_sweep"]
+
+MSG_NOT_SCORED = "{sweep}: {what}: no scored run (too few gait cycles); figure skipped"
+MSG_LEFT_OUT = "{sweep}: {what}: left out unscored runs {ids}"
+
+
+def is_weight_sweep(sweep: Sweep) -> bool:
+    """A sweep written by `gaitopt sweep weights` (its table has kind and form columns)."""
+    return bool(sweep.table) and {"kind", "form"} <= set(sweep.table[0])
+
+
+def _named(run: RunResult) -> RunResult:
+    return dataclasses.replace(run, label=run.path.name)
+
+
+def _scored(runs: list[RunResult], what: str, sweep: str, notes: list[str]) -> list[RunResult]:
+    ok = [r for r in runs if r.evaluation.ok]
+    if len(ok) < len(runs):
+        ids = ", ".join(r.label for r in runs if not r.evaluation.ok)
+        notes.append(MSG_LEFT_OUT.format(sweep=sweep, what=what, ids=ids) if ok
+                     else MSG_NOT_SCORED.format(sweep=sweep, what=what))
+    return ok
+
+
+def _comparison(runs: list[RunResult], stem: Path, fig: tuple[str, str, str], what: str
+                ) -> list[tuple[str, Path]]:
+    return [(f"{fig[0]}: {what}, r and RMSE/SD per category and overall",
+             figures.category_bars(runs, stem.with_name(stem.name + "_overall.png"))),
+            (f"{fig[1]}: {what}, Pearson r per variable",
+             figures.variable_bars(runs, "r", stem.with_name(stem.name + "_r.png"))),
+            (f"{fig[2]}: {what}, RMSE/SD per variable",
+             figures.variable_bars(runs, "rmse_sd", stem.with_name(stem.name + "_rmse_sd.png")))]
+
+
+def _one(sweep: Sweep, out: Path, notes: list[str]) -> list[tuple[str, Path]]:
+    by_id = {r.path.name: _named(r) for r in sweep.runs}
+    rows = [r for r in sweep.table if r["run_id"] in by_id]
+    sel_file = sweep.path / "selection.json"
+    sel = json.loads(sel_file.read_text()) if sel_file.is_file() else {}
+    made: list[tuple[str, Path]] = []
+    stem = out / f"sweep_{sweep.label}"
+    single = _scored([by_id[r["run_id"]] for r in rows if r["kind"] == "single"],
+                     "single criteria", sweep.label, notes)
+    if single:
+        made += _comparison(single, stem.with_name(stem.name + "_single"),
+                            ("Fig. 1", "Fig. B2", "Fig. B3"), "single criteria")
+    kind = {r["run_id"]: r["kind"] for r in rows}
+    best = [p["run_id"] for p in sel.get("best_per_form", {}).values()
+            if p["run_id"] in by_id and kind.get(p["run_id"]) == "combination"]
+    base = [r["run_id"] for r in rows if r["kind"] == "single"][:1]  # e.g. CoT alone
+    forms = _scored([by_id[i] for i in base + best], "best weighting per form", sweep.label,
+                    notes) if best else []
+    if forms:
+        made += _comparison(forms, stem.with_name(stem.name + "_forms"),
+                            ("Fig. 2", "Fig. B5", "Fig. B6"), "best weighting per form")
+    pair = [(sel.get(k) or {}).get("run_id") for k in ("best", "exptrack")]
+    if all(p in by_id for p in pair):
+        shown = _scored([by_id[p] for p in pair], "best vs ExpTrack", sweep.label, notes)
+        if len(shown) == 2:
+            for cat in shown[0].evaluation.config.scored_categories:
+                path = stem.with_name(f"{stem.name}_best_vs_exptrack_{cat}.png")
+                made.append((f"Fig. 3: {figures.TITLES[cat]}, best combination vs ExpTrack",
+                             figures.waveform_figure(shown, cat, path)))
+            made.append(("Fig. 4: best combination vs ExpTrack, r and RMSE/SD",
+                         figures.category_bars(shown, stem.with_name(
+                             stem.name + "_best_vs_exptrack_overall.png"))))
+    return made
+
+
+def sweep_figures(sweeps: list[Sweep], out: Path) -> tuple[list[tuple[str, Path]], list[str]]:
+    """Figures of every weight sweep among ``sweeps``: ([(title, path)], notes)."""
+    made: list[tuple[str, Path]] = []
+    notes: list[str] = []
+    for sw in sweeps:
+        if is_weight_sweep(sw):
+            made += _one(sw, out, notes)
+    return made, notes

@@ -1,0 +1,159 @@
+"""Gait state machine and reflexes: scripted inputs against hand computations."""
+
+import numpy as np
+import pytest
+
+from gaitopt.controller import GaitState, ReflexController, body_euler, build_table, gait_transition
+from gaitopt.controller_spec import ControllerSpec
+from gaitopt.simulation import Observation
+
+S = GaitState
+
+
+def _next(state, load, sag, thr=0.2):
+    st = np.array([state], np.int8)
+    return gait_transition(st, np.array([load]), np.array([sag]),
+                           stance_threshold=np.array([thr]), swing_threshold=np.array([thr]),
+                           late_stance=0.0, liftoff=-1.0, landing=0.0)[0].tolist()
+
+
+@pytest.mark.parametrize("state,load,sag,expected", [
+    # (right, left) legs; load [BW]; sag = foot x - pelvis x [leg lengths]
+    ((-1, -1), (0.9, 0.0), (0.2, -0.1), (S.EARLY_STANCE, S.SWING)),  # unknown: stance ahead
+    ((-1, -1), (0.9, 0.0), (-0.2, 0.1), (S.LATE_STANCE, S.LANDING)),  # behind / swing ahead
+    ((-1, -1), (0.9, 0.9), (-0.2, 0.1), (S.LIFTOFF, S.EARLY_STANCE)),  # double support
+    ((S.EARLY_STANCE, S.SWING), (0.9, 0.0), (0.1, -0.1), (S.EARLY_STANCE, S.SWING)),  # stays
+    ((S.EARLY_STANCE, S.SWING), (0.9, 0.0), (-0.05, -0.1), (S.LATE_STANCE, S.SWING)),
+    ((S.EARLY_STANCE, S.EARLY_STANCE), (0.9, 0.9), (-0.2, 0.2), (S.LIFTOFF, S.EARLY_STANCE)),
+    ((S.LATE_STANCE, S.SWING), (0.9, 0.0), (-0.3, 0.1), (S.LATE_STANCE, S.LANDING)),
+    ((S.LATE_STANCE, S.LANDING), (0.9, 0.5), (-0.3, 0.3), (S.LIFTOFF, S.EARLY_STANCE)),
+    ((S.LIFTOFF, S.EARLY_STANCE), (0.3, 0.9), (-0.3, 0.3), (S.LIFTOFF, S.EARLY_STANCE)),
+    ((S.LIFTOFF, S.EARLY_STANCE), (0.1, 0.9), (-0.3, 0.3), (S.SWING, S.EARLY_STANCE)),
+    ((S.SWING, S.LATE_STANCE), (0.0, 0.9), (-0.1, 0.1), (S.SWING, S.LATE_STANCE)),  # behind
+    ((S.SWING, S.LATE_STANCE), (0.0, 0.9), (0.1, -0.1), (S.LANDING, S.LATE_STANCE)),
+    ((S.SWING, S.LATE_STANCE), (0.5, 0.9), (0.1, -0.1), (S.EARLY_STANCE, S.LIFTOFF)),
+    ((S.LANDING, S.LATE_STANCE), (0.1, 0.9), (0.2, -0.2), (S.LANDING, S.LATE_STANCE)),
+    ((S.LANDING, S.LATE_STANCE), (0.3, 0.9), (0.2, -0.2), (S.EARLY_STANCE, S.LIFTOFF)),
+])
+def test_state_transitions(state, load, sag, expected):
+    assert _next(state, load, sag) == list(expected)
+
+
+def test_liftoff_threshold_ends_late_stance():
+    st = np.array([[S.LATE_STANCE, S.SWING]], np.int8)
+    nxt = gait_transition(st, np.array([[0.9, 0.0]]), np.array([[-0.5, 0.0]]),
+                          stance_threshold=np.array([0.2]), swing_threshold=np.array([0.2]),
+                          late_stance=0.0, liftoff=-0.4, landing=0.5)
+    assert nxt.tolist() == [[S.LIFTOFF, S.SWING]]
+
+
+def _spec(reflexes, **kw):
+    return ControllerSpec.from_mapping({"reflexes": reflexes, "stance_load_threshold": 0.2, **kw},
+                                       where="test")
+
+
+def _obs(model, K, t=0.0, **over):
+    nm, nv = model.nmuscle, model.mj.nv
+    sd = np.zeros((K, model.mj.nsensordata))
+    for b in ("torso", "femur_r", "femur_l"):
+        sd[:, model.sensor[f"{b}_quat"]] = [1.0, 0, 0, 0]
+    sd[:, model.sensor["calcn_r_pos"]] = [0.2, 0, 0]  # right foot ahead, loaded
+    sd[:, model.sensor["calcn_l_pos"]] = [-0.2, 0, 0]
+    grf = np.zeros((K, 2, 3))
+    grf[:, 0, 2] = model.body_weight
+    d = dict(time=t, qpos=np.zeros((K, nv)), qvel=np.zeros((K, nv)), force=np.zeros((K, nm)),
+             fiber_length=np.ones((K, nm)), fiber_velocity=np.zeros((K, nm)), grf=grf,
+             sensordata=sd)
+    d.update(over)
+    return Observation(**d)
+
+
+def _controller(model, reflexes, K=1, **kw):
+    table = build_table(model, _spec(reflexes, **kw), control_rate=200.0, initial_offsets={})
+    theta = np.tile(table.params.mean, (K, 1))
+    return ReflexController(model, table, theta, control_rate=200.0), table
+
+
+def test_muscle_reflex_hand_computation_and_clamp(model):
+    ctrl, _ = _controller(model, [{"target": "soleus", "delay": 0.0, "KF": 2.0, "F0": 0.1,
+                                   "KL": 0.5, "L0": 0.9, "KV": 0.3, "C0": 0.05}], K=2)
+    K = 2
+    F = np.zeros((K, 22))
+    L = np.ones((K, 22))
+    V = np.zeros((K, 22))
+    i = model.muscle("soleus_r")
+    F[:, i], L[:, i], V[:, i] = [0.4, 0.05], [1.1, 0.8], [0.5, -0.5]
+    u, _ = ctrl.reset(_obs(model, K, force=F, fiber_length=L, fiber_velocity=V))
+    # KF, KL brackets may go negative (SCONE defaults); KV is clamped at 0.
+    expected = [0.05 + 2 * 0.3 + 0.5 * 0.2 + 0.3 * 0.5, 0.05 + 2 * -0.05 + 0.5 * -0.1 + 0.0]
+    assert u[:, i] == pytest.approx(np.clip(expected, 0.01, 1.0))
+    # left: F = 0, L = 1: 0.05 + 2 (0 - 0.1) + 0.5 (1 - 0.9) < 0.01, clamped
+    assert u[:, model.muscle("soleus_l")] == pytest.approx(0.01)
+
+
+def test_reflex_delay_is_exact(model):
+    ctrl, _ = _controller(model, [{"target": "tib_ant", "delay": 0.035, "KL": 1.0, "L0": 0.5}])
+    i = model.muscle("tib_ant_r")
+    L = np.full((1, 22), 0.6)
+    ctrl.reset(_obs(model, 1, fiber_length=L))
+    out = []
+    for n in range(1, 12):
+        L = np.full((1, 22), 0.6 if n < 3 else 0.9)  # step at control step 3 (t = 15 ms)
+        u, _ = ctrl.step(_obs(model, 1, t=n * 0.005, fiber_length=L))
+        out.append(round(float(u[0, i]), 12))
+    # 35 ms = 7 control steps: the step shows at control step 3 + 7 = 10
+    assert out == [0.1] * 9 + [0.4] * 2
+
+
+def test_dof_reflex_and_left_mirroring(model):
+    ctrl, _ = _controller(model, [{"type": "dof", "target": "glut_med", "source": "pelvis_list",
+                                   "mirror_left": True, "delay": 0.0, "KP": 2.0, "P0": 0.0,
+                                   "KV": 0.5, "C0": 0.1}])
+    q, qd = np.zeros((1, 19)), np.zeros((1, 19))
+    q[0, model.dof("pelvis_list")], qd[0, model.dof("pelvis_list")] = -0.1, 0.2
+    u, _ = ctrl.reset(_obs(model, 1, qpos=q, qvel=qd))
+    # right: 0.1 + 2 (0 - -0.1) + 0.5 (0 - 0.2) = 0.2 ; left mirrored: 0.1 + 2 (-0.1) + 0.5 (0.2)
+    assert u[0, model.muscle("glut_med_r")] == pytest.approx(0.2)
+    assert u[0, model.muscle("glut_med_l")] == pytest.approx(0.01)  # 0.0 clamped to 0.01
+
+
+def test_gait_state_gates_reflexes(model):
+    ctrl, _ = _controller(model, [{"states": "stance", "target": "vasti", "delay": 0.0,
+                                   "C0": 0.5}, {"states": "swing", "target": "iliopsoas",
+                                                "delay": 0.0, "C0": 0.3}])
+    u, _ = ctrl.reset(_obs(model, 1))  # right loaded & ahead: early stance; left: swing
+    assert ctrl.gait_state.tolist() == [[S.EARLY_STANCE, S.SWING]]
+    assert u[0, model.muscle("vasti_r")] == pytest.approx(0.5)
+    assert u[0, model.muscle("vasti_l")] == pytest.approx(0.01)
+    assert u[0, model.muscle("iliopsoas_l")] == pytest.approx(0.3)
+    assert u[0, model.muscle("iliopsoas_r")] == pytest.approx(0.01)
+
+
+def test_trunk_pd_on_torso_orientation(model):
+    ctrl, _ = _controller(model, [], trunk=[{"type": "body", "target": "lumbar_extension",
+                                             "source": "torso", "axis": "z", "delay": 0.0,
+                                             "KP": 100.0, "KV": 10.0, "P0": -0.1}])
+    sd = _obs(model, 1).sensordata
+    th = 0.2  # torso pitched about the right (facts z) axis = MuJoCo -y
+    sd[:, model.sensor["torso_quat"]] = [np.cos(th / 2), 0, -np.sin(th / 2), 0]
+    sd[:, model.sensor["torso_angvel"]] = [0, -0.5, 0]
+    _, tau = ctrl.reset(_obs(model, 1, sensordata=sd))
+    assert tau[0, 0] == pytest.approx(100 * (-0.1 - 0.2) + 10 * (0 - 0.5))
+
+
+def test_body_euler_axes():
+    a = 0.3
+    q = np.array([[[np.cos(a / 2), np.sin(a / 2), 0, 0],  # about MuJoCo x = facts x
+                   [np.cos(a / 2), 0, 0, np.sin(a / 2)]]])  # about MuJoCo z = facts y
+    ori, _ = body_euler(q, np.zeros((1, 2, 3)))
+    assert ori[0, 0] == pytest.approx([a, 0, 0])
+    assert ori[0, 1] == pytest.approx([0, a, 0])
+
+
+def test_symmetric_parameters_are_shared(model):
+    _, table = _controller(model, [{"target": "soleus", "delay": 0.035, "KL": "~0.5<0,10>"}])
+    assert table.params.names == ("S11111.soleus.KL",)
+    assert table.gain[0] == table.gain[1] == 0  # both legs read parameter 0
+    _, table2 = _controller(model, [{"target": "soleus", "delay": 0.035, "KL": "~0.5<0,10>"}],
+                            symmetric=False)
+    assert set(table2.params.names) == {"S11111.soleus_r.KL", "S11111.soleus_l.KL"}

@@ -1,0 +1,104 @@
+"""Objective terms on synthetic recordings, against hand computations."""
+
+import dataclasses
+
+import numpy as np
+import pytest
+
+from gaitopt.evaluation import EvaluationConfig
+from gaitopt.objectives import (
+    ObjectiveConfig,
+    cost_of_transport,
+    fitness,
+    foot_ground_impact,
+    head_stability,
+    metabolic_power,
+    muscle_activity,
+)
+from gaitopt.trajectory import Trajectory
+
+
+def synthetic(model, K=2, T=101, dt=0.01, speed=1.2):
+    t = np.arange(T) * dt
+    z = lambda *s: np.zeros((K, T) + s)  # noqa: E731
+    com = z(3)
+    com[:, :, 0] = speed * t
+    com[:, :, 2] = 0.95
+    return Trajectory(dof_names=model.dof_names, muscle_names=model.muscle_names,
+                      body_mass=model.body_mass, time=t, qpos=z(19), qvel=z(19),
+                      excitation=z(22) + 0.01, activation=z(22) + 0.01, force=z(22),
+                      fiber_length=z(22) + 1.0, fiber_velocity=z(22), grf=z(2, 3),
+                      head_acc=z(3), com_pos=com, com_vel=z(3), actuator_moment=z(19),
+                      passive_moment=z(19), gait_state=np.zeros((K, T, 2), np.int8),
+                      alive=np.ones((K, T), bool), fell=np.zeros(K, bool),
+                      diverged=np.zeros(K, bool), end_time=np.full(K, t[-1]))
+
+
+def test_constant_velocity_head_gives_zero_headstab(model):
+    assert head_stability(synthetic(model)) == pytest.approx([0.0, 0.0])
+
+
+def test_headstab_hand_computation(model):
+    tr = synthetic(model)
+    tr.head_acc[0, :, :] = [1.0, -2.0, 0.5]  # |a| sum 3.5 for 1 s over 1.2 m
+    assert head_stability(tr)[0] == pytest.approx(3.5 * 1.0 / 1.2)
+
+
+def test_ramp_grf_gives_known_fgimpact(model):
+    tr = synthetic(model)
+    bw = model.body_weight
+    tr.grf[0, :, 0, 2] = np.linspace(0, 1.0, 101) * bw  # 0 -> 1 BW vertical, right foot
+    tr.grf[0, :, 1, 0] = np.linspace(0, -0.2, 101) * bw  # AP on the left foot
+    assert foot_ground_impact(tr)[0] == pytest.approx((1.0 + 0.2) / 1.2)
+    assert foot_ground_impact(tr)[1] == 0.0
+
+
+def test_musact_hand_computation(model):
+    tr = synthetic(model)
+    tr.activation[1] = 0.5
+    # integral of sum a^2 over 1 s: 22 x 0.25 (the first sample has no interval)
+    assert muscle_activity(tr)[1] == pytest.approx(22 * 0.25 * 1.0 / 1.2)
+
+
+def test_metabolics_hand_worked_points(model):
+    i = model.muscle("vasti_r")
+    mass = model.fmax[i] / 0.25e6 * 1059.7 * model.lopt[i]
+    u = np.full(22, 1.0)
+    # isometric at l_opt, full excitation and activation: r' = 0.5, A = 1:
+    # AM = 1.5 (128 x 0.5 + 25) = 133.5 W/kg; shortening heat 0; work 0
+    p = metabolic_power(model, u, u, np.ones(22), np.zeros(22))
+    assert p[i] == pytest.approx(133.5 * mass)
+    # shortening at 1 l_opt/s: Sdot = 1.5 (25 x 0.5 + 15.3 x 0.5) = 30.225 W/kg;
+    # work = F_active v / m with F_active = Fmax fV(-0.1) = Fmax 0.81
+    V = np.full(22, -1.0)
+    p = metabolic_power(model, u, u, np.ones(22), V)
+    work = model.fmax[i] * 0.81 * model.lopt[i] / mass
+    assert p[i] == pytest.approx((133.5 + 30.225 + work) * mass)
+    # minimal excitation: heat floored at 1 W/kg
+    tiny = np.full(22, 0.0)
+    assert metabolic_power(model, tiny, tiny, np.ones(22), np.zeros(22))[i] == pytest.approx(mass)
+
+
+def test_cot_includes_basal_rate(model):
+    tr = synthetic(model)
+    tr = dataclasses.replace(tr, excitation=np.zeros_like(tr.excitation),
+                             activation=np.zeros_like(tr.activation))
+    mass_m = model.fmax / 0.25e6 * 1059.7 * model.lopt
+    expected = (1.2 * model.body_mass + mass_m.sum()) * 1.0 / (model.body_mass * 1.2)
+    assert cost_of_transport(model, tr) == pytest.approx([expected] * 2)
+
+
+def test_penalties_and_failed_simulations(model):
+    tr = synthetic(model, K=3)
+    tr.end_time[1] = 0.25
+    tr.fell[1] = True
+    tr.alive[1, 26:] = False
+    tr.diverged[2] = True
+    cfg = ObjectiveConfig(weights={"CoT": 1.0})
+    fit = fitness(model, tr, config=cfg, duration=1.0, evaluation=EvaluationConfig())
+    assert fit.terms["fall"][1] == pytest.approx(100 * 0.75)
+    assert fit.terms["fall"][0] == 0.0 and fit.terms["speed"][0] == 0.0
+    assert fit.total[2] == cfg.failure_fitness  # penalised, not averaged away
+    slow = synthetic(model, K=1, speed=0.5)
+    fit = fitness(model, slow, config=cfg, duration=1.0, evaluation=EvaluationConfig())
+    assert fit.terms["speed"][0] == pytest.approx(100 * (1 - 0.5 / 0.75))

@@ -1,0 +1,136 @@
+"""Lockstep CMA-ES on analytic functions; checkpoints; a tiny real run end to end."""
+
+import json
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+
+from gaitopt.optimiser import LockstepCMA, OptimizerConfig, StopReason
+
+
+def rosenbrock(X):
+    f = (100 * (X[:, 1:] - X[:, :-1] ** 2) ** 2 + (1 - X[:, :-1]) ** 2).sum(axis=1)
+    return f, np.zeros(len(X), bool), {"x0": X[:, 0]}
+
+
+def _opt(seeds=3, generations=60, first_seed=1, **kw):
+    cfg = OptimizerConfig(seeds=seeds, first_seed=first_seed, generations=generations, **kw)
+    P = 5
+    return LockstepCMA(np.zeros(P), np.full(P, 0.5), np.full(P, -5.0), np.full(P, 5.0),
+                       config=cfg)
+
+
+def test_rosenbrock_converges_and_popsize_default():
+    opt = _opt(generations=400)
+    assert opt.lam == 4 + int(np.floor(3 * np.log(5)))
+    opt.run(rosenbrock)
+    assert min(opt.best_f.values()) < 1e-6
+    assert all(r is not StopReason.RUNNING for r in opt.stop_reason.values())
+
+
+def test_seeds_are_reproducible_and_independent_of_interleaving():
+    a, b = _opt(seeds=3), _opt(seeds=3)
+    a.run(rosenbrock)
+    b.run(rosenbrock)
+    assert [h.best for h in a.history[2]] == [h.best for h in b.history[2]]
+    alone = _opt(seeds=1, first_seed=2)  # seed 2 run on its own
+    alone.run(rosenbrock)
+    assert [h.best for h in alone.history[2]] == [h.best for h in a.history[2]]
+    assert a.history[1][-1].best != a.history[2][-1].best
+
+
+def test_resume_3_plus_3_equals_6(tmp_path):
+    full = _opt(generations=6)
+    full.run(rosenbrock)
+    part = _opt(generations=6)
+    for _ in range(3):
+        part.step(rosenbrock)
+    (tmp_path / "c.pkl").write_bytes(part.dumps())
+    resumed = LockstepCMA.load(tmp_path / "c.pkl")
+    resumed.run(rosenbrock)
+    for s in full.seeds:
+        assert [h.best for h in resumed.history[s]] == [h.best for h in full.history[s]]
+        np.testing.assert_array_equal(resumed.best_x[s], full.best_x[s])
+
+
+def test_interrupt_checkpoints_the_last_finished_generation(tmp_path):
+    calls = {"n": 0}
+
+    def flaky(X):
+        calls["n"] += 1
+        if calls["n"] == 4:
+            raise KeyboardInterrupt
+        return rosenbrock(X)
+
+    saved = {}
+    opt = _opt(generations=6, checkpoint_every=100)
+    with pytest.raises(KeyboardInterrupt):
+        opt.run(flaky, checkpoint=lambda b: saved.update(b=b))
+    (tmp_path / "c.pkl").write_bytes(saved["b"])
+    resumed = LockstepCMA.load(tmp_path / "c.pkl")
+    assert resumed.generation == 3
+    resumed.run(rosenbrock)
+    full = _opt(generations=6)
+    full.run(rosenbrock)
+    assert [h.best for h in resumed.history[1]] == [h.best for h in full.history[1]]
+
+
+def test_failures_must_be_finite_and_are_counted():
+    opt = _opt(seeds=1, generations=2)
+
+    def nan_eval(X):
+        return np.full(len(X), np.nan), np.ones(len(X), bool), {}
+
+    with pytest.raises(ValueError, match="non-finite"):
+        opt.step(nan_eval)
+
+    def failing(X):
+        f, _, e = rosenbrock(X)
+        failed = np.zeros(len(X), bool)
+        failed[0] = True
+        f[0] = 1000.0
+        return f, failed, e
+
+    opt2 = _opt(seeds=1, generations=2)
+    opt2.run(failing)
+    assert opt2.failed_total == 2 and opt2.history[1][0].failed == 1
+
+
+def test_no_progress_stop():
+    opt = _opt(seeds=1, generations=500, stop_window=5, min_progress=1e9)
+    opt.run(lambda X: (np.ones(len(X)), np.zeros(len(X), bool), {}))
+    assert opt.stop_reason[1] in (StopReason.NO_PROGRESS, StopReason.CMA)
+    assert opt.generation < 50
+
+
+def _run(tmp_path, *args):
+    return subprocess.run([sys.executable, "-m", "gaitopt.cli", "run", *args, "--json"],
+                          capture_output=True, text=True, cwd=tmp_path, timeout=300)
+
+
+def test_tiny_run_end_to_end_reproduces_and_resumes(tmp_path):
+    from tests.conftest import SCENARIO, SCONE_PAR
+    common = [str(SCENARIO), "--seeds", "2", "--generations", "2", "--init", str(SCONE_PAR),
+              "--set", "simulation.duration=1.0", "--set", "optimizer.popsize=6"]
+    r1 = _run(tmp_path, *common, "--out", "a")
+    r2 = _run(tmp_path, *common, "--out", "b")
+    assert r1.returncode == 0, r1.stderr
+    s1, s2 = (json.loads(r.stdout.splitlines()[-1]) for r in (r1, r2))
+    assert s1["fitness"] == s2["fitness"] and s1["generations"] == 2
+    h1 = (tmp_path / "a" / "seeds" / "001" / "history.csv").read_text()
+    assert h1 == (tmp_path / "b" / "seeds" / "001" / "history.csv").read_text()
+    for f in ("summary.json", "best.par", "trajectory.npz", "coordinates.sto", "model.xml",
+              "scenario.yaml", "checkpoint.pkl", "run.log", "seeds/002/best.par"):
+        assert (tmp_path / "a" / f).is_file(), f
+    # resume the finished run with a higher generation limit: 2 + 1 = 3 generations
+    r3 = subprocess.run([sys.executable, "-m", "gaitopt.cli", "run", "--resume", "a",
+                         "--generations", "3", "--json"], capture_output=True, text=True,
+                        cwd=tmp_path, timeout=300)
+    assert r3.returncode == 0, r3.stderr
+    assert json.loads(r3.stdout.splitlines()[-1])["generations"] == 3
+    r4 = _run(tmp_path, *common[:-4], "--generations", "3", "--set", "simulation.duration=1.0",
+              "--set", "optimizer.popsize=6", "--out", "c")
+    assert json.loads(r4.stdout.splitlines()[-1])["fitness"] == json.loads(
+        r3.stdout.splitlines()[-1])["fitness"]

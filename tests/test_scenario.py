@@ -1,0 +1,116 @@
+"""Scenario files, parameters and SCONE .par files."""
+
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+
+from gaitopt.errors import ScenarioError
+from gaitopt.params import parse_param, read_par, write_par
+from gaitopt.problem import build_problem
+from gaitopt.scenario import load_scenario
+from tests.conftest import SCENARIO, SCONE_PAR
+
+
+@pytest.fixture(scope="module")
+def problem():
+    return build_problem(load_scenario(SCENARIO))
+
+
+def test_shipped_scenario_has_93_parameters_with_scone_names(problem):
+    names = problem.params.names
+    assert len(names) == 93
+    assert names[:3] == ("pelvis_tilt.offset", "pelvis_list.offset", "pelvis_rotation.offset")
+    for n in ("S00011.vasti.KF", "lumbar_joints.lumbar_extension-torso.KP",
+              "hip_flexion_r.offset", "stance_load_threshold", "S11100.add_mag-femur_o.C0",
+              "S00011.glut_med-pelvis_list.KV"):
+        assert n in names
+
+
+def test_scone_par_file_maps_one_to_one(problem):
+    par = read_par(SCONE_PAR)
+    assert len(par.names) == 93
+    assert set(par.names) == set(problem.params.names)
+    spec, skipped = problem.params.with_init(par)
+    assert skipped == []
+    assert spec.mean[spec.index("S00011.vasti.KF")] == pytest.approx(0.9197125)
+
+
+def test_unknown_par_names_are_reported(problem, tmp_path):
+    f = tmp_path / "x.par"
+    f.write_text("S00011.vasti.KF 0.9 0.9 0.01\nS00011.vasti.KX 1 1 0.1\n")
+    _, skipped = problem.params.with_init(read_par(f))
+    assert skipped == ["S00011.vasti.KX"]
+
+
+def test_par_round_trip(problem, tmp_path):
+    spec = problem.params
+    best = spec.mean + 0.001
+    write_par(tmp_path / "a.par", spec, best, mean=spec.mean, std=spec.std)
+    par = read_par(tmp_path / "a.par")
+    assert par.names == spec.names
+    assert np.allclose([par.best[n] for n in spec.names], best, rtol=1e-9)
+    assert np.allclose([par.std[n] for n in spec.names], spec.std, rtol=1e-9)
+
+
+def test_parameter_syntax():
+    p = parse_param("-0.04~0.01<-1,1>", "x", where="w")
+    assert (p.mean, p.std, p.lo, p.hi) == (-0.04, 0.01, -1.0, 1.0)
+    p = parse_param({"mean": 2.0, "min": 0, "max": 4}, "x", where="w", auto_std_factor=0.1)
+    assert (p.mean, p.std) == (2.0, pytest.approx(0.2))
+    assert parse_param(3, "x", where="w") == 3.0
+    with pytest.raises(ScenarioError, match=r"w: mean 5.0 outside its bounds \[0.0, 1.0\]"):
+        parse_param("~5<0,1>", "x", where="w")
+
+
+BAD = [
+    ("controller:\n  reflexes:\n    - {target: solues, delay: 0.01, KL: 1}\n",
+     "x.yaml: controller.reflexes[0].target: unknown muscle 'solues' (did you mean 'soleus'?)"),
+    ("controller:\n  reflexes:\n    - {target: soleus, delay: 0.01, KLL: 1}\n",
+     "x.yaml: controller.reflexes[0].KLL: unknown key for a muscle reflex (did you mean 'KL'?)"),
+    ("controller:\n  reflexes:\n    - {target: soleus, KL: 1}\n",
+     "x.yaml: controller.reflexes[0].delay: missing; the neural delay in seconds"),
+    ("controller:\n  reflexes:\n    - {states: [Swimg], target: soleus, delay: 0.01, KL: 1}\n",
+     "x.yaml: controller.reflexes[0].states: unknown gait state 'Swimg' (did you mean 'Swing'?)"),
+    ("simulaton: {duration: 1}\n",
+     "x.yaml: simulaton: unknown section (did you mean 'simulation'?)"),
+    ("simulation: {duraton: 1}\n",
+     "x.yaml: simulation.duraton: unknown key (did you mean 'duration'?)"),
+    ("optimizer: {seeds: -3}\n", "x.yaml: optimizer.seeds: expected a positive integer, got -3"),
+    ("objective: {weights: {CoTT: 1}}\n",
+     "x.yaml: objective.weights.CoTT: unknown criterion (did you mean 'CoT'?)"),
+    ("controller: [1, 2\n", "x.yaml: malformed YAML at line 2"),
+]
+
+
+@pytest.mark.parametrize("text,message", BAD)
+def test_malformed_scenarios(tmp_path, text, message):
+    f = tmp_path / "x.yaml"
+    f.write_text(text)
+    with pytest.raises(ScenarioError) as e:
+        load_scenario(f)
+    assert str(e.value).replace(str(tmp_path) + "/", "").startswith(message)
+    r = subprocess.run([sys.executable, "-m", "gaitopt.cli", "simulate", str(f)],
+                       capture_output=True, text=True, cwd=tmp_path)
+    assert r.returncode == 2 and r.stderr.count("\n") == 1
+    assert message.split(": ", 1)[1][:30] in r.stderr
+
+
+def test_unknown_dof_in_initial_state(tmp_path):
+    f = tmp_path / "x.yaml"
+    f.write_text(f"include: {SCENARIO}\ninitial_state:\n  positions: {{knee_angel_r: 0.1}}\n")
+    with pytest.raises(ScenarioError, match=r"initial_state.positions.knee_angel_r: unknown DOF "
+                                            r"\(did you mean 'knee_angle_r'\?\)"):
+        build_problem(load_scenario(f))
+
+
+def test_include_and_overrides(tmp_path):
+    f = tmp_path / "v.yaml"
+    f.write_text(f"include: {SCENARIO}\nsimulation: {{duration: 2.0}}\n")
+    s = load_scenario(f, ["optimizer.seeds=4", "controller.reflexes[0].KL=0.5"])
+    assert s.simulation.duration == 2.0 and s.simulation.control_rate == 200.0
+    assert s.optimizer.seeds == 4 and s.controller.reflexes[0].gains["KL"] == 0.5
+    with pytest.raises(ScenarioError, match="override 'optimizer.seeds': expected key=value|"
+                                            "expected key=value"):
+        load_scenario(f, ["optimizer.seeds"])
