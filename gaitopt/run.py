@@ -81,7 +81,6 @@ def finish(problem: Problem, opt: LockstepCMA, folder: Path) -> dict:
     fit = problem.fitness(traj)
     traj.save(folder / "trajectory.npz")
     write_sto(folder / "coordinates.sto", traj)
-    write_channels_csv(folder / "channels.csv", traj)
     model_xml = folder / "model.xml"
     if problem.model.source == "h1922":
         from gaitopt.h1922 import build_xml

@@ -1,0 +1,204 @@
+"""Shared-batch executor: the CMA-ES of several runs advance in lockstep on one batch.
+
+All runs of a weight sweep share the model, the controller and the parameters; only
+``objective.weights`` differ. Each generation, every active run's `LockstepCMA` gives
+its (S*lambda x P) candidates, they are stacked into one (sum S*lambda x P) batch and
+simulated by one `Problem.simulate` call, and each run scores its own slice with its
+own objective. The candidates are read from a copy of each optimiser (pycma's ask is
+deterministic given the pickled state, RNGs included), then the real optimiser steps
+on the precomputed costs, so a run gives bit-identical results alone or in a batch.
+
+Each run keeps a `gaitopt run` folder (scenario.yaml, overrides.txt, checkpoint.pkl,
+seeds/, run.log and, when finished, summary.json, best.par, trajectory.npz, ...), so
+``gaitopt run --resume`` works on it as well. Finished = summary.json exists.
+"""
+
+from __future__ import annotations
+
+import collections
+import dataclasses
+import pickle
+import time
+from collections.abc import Callable
+from pathlib import Path
+
+import numpy as np
+import yaml
+
+from gaitopt.errors import ScenarioError
+from gaitopt.optimiser import LockstepCMA
+from gaitopt.problem import Problem
+from gaitopt.results import CHECKPOINT, write_run_header, write_seed_files, write_text
+from gaitopt.run import Progress, finish
+from gaitopt.scenario import Scenario
+from gaitopt.trajectory import ARRAY_FIELDS, Trajectory
+
+__all__ = ["RunJob", "check_folder", "is_finished", "run_group", "slice_worlds", "MSG_CHANGED"]
+
+MSG_CHANGED = ("{folder}: scenario.yaml differs from run {run_id} of this sweep (were the "
+               "scenario, `set:` or --set changed?); use another --out, or delete the folder "
+               "to rerun it")
+
+
+@dataclasses.dataclass(frozen=True)
+class RunJob:
+    """A run to execute: its id, its scenario (with its weights) and its overrides."""
+
+    run_id: str
+    scenario: Scenario
+    overrides: tuple[str, ...]
+
+
+@dataclasses.dataclass
+class _Active:
+    job: RunJob
+    folder: Path
+    problem: Problem
+    opt: LockstepCMA
+    progress: Progress
+    snap: bytes  # the last complete state, written on an interrupt
+
+
+class _Probed(Exception):
+    """Raised inside a probe's evaluate to stop its step once the candidates are known."""
+
+
+def is_finished(folder: Path) -> bool:
+    return (folder / "summary.json").is_file()
+
+
+def slice_worlds(traj: Trajectory, start: int, stop: int) -> Trajectory:
+    """Worlds start..stop-1 of a batch, as a batch of their own."""
+    return dataclasses.replace(traj, **{f: getattr(traj, f)[start:stop]
+                                        for f in ARRAY_FIELDS if f != "time"})
+
+
+def _same_mapping(folder: Path, mapping: dict) -> bool:
+    stored = yaml.safe_load((folder / "scenario.yaml").read_text())
+    return stored == yaml.safe_load(yaml.safe_dump(mapping, sort_keys=False, width=100))
+
+
+def check_folder(job: RunJob, folder: Path) -> None:
+    """An existing run folder must hold this job's scenario (else ScenarioError)."""
+    if (folder / "scenario.yaml").is_file() and not _same_mapping(folder, job.scenario.mapping):
+        raise ScenarioError(MSG_CHANGED.format(folder=folder, run_id=job.run_id))
+
+
+def _open(base: Problem, job: RunJob, folder: Path, log: Callable[[str], None]) -> _Active:
+    """Resume a run folder from its checkpoint, or start it."""
+    problem = dataclasses.replace(base, scenario=job.scenario)
+    check_folder(job, folder)
+    if (folder / CHECKPOINT).is_file():
+        opt = LockstepCMA.load(folder / CHECKPOINT)
+        log(f"{job.run_id}: resuming at generation {opt.generation}")
+    else:
+        folder.mkdir(parents=True, exist_ok=True)
+        write_run_header(folder, job.scenario.mapping, list(job.overrides))
+        spec = problem.params
+        opt = LockstepCMA(spec.mean, spec.std, spec.lower, spec.upper,
+                          config=job.scenario.optimizer)
+    progress = Progress(opt, folder, lambda m: None, job.scenario.simulation.duration)
+    return _Active(job, folder, problem, opt, progress, opt.dumps())
+
+
+def _candidates(snap: bytes) -> np.ndarray:
+    """The (S*lambda x P) candidates the optimiser pickled in ``snap`` will ask for next."""
+    probe: LockstepCMA = pickle.loads(snap)
+    seen: list[np.ndarray] = []
+
+    def grab(x: np.ndarray) -> tuple:
+        seen.append(np.array(x))
+        raise _Probed
+
+    try:
+        probe.step(grab)
+    except _Probed:
+        pass
+    return seen[0]
+
+
+def _replay(x_expected: np.ndarray, result: tuple) -> Callable[[np.ndarray], tuple]:
+    def evaluate(x: np.ndarray) -> tuple:
+        if not np.array_equal(x, x_expected):
+            raise RuntimeError("shared batch: the optimiser asked for other candidates than "
+                               "its probe; its state does not pickle reproducibly")
+        return result
+    return evaluate
+
+
+def _score(problem: Problem, traj: Trajectory) -> tuple:
+    """(cost, failed, extras) of one run's slice, as `Problem.evaluate` gives them."""
+    fit = problem.fitness(traj)
+    extras = {"speed": fit.speed, "end_time": fit.end_time, "fell": fit.fell,
+              **{f"J.{k}": v for k, v in fit.terms.items()}}
+    return fit.total, fit.diverged, extras
+
+
+def _generation(base: Problem, active: list[_Active]) -> tuple[int, float]:
+    """One generation of every active run over one simulation batch: (worlds, wall s)."""
+    t0 = time.perf_counter()
+    xs = [_candidates(a.snap) for a in active]
+    traj = base.simulate(np.concatenate(xs))
+    start = 0
+    for a, x in zip(active, xs, strict=True):
+        part = slice_worlds(traj, start, start + len(x))
+        start += len(x)
+        logs = a.opt.step(_replay(x, _score(a.problem, part)))
+        a.snap = a.opt.dumps()
+        if a.opt.generation % a.opt.config.checkpoint_every == 0 or not a.opt.running:
+            write_text(a.folder / CHECKPOINT, a.snap)
+        a.progress(logs, time.perf_counter() - t0)
+    return start, time.perf_counter() - t0
+
+
+def _close(a: _Active) -> None:
+    write_seed_files(a.folder, a.opt, a.problem.params)
+    a.progress.close()
+
+
+def run_group(base: Problem, jobs: list[RunJob], *, root: Path, max_parallel: int,
+              log: Callable[[str], None] = lambda m: None,
+              on_finished: Callable[[RunJob, Path], None] = lambda j, p: None) -> None:
+    """Run jobs into ``root/<run_id>/``, up to ``max_parallel`` sharing each batch.
+
+    A finished run (summary.json) is skipped; an interrupted one resumes from its
+    checkpoint. A run that stops makes room for the next pending one, so the batch
+    stays full. On Ctrl-C every active run's last complete state is checkpointed.
+
+    Args:
+      base: the problem all jobs share (model, controller, parameters, simulation).
+      jobs: runs whose scenarios differ from ``base.scenario`` only in ``objective``.
+      root: folder of the run folders.
+      max_parallel: runs per batch (>= 1).
+      log: one line per generation of the batch, and one per started/finished run.
+      on_finished: called after a run's folder is complete.
+    """
+    pending = collections.deque(j for j in jobs if not is_finished(root / j.run_id))
+    active: list[_Active] = []
+    try:
+        while pending or active:
+            while pending and len(active) < max_parallel:
+                job = pending.popleft()
+                active.append(_open(base, job, root / job.run_id, log))
+            running = [a for a in active if a.opt.running]
+            if running:
+                k, wall = _generation(base, running)
+                best = ", ".join(f"{a.job.run_id} {min(a.opt.best_f.values()):.4g}"
+                                 for a in running)
+                log(f"batch: {len(running)} runs, {k} worlds, {wall:.1f} s "
+                    f"({k / wall:.0f} ev/s); gen/best: "
+                    + ", ".join(f"{a.opt.generation}" for a in running) + f" | {best}")
+            for a in [a for a in active if not a.opt.running]:
+                _close(a)
+                active.remove(a)
+                summary = finish(a.problem, a.opt, a.folder)
+                log(f"{a.job.run_id}: finished, fitness {summary['fitness']:.4f}"
+                    f"{' (fell)' if summary['fell'] else ''}")
+                on_finished(a.job, a.folder)
+    except KeyboardInterrupt:
+        for a in active:
+            write_text(a.folder / CHECKPOINT, a.snap)
+        raise
+    finally:
+        for a in active:
+            _close(a)
