@@ -22,7 +22,8 @@ import numpy as np
 
 from gaitopt.errors import DataError
 from gaitopt.model import Model, default_init_state, load_model
-from gaitopt.simulation import ConstantController, SimConfig, initial_state, simulate
+from gaitopt.simulation import (ConstantController, SimConfig, _Bound, _place_on_ground,
+                                initial_state, simulate)
 
 __all__ = ["run_bench", "format_bench"]
 
@@ -30,13 +31,16 @@ SCENARIO = Path(__file__).resolve().parents[1] / "scenarios" / "h1922_gait.yaml"
 
 
 def _engine(model: Model, qpos: np.ndarray, qvel: np.ndarray, seconds: float) -> float:
-    """Open-loop wall time: all steps in one C call."""
+    """Open-loop wall time: the same start as `simulate`, then all steps in one C call."""
     m = model.mj
     b = mujoco.batch.Batch(m, nsim=len(qpos), nthread=0, persistent=True)
     b.reset()
-    b.qpos, b.qvel = qpos, qvel
-    ctrl = b.bind("ctrl")
-    ctrl[:, model.muscle_ids] = 0.01
+    bound = _Bound(b)
+    q = qpos.copy()
+    q[:, model.dof("pelvis_ty")] = _place_on_ground(b, bound, model, q, 1.0)
+    bound.qpos[:], bound.qvel[:] = q, qvel
+    bound.act[:, m.actuator_actadr[model.muscle_ids]] = 0.01
+    bound.ctrl[:, model.muscle_ids] = 0.01
     b.forward()
     n = round(seconds / m.opt.timestep)
     t0 = time.perf_counter()

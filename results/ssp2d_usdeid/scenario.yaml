@@ -13,6 +13,8 @@ timing:
   intervals: 23
   reference_speed: 1.55
   reference_interval: 0.024
+  ssp_fraction: 1.0
+  speed_rule: time_scaling
 fourier:
   harmonics: 5
   window: 2.0
@@ -34,7 +36,7 @@ constraints:
   rom_hat:
   - -10.0
   - 25.0
-  posture_tol_deg: 10.0
+  posture_tol_deg: 5.0
   clearance: 0.01
   swing_contact_at_ends: true
   min_dependent_force: 0.0
@@ -43,10 +45,14 @@ cost:
   exponent: 3.0
 optimizer:
   method: slsqp
-  max_iter: 150
+  max_iter: 200
   tol: 1.0e-06
   fd_step: 1.0e-06
-  continuation: false
+  continuation: true
+  ladder_depth: 2
+  feasibility_tol: 0.001
+  fallback: trust-constr
+  fallback_iter: 30
   cma_sigma: 0.02
   cma_popsize: 0
   penalty: 1000.0
@@ -57,3 +63,4 @@ validation:
   ssp_start_percent: 12.0
   ssp_end_percent: 50.0
   emg_on_threshold: 0.2
+  mse: range
