@@ -18,7 +18,7 @@ import numpy as np
 from gaitopt.controller_spec import ControllerSpec, ReflexSpec
 from gaitopt.model import SIDES, Model
 from gaitopt.params import Param, ParamSpec
-from gaitopt.simulation import Observation
+from gaitopt.trajectory import Observation
 
 __all__ = ["GaitState", "ReflexTable", "ReflexController", "build_table", "gait_transition",
            "body_euler", "STATE_MASKS"]

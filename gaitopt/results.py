@@ -62,8 +62,12 @@ def versions() -> dict[str, str]:
     return out
 
 
-def write_run_header(path: Path, mapping: dict, overrides: list[str]) -> None:
+def write_run_header(path: Path, mapping: dict, overrides: list[str], *,
+                     source: Path | None = None) -> None:
+    """The resolved scenario, the overrides, package versions and the scenario's source."""
     write_text(path / "scenario.yaml", yaml.safe_dump(mapping, sort_keys=False, width=100))
+    if source is not None:
+        write_text(path / "source.txt", str(source) + "\n")
     write_text(path / "overrides.txt", "".join(o + "\n" for o in overrides))
     write_text(path / "versions.json", json.dumps(versions(), indent=2) + "\n")
 
@@ -126,14 +130,17 @@ def write_channels_csv(path: Path, traj: Trajectory, *, world: int = 0) -> None:
     write_text(path, buf.getvalue())
 
 
-def open_resume(path: Path) -> tuple[dict, list[str], LockstepCMA]:
-    """The resolved scenario, overrides and checkpoint of an unfinished run folder."""
+def open_resume(path: Path) -> tuple[dict, Path, LockstepCMA]:
+    """The resolved scenario, its source path and the checkpoint of a run folder.
+
+    The source path only names the scenario: the saved scenario.yaml is used.
+    """
     if not path.is_dir():
         raise ResumeError(f"{path}: no such results folder")
     scn = path / "scenario.yaml"
     if not scn.is_file():
         raise ResumeError(f"{path}: not a gaitopt run folder (no scenario.yaml)")
     mapping = yaml.safe_load(scn.read_text())
-    ov = path / "overrides.txt"
-    overrides = ov.read_text().split() if ov.is_file() else []
-    return mapping, overrides, LockstepCMA.load(path / CHECKPOINT)
+    src = path / "source.txt"
+    source = Path(src.read_text().strip()) if src.is_file() else scn
+    return mapping, source, LockstepCMA.load(path / CHECKPOINT)

@@ -16,14 +16,13 @@ from pathlib import Path
 
 import numpy as np
 
-from gaitopt.optimiser import GenerationLog, LockstepCMA
+from gaitopt.optimiser import GenerationLog, LockstepCMA, StopReason
 from gaitopt.params import write_par
 from gaitopt.problem import Problem, build_problem
 from gaitopt.results import (
     CHECKPOINT,
     new_run_dir,
     open_resume,
-    write_channels_csv,
     write_run_header,
     write_seed_files,
     write_sto,
@@ -37,9 +36,8 @@ __all__ = ["run_scenario", "resume_run", "finish", "Progress"]
 class Progress:
     """Reporter: one status line per generation to `log` and to run.log."""
 
-    def __init__(self, opt: LockstepCMA, folder: Path, log: Callable[[str], None],
-                 sim_seconds: float) -> None:
-        self.opt, self.log, self.sim_seconds = opt, log, sim_seconds
+    def __init__(self, opt: LockstepCMA, folder: Path, log: Callable[[str], None]) -> None:
+        self.opt, self.log = opt, log
         self.file = open(folder / "run.log", "a")  # noqa: SIM115 (closed in close())
         self.t_start = time.perf_counter()
         self.gen0 = opt.generation
@@ -109,7 +107,7 @@ def finish(problem: Problem, opt: LockstepCMA, folder: Path) -> dict:
 
 def _optimise(problem: Problem, opt: LockstepCMA, folder: Path, log: Callable[[str], None]
               ) -> dict:
-    progress = Progress(opt, folder, log, problem.scenario.simulation.duration)
+    progress = Progress(opt, folder, log)
     try:
         opt.run(problem.evaluate, on_generation=progress,
                 checkpoint=lambda b: write_text(folder / CHECKPOINT, b))
@@ -128,7 +126,7 @@ def run_scenario(path: Path, *, overrides: list[str], out_root: Path | None = No
         out_dir = new_run_dir(out_root or Path("results"), scenario.name)
     else:
         out_dir.mkdir(parents=True, exist_ok=True)
-    write_run_header(out_dir, scenario.mapping, overrides)
+    write_run_header(out_dir, scenario.mapping, overrides, source=scenario.path)
     opt = _start(problem, scenario)
     log(f"{scenario.path}: {len(problem.params)} parameters, {len(opt.seeds)} seeds x "
         f"lambda {opt.lam}, up to {scenario.optimizer.generations} generations -> {out_dir}")
@@ -141,16 +139,15 @@ def run_scenario(path: Path, *, overrides: list[str], out_root: Path | None = No
 def resume_run(folder: Path, *, log: Callable[[str], None] = print,
                generations: int | None = None) -> dict:
     """Continue an interrupted run from its checkpoint; same result as uninterrupted."""
-    mapping, _, opt = open_resume(folder)
-    scenario = scenario_from_mapping(mapping, path=folder / "scenario.yaml")
+    mapping, source, opt = open_resume(folder)
+    scenario = scenario_from_mapping(mapping, path=source)
     if generations is not None:
         cfg = dataclasses.replace(opt.config, generations=generations)
         opt.config = cfg
         for s in opt.seeds:
             opt.es[s].opts["maxiter"] = generations
         for s in opt.seeds:  # seeds stopped only by the old limit run on
-            if opt.stop_reason[s].value == "max_generations" and opt.generation < generations:
-                from gaitopt.optimiser import StopReason
+            if opt.stop_reason[s] is StopReason.MAX_GENERATIONS and opt.generation < generations:
                 opt.stop_reason[s] = StopReason.RUNNING
     problem = build_problem(scenario)
     log(f"resuming {folder} at generation {opt.generation}")

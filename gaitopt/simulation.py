@@ -19,7 +19,7 @@ import numpy as np
 
 from gaitopt.errors import GaitoptError
 from gaitopt.model import Model
-from gaitopt.trajectory import Trajectory
+from gaitopt.trajectory import Observation, Trajectory
 
 __all__ = ["SimConfig", "Observation", "Controller", "ConstantController", "simulate",
            "initial_state"]
@@ -53,25 +53,6 @@ class SimConfig:
             raise GaitoptError(f"simulation.record_rate: {self.record_rate} Hz must divide "
                                f"control_rate {self.control_rate} Hz")
         return n
-
-
-@dataclasses.dataclass(frozen=True)
-class Observation:
-    """What the controller sees at one control step, for all K worlds.
-
-    qpos, qvel (K x 19); force (K x 22) normalised F/Fmax; fiber_length (K x 22)
-    in l_opt; fiber_velocity (K x 22) in l_opt/s; grf (K x 2 x 3) [N] (right, left
-    foot, world frame); sensordata (K x nsensordata), named by `Model.sensor`.
-    """
-
-    time: float
-    qpos: np.ndarray
-    qvel: np.ndarray
-    force: np.ndarray
-    fiber_length: np.ndarray
-    fiber_velocity: np.ndarray
-    grf: np.ndarray
-    sensordata: np.ndarray
 
 
 class Controller(Protocol):

@@ -45,7 +45,7 @@ import numpy as np
 
 from gaitopt.errors import DataError
 
-__all__ = ["Trajectory", "ARRAY_FIELDS"]
+__all__ = ["Trajectory", "Observation", "ARRAY_FIELDS"]
 
 ARRAY_FIELDS = (
     "time", "qpos", "qvel", "excitation", "activation", "force", "fiber_length",
@@ -120,3 +120,22 @@ class Trajectory:
                            body_mass=float(z["body_mass"]), **kw)
         except (KeyError, ValueError, OSError) as e:
             raise DataError(f"{path}: not a gaitopt trajectory file ({e})") from None
+
+
+@dataclasses.dataclass(frozen=True)
+class Observation:
+    """What the controller sees at one control step, for all K worlds.
+
+    qpos, qvel (K x 19); force (K x 22) normalised F/Fmax; fiber_length (K x 22)
+    in l_opt; fiber_velocity (K x 22) in l_opt/s; grf (K x 2 x 3) [N] (right, left
+    foot, world frame); sensordata (K x nsensordata), named by `Model.sensor`.
+    """
+
+    time: float
+    qpos: np.ndarray
+    qvel: np.ndarray
+    force: np.ndarray
+    fiber_length: np.ndarray
+    fiber_velocity: np.ndarray
+    grf: np.ndarray
+    sensordata: np.ndarray

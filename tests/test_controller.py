@@ -5,7 +5,7 @@ import pytest
 
 from gaitopt.controller import GaitState, ReflexController, body_euler, build_table, gait_transition
 from gaitopt.controller_spec import ControllerSpec
-from gaitopt.simulation import Observation
+from gaitopt.trajectory import Observation
 
 S = GaitState
 
