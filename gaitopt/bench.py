@@ -22,8 +22,14 @@ import numpy as np
 
 from gaitopt.errors import DataError
 from gaitopt.model import Model, default_init_state, load_model
-from gaitopt.simulation import (ConstantController, SimConfig, _Bound, _place_on_ground,
-                                initial_state, simulate)
+from gaitopt.simulation import (
+    ConstantController,
+    SimConfig,
+    _Bound,
+    _place_on_ground,
+    initial_state,
+    simulate,
+)
 
 __all__ = ["run_bench", "format_bench"]
 

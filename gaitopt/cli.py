@@ -152,8 +152,18 @@ def cmd_run(args: argparse.Namespace) -> int:
             extra.append(f"optimizer.generations={args.generations}")
         if args.init:
             extra.append(f"optimizer.init_file={Path(args.init).resolve()}")
-        summary = run_scenario(Path(args.scenario), overrides=_scenario_overrides(args, extra),
-                               out_dir=Path(args.out) if args.out else None, log=log)
+        overrides = _scenario_overrides(args, extra)
+        if args.executor == "dask":
+            from gaitopt.results import new_run_dir
+            from gaitopt.sweep import run_seed_groups
+            out = Path(args.out) if args.out else new_run_dir(Path("results"),
+                                                              Path(args.scenario).stem)
+            summary = run_seed_groups(Path(args.scenario).resolve(), overrides=overrides,
+                                      out_dir=out, group_size=args.seed_group,
+                                      address=args.scheduler, log=log)
+        else:
+            summary = run_scenario(Path(args.scenario), overrides=overrides,
+                                   out_dir=Path(args.out) if args.out else None, log=log)
     fall = "fell" if summary["fell"] else "no fall"
     human = (f"best seed {summary['best_seed']}: fitness {summary['fitness']:.4f}, "
              f"{summary['distance']:.2f} m at {summary['speed']:.2f} m/s, {fall} "
@@ -226,6 +236,11 @@ def _parser() -> argparse.ArgumentParser:
     sp.add_argument("--out", help="results folder (default results/<scenario>/<date.time>)")
     sp.add_argument("--resume", metavar="DIR", help="continue a run folder from its checkpoint")
     sp.add_argument("--set", action="append", metavar="KEY=VALUE", help="override a scenario key")
+    sp.add_argument("--executor", choices=["local", "dask"], default="local",
+                    help="dask: seed groups as tasks on a Dask cluster")
+    sp.add_argument("--scheduler", help="Dask scheduler address (default: a LocalCluster on "
+                    "127.0.0.1)")
+    sp.add_argument("--seed-group", type=int, default=5, help="seeds per Dask task")
 
     sp = add("bench", cmd_bench, "Wall time per 10 s of simulated gait: engine limit vs "
              "closed loop at several world counts.")

@@ -36,8 +36,9 @@ __all__ = ["run_scenario", "resume_run", "finish", "Progress"]
 class Progress:
     """Reporter: one status line per generation to `log` and to run.log."""
 
-    def __init__(self, opt: LockstepCMA, folder: Path, log: Callable[[str], None]) -> None:
-        self.opt, self.log = opt, log
+    def __init__(self, opt: LockstepCMA, folder: Path, log: Callable[[str], None],
+                 sim_seconds: float) -> None:
+        self.opt, self.log, self.sim_seconds = opt, log, sim_seconds
         self.file = open(folder / "run.log", "a")  # noqa: SIM115 (closed in close())
         self.t_start = time.perf_counter()
         self.gen0 = opt.generation
@@ -54,6 +55,7 @@ class Progress:
         line = (f"gen {o.generation:5d}/{o.config.generations}  best {best:10.4f}  "
                 f"median {med:10.4f}  sigma {np.mean([g.sigma for g in logs]):.3g}  "
                 f"seeds {len(o.running):2d}/{len(o.seeds)}  {nev / wall:6.1f} ev/s  "
+                f"<= {nev * self.sim_seconds / wall:5.0f}x real-time  "
                 f"fail {fails}  left <= {left / 60:.1f} min")
         self.log(line)
         self.file.write(line + "\n")
@@ -107,7 +109,7 @@ def finish(problem: Problem, opt: LockstepCMA, folder: Path) -> dict:
 
 def _optimise(problem: Problem, opt: LockstepCMA, folder: Path, log: Callable[[str], None]
               ) -> dict:
-    progress = Progress(opt, folder, log)
+    progress = Progress(opt, folder, log, problem.scenario.simulation.duration)
     try:
         opt.run(problem.evaluate, on_generation=progress,
                 checkpoint=lambda b: write_text(folder / CHECKPOINT, b))

@@ -8,6 +8,6 @@ controller:
 optimizer:
   seeds: 4
   generations: 4
-  init_file: ../results/h1922_gait/walk/best.par
+  init_file: ../results/h1922_gait/stage2_10s/best.par
   init_use_best: true
   checkpoint_every: 1

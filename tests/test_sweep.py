@@ -208,15 +208,19 @@ def test_changed_settings_are_refused(tiny_sweep, tmp_path):
     assert str(e.value) == MSG_CHANGED.format(folder=sw / "runs" / "CoT1", run_id="CoT1")
 
 
-def test_tiny_sweep_on_a_dask_local_cluster(tiny_sweep, tmp_path):
+@pytest.fixture(scope="module")
+def cluster_address():
     from dask.distributed import LocalCluster
-    out, _ = tiny_sweep
     with LocalCluster(n_workers=1, threads_per_worker=1, processes=True, host="127.0.0.1",
                       dashboard_address=None) as cluster:
-        assert cluster.scheduler_address.startswith("tcp://127.0.0.1:")
-        plan = tiny_plan(max_parallel_runs=2)  # two tasks: 2 runs, then 1
-        res = run_sweep(plan, out_dir=tmp_path / "dask", executor="dask",
-                        scheduler=cluster.scheduler_address)
+        yield cluster.scheduler_address
+
+
+def test_tiny_sweep_on_a_dask_local_cluster(tiny_sweep, cluster_address, tmp_path):
+    out, _ = tiny_sweep
+    assert cluster_address.startswith("tcp://127.0.0.1:")
+    plan = tiny_plan(max_parallel_runs=2)  # two tasks: 2 runs, then 1
+    res = run_sweep(plan, out_dir=tmp_path / "dask", executor="dask", scheduler=cluster_address)
     assert res["done"] == 3
     assert csv_text(tmp_path / "dask") == csv_text(out)
     summary = json.loads((tmp_path / "dask" / "runs" / "CoT1" / "summary.json").read_text())
@@ -224,6 +228,24 @@ def test_tiny_sweep_on_a_dask_local_cluster(tiny_sweep, tmp_path):
     a = np.load(tmp_path / "dask" / "runs" / "MusAct1" / "trajectory.npz")["qpos"]
     b = np.load(out / "runs" / "MusAct1" / "trajectory.npz")["qpos"]
     np.testing.assert_array_equal(a, b)
+
+
+def test_seed_groups_of_one_run_on_dask_equal_the_lockstep_run(cluster_address, tmp_path):
+    from gaitopt.run import run_scenario
+    from gaitopt.sweep.seeds import run_seed_groups
+    ov = [f"{k}={v}" for k, v in TINY["set"].items() if k != "optimizer.seeds"]
+    ov += ["optimizer.seeds=3", "objective.weights={CoT: 1}"]
+    scn = SCENARIOS / "h1922_gait.yaml"
+    alone = run_scenario(scn, overrides=ov, out_dir=tmp_path / "alone", log=lambda m: None)
+    split = run_seed_groups(scn, overrides=ov, out_dir=tmp_path / "split", group_size=2,
+                            address=cluster_address)
+    for k in ("fitness", "best_seed", "seeds", "generations", "evaluations", "terms"):
+        assert split[k] == alone[k]
+    for seed in ("001", "002", "003"):
+        h = Path("seeds", seed, "history.csv")
+        assert (tmp_path / "split" / h).read_text() == (tmp_path / "alone" / h).read_text()
+    assert main(["run", "--resume", str(tmp_path / "split"), "--generations", "3",
+                 "--quiet"]) == 0
 
 
 # ---------------------------------------------------------------- report

@@ -7,8 +7,8 @@ selection.json: the best weighting per form, the overall best and ExpTrack):
   per variable.
 - Fig. 2, B5, B6: the same for the best weighting of each objective form (the base
   criterion alone first).
-- Fig. 3, 4: waveforms of the overall best combination against ExpTrack, and their
-  r and RMSE/SD per category and overall.
+- Fig. 3, 4: waveforms of the overall best objective (the selection's best, ExpTrack
+  apart) against ExpTrack, and their r and RMSE/SD per category and overall.
 
 Runs without a score (too few gait cycles) are left out, with a note.
 """
@@ -83,9 +83,9 @@ def _one(sweep: Sweep, out: Path, notes: list[str]) -> list[tuple[str, Path]]:
         if len(shown) == 2:
             for cat in shown[0].evaluation.config.scored_categories:
                 path = stem.with_name(f"{stem.name}_best_vs_exptrack_{cat}.png")
-                made.append((f"Fig. 3: {figures.TITLES[cat]}, best combination vs ExpTrack",
+                made.append((f"Fig. 3: {figures.TITLES[cat]}, best objective vs ExpTrack",
                              figures.waveform_figure(shown, cat, path)))
-            made.append(("Fig. 4: best combination vs ExpTrack, r and RMSE/SD",
+            made.append(("Fig. 4: best objective vs ExpTrack, r and RMSE/SD",
                          figures.category_bars(shown, stem.with_name(
                              stem.name + "_best_vs_exptrack_overall.png"))))
     return made

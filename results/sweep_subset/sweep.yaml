@@ -1,12 +1,13 @@
 scenario: /work/main/scenarios/h1922_gait.yaml
 overrides:
-- optimizer.init_file="/work/main/results/h1922_gait/stage1_3s/best.par"
+- optimizer.init_file="/work/main/results/sweep_subset/init/stage1_3s_best.par"
 - optimizer.init_use_best=true
 - optimizer.seeds=2
 - optimizer.generations=16
 - optimizer.checkpoint_every=2
 - controller.auto_std_factor=0.03
-- simulation.duration=3.0
+- simulation.duration=4.0
+- simulation.record_rate=100.0
 - evaluation.skip_cycles=1
 - evaluation.average_cycles=1
 base: CoT
@@ -19,7 +20,7 @@ weights:
 - 1.5
 single_criteria: true
 exptrack: true
-max_parallel_runs: 8
+max_parallel_runs: 12
 runs:
 - CoT1
 - MusAct1

@@ -232,9 +232,9 @@ controller:
     P0: 0
 model: h1922
 simulation:
-  duration: 3.0
+  duration: 4.0
   control_rate: 200.0
-  record_rate: 200.0
+  record_rate: 100.0
   fall_fraction: 0.85
   initial_load: 1.0
 initial_state:
@@ -279,7 +279,7 @@ optimizer:
   stop_window: 500
   min_progress: 1.0e-05
   checkpoint_every: 2
-  init_file: /work/main/results/h1922_gait/stage1_3s/best.par
+  init_file: /work/main/results/sweep_subset/init/stage1_3s_best.par
   init_use_best: true
 evaluation:
   skip_cycles: 1

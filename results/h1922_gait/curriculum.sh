@@ -1,0 +1,11 @@
+#!/usr/bin/env bash
+# Curriculum for the shipped walking result: 4 s, then 10 s simulations.
+set -e
+cd "$(dirname "$0")/../.."
+G=${GAITOPT:-gaitopt}
+$G run scenarios/h1922_gait.yaml --seeds 6 --generations 60 --init scenarios/init/H1922GaitRS2Hfd5.par \
+  --set simulation.duration=4.0 --set controller.auto_std_factor=0.03 --set optimizer.stop_window=40 \
+  --out results/h1922_gait/stage1_4s
+$G run scenarios/h1922_gait.yaml --seeds 6 --generations 600 --init results/h1922_gait/stage1_4s/best.par \
+  --set optimizer.init_use_best=true --set controller.auto_std_factor=0.03 --set optimizer.stop_window=150 \
+  --out results/h1922_gait/stage2_10s
