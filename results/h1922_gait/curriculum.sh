@@ -9,3 +9,7 @@ $G run scenarios/h1922_gait.yaml --seeds 6 --generations 60 --init scenarios/ini
 $G run scenarios/h1922_gait.yaml --seeds 6 --generations 600 --init results/h1922_gait/stage1_4s/best.par \
   --set optimizer.init_use_best=true --set controller.auto_std_factor=0.03 --set optimizer.stop_window=150 \
   --out results/h1922_gait/stage2_10s
+# stage 3: a fresh CMA-ES around the best of stage 2 (restart with the initial step size)
+$G run scenarios/h1922_gait.yaml --seeds 6 --generations 600 --init results/h1922_gait/stage2_10s/best.par \
+  --set optimizer.init_use_best=true --set controller.auto_std_factor=0.03 --set optimizer.stop_window=150 \
+  --out results/h1922_gait/stage3_10s
