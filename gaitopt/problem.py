@@ -73,8 +73,13 @@ class Problem:
         return fit.total, fit.diverged, extras
 
 
-def build_problem(scenario: Scenario, *, init_file: str | None = None) -> Problem:
-    """Compile the scenario's model and controller; apply the optimiser's init file."""
+def build_problem(scenario: Scenario, *, init_file: str | None = None,
+                  use_init: bool = True) -> Problem:
+    """Compile the scenario's model and controller; apply the optimiser's init file.
+
+    use_init=False ignores `optimizer.init_file` (a resumed run takes its state from the
+    checkpoint, so the file need not exist any more).
+    """
     model = load_model(scenario.model)
     check_dof_names(scenario, model.dof_names)
     sim: SimConfig = scenario.simulation
@@ -83,7 +88,7 @@ def build_problem(scenario: Scenario, *, init_file: str | None = None) -> Proble
                         initial_offsets=scenario.initial_state.offsets)
     spec, skipped = table.params, []
     opt = scenario.optimizer
-    path = init_file or opt.init_file
+    path = init_file or (opt.init_file if use_init else "")
     if path:
         spec, skipped = spec.with_init(read_par(path), use_best=opt.init_use_best,
                                        std_factor=opt.init_std_factor, std=opt.init_std)

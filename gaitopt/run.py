@@ -151,6 +151,6 @@ def resume_run(folder: Path, *, log: Callable[[str], None] = print,
         for s in opt.seeds:  # seeds stopped only by the old limit run on
             if opt.stop_reason[s] is StopReason.MAX_GENERATIONS and opt.generation < generations:
                 opt.stop_reason[s] = StopReason.RUNNING
-    problem = build_problem(scenario)
+    problem = build_problem(scenario, use_init=False)
     log(f"resuming {folder} at generation {opt.generation}")
     return _optimise(problem, opt, folder, log)
