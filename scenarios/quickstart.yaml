@@ -2,10 +2,8 @@
 # objective, 4 seeds x 4 generations of 10 s simulations, starting from the shipped walking
 # result. About a minute on 2 cores; results in results/quickstart/<date.time>/.
 include: h1922_gait.yaml
-controller:
-  auto_std_factor: 0.01     # small steps around a solution that already walks
-  auto_std_minimum: 0.002
 optimizer:
+  sigma: 0.1                # small steps around a solution that already walks
   seeds: 4
   generations: 4
   init_file: ../results/h1922_gait/stage2_10s/best.par
