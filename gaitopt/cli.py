@@ -10,6 +10,7 @@ from __future__ import annotations
 import argparse
 import json
 import os
+import signal
 import sys
 from pathlib import Path
 
@@ -267,8 +268,19 @@ def _parser() -> argparse.ArgumentParser:
     return p
 
 
+def _interrupt_on_signals() -> None:
+    """SIGTERM (and SIGINT where a background shell ignored it) stop a run like Ctrl-C:
+    the checkpoint is written and the exit code is 130."""
+    def handler(signum: int, frame: object) -> None:
+        raise KeyboardInterrupt
+    signal.signal(signal.SIGTERM, handler)
+    if signal.getsignal(signal.SIGINT) is signal.SIG_IGN:
+        signal.signal(signal.SIGINT, signal.default_int_handler)
+
+
 def main(argv: list[str] | None = None) -> int:
     args = _parser().parse_args(argv)
+    _interrupt_on_signals()
     debug = os.environ.get("GAITOPT_DEBUG") == "1"
     try:
         if args.command == "run" and args.scenario and not args.resume:

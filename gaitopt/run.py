@@ -148,9 +148,12 @@ def resume_run(folder: Path, *, log: Callable[[str], None] = print,
         opt.config = cfg
         for s in opt.seeds:
             opt.es[s].opts["maxiter"] = generations
-        for s in opt.seeds:  # seeds stopped only by the old limit run on
-            if opt.stop_reason[s] is StopReason.MAX_GENERATIONS and opt.generation < generations:
+        for s in opt.seeds:  # seeds stopped only by the old limit run on, and vice versa
+            reason = opt.stop_reason[s]
+            if reason is StopReason.MAX_GENERATIONS and opt.generation < generations:
                 opt.stop_reason[s] = StopReason.RUNNING
+            elif reason is StopReason.RUNNING and opt.generation >= generations:
+                opt.stop_reason[s] = StopReason.MAX_GENERATIONS
     problem = build_problem(scenario, use_init=False)
     log(f"resuming {folder} at generation {opt.generation}")
     return _optimise(problem, opt, folder, log)

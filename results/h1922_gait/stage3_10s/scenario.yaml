@@ -278,7 +278,7 @@ objective:
 optimizer:
   seeds: 6
   generations: 600
-  sigma: 1.0
+  sigma: 0.33
   stop_window: 150
   min_progress: 1.0e-05
   checkpoint_every: 10
