@@ -134,3 +134,24 @@ def test_tiny_run_end_to_end_reproduces_and_resumes(tmp_path):
               "--set", "optimizer.popsize=6", "--out", "c")
     assert json.loads(r4.stdout.splitlines()[-1])["fitness"] == json.loads(
         r3.stdout.splitlines()[-1])["fitness"]
+
+
+def test_sigterm_writes_the_checkpoint_and_exits_130(tmp_path):
+    import signal
+    import time
+
+    from tests.conftest import SCENARIO
+    p = subprocess.Popen([sys.executable, "-m", "gaitopt.cli", "run", str(SCENARIO), "--seeds", "1",
+                          "--generations", "1000", "--set", "simulation.duration=0.3",
+                          "--set", "optimizer.popsize=4", "--out", "r"], cwd=tmp_path,
+                         stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    log = tmp_path / "r" / "run.log"
+    deadline = time.time() + 120
+    while time.time() < deadline and not (log.is_file() and log.read_text().count("gen") >= 2):
+        time.sleep(0.2)
+    p.send_signal(signal.SIGTERM)
+    _, err = p.communicate(timeout=60)
+    assert p.returncode == 130, err
+    assert "checkpoint was written" in err
+    opt = LockstepCMA.load(tmp_path / "r" / "checkpoint.pkl")
+    assert opt.generation >= 2 and (tmp_path / "r" / "seeds" / "001" / "history.csv").is_file()

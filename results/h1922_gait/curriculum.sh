@@ -10,7 +10,8 @@ $G run scenarios/h1922_gait.yaml --seeds 6 --generations 600 --init results/h192
   --set optimizer.init_use_best=true --set controller.auto_std_factor=0.03 --set optimizer.stop_window=150 \
   --out results/h1922_gait/stage2_10s
 # stage 3: a fresh CMA-ES around the best of stage 2 with a third of the step size
-$G run scenarios/h1922_gait.yaml --seeds 6 --generations 600 --init results/h1922_gait/stage2_10s/best.par \
+# (stopped by hand at generation 271: seeds 3 and 6 were still running, the others had stopped)
+$G run scenarios/h1922_gait.yaml --seeds 6 --generations 271 --init results/h1922_gait/stage2_10s/best.par \
   --set optimizer.init_use_best=true --set controller.auto_std_factor=0.03 --set optimizer.stop_window=150 \
   --set optimizer.sigma=0.33 \
   --out results/h1922_gait/stage3_10s
