@@ -130,8 +130,9 @@ def test_report_scenario_errors_name_the_file(tmp_path):
         report([run], out_dir=tmp_path / "rep", video=False)
 
 
+# the shipped walking result: the last finished stage of results/h1922_gait
 SHIPPED = sorted(p.parent for p in (Path(__file__).parents[1] / "results" / "h1922_gait").glob(
-    "*/summary.json"))
+    "*/summary.json"))[-1:]
 
 
 @pytest.mark.parametrize("run", SHIPPED, ids=[p.name for p in SHIPPED])
