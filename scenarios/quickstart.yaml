@@ -6,6 +6,6 @@ optimizer:
   sigma: 0.1                # small steps around a solution that already walks
   seeds: 4
   generations: 4
-  init_file: ../results/h1922_gait/stage2_10s/best.par
+  init_file: ../results/h1922_gait/stage4_10s/best.par
   init_use_best: true
   checkpoint_every: 1

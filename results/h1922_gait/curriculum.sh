@@ -20,3 +20,8 @@ $G run scenarios/h1922_gait.yaml --seeds 6 --generations 600 --init results/h192
   --set optimizer.init_use_best=true --set controller.auto_std_factor=0.03 --set optimizer.stop_window=150 \
   --set optimizer.sigma=0.33 \
   --out results/h1922_gait/stage4_10s
+# stage 5: the same restart around the best of stage 4
+$G run scenarios/h1922_gait.yaml --seeds 6 --generations 600 --init results/h1922_gait/stage4_10s/best.par \
+  --set optimizer.init_use_best=true --set controller.auto_std_factor=0.03 --set optimizer.stop_window=150 \
+  --set optimizer.sigma=0.33 \
+  --out results/h1922_gait/stage5_10s
