@@ -21,7 +21,7 @@ from gaitopt.params import Param, ParamSpec
 from gaitopt.trajectory import Observation
 
 __all__ = ["GaitState", "ReflexTable", "ReflexController", "build_table", "gait_transition",
-           "body_euler", "STATE_MASKS"]
+           "body_euler"]
 
 
 class GaitState(enum.IntEnum):
@@ -33,7 +33,6 @@ class GaitState(enum.IntEnum):
 
 
 UNKNOWN = -1
-STATE_MASKS = {"all": 0b11111, "stance": 0b00011, "swing": 0b11100}
 _ALWAYS = -1  # leg index of terms active in every state (trunk)
 # facts frame (y up, z right) from MuJoCo's (z up, y left): v_f = C^T v_mj
 _C = np.array([[1.0, 0, 0], [0, 0, -1.0], [0, 1.0, 0]])
