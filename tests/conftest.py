@@ -9,6 +9,8 @@ from gaitopt.model import load_model
 ROOT = Path(__file__).resolve().parents[1]
 SCENARIO = ROOT / "scenarios" / "h1922_gait.yaml"
 SCONE_PAR = ROOT / "scenarios" / "init" / "H1922GaitRS2Hfd5.par"
+# the shipped walking result (README.md, scenarios/quickstart.yaml)
+SHIPPED = ROOT / "results" / "h1922_gait" / "stage9_10s"
 
 
 @pytest.fixture(scope="session")

@@ -7,6 +7,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from conftest import SHIPPED
 from test_evaluation import DOFS, synthetic_walk
 
 from gaitopt.errors import DataError
@@ -130,14 +131,8 @@ def test_report_scenario_errors_name_the_file(tmp_path):
         report([run], out_dir=tmp_path / "rep", video=False)
 
 
-# the shipped walking result: the last finished stage of results/h1922_gait
-SHIPPED = sorted(p.parent for p in (Path(__file__).parents[1] / "results" / "h1922_gait").glob(
-    "*/summary.json"))[-1:]
-
-
-@pytest.mark.parametrize("run", SHIPPED, ids=[p.name for p in SHIPPED])
-def test_report_on_shipped_results(run, tmp_path):
-    out = report([run], out_dir=tmp_path / "rep")
+def test_report_on_the_shipped_result(tmp_path):
+    out = report([SHIPPED], out_dir=tmp_path / "rep")
     names = {Path(f).name for f in out["files"]}
     if out["results"][0]["ok"]:
         assert EXPECTED <= names

@@ -21,7 +21,38 @@ $G run scenarios/h1922_gait.yaml --seeds 6 --generations 600 --init results/h192
   --set optimizer.sigma=0.33 \
   --out results/h1922_gait/stage4_10s
 # stage 5: the same restart around the best of stage 4
+# (stopped by SIGTERM at generation 242 without beating stage 4; only its checkpoint is kept)
 $G run scenarios/h1922_gait.yaml --seeds 6 --generations 600 --init results/h1922_gait/stage4_10s/best.par \
   --set optimizer.init_use_best=true --set controller.auto_std_factor=0.03 --set optimizer.stop_window=150 \
   --set optimizer.sigma=0.33 \
   --out results/h1922_gait/stage5_10s
+# The next stages weight the four criteria by 0.1 x the study's weights (CoT 0.1, MusAct 0.15,
+# HeadStab 0.15, FGImpact 0.1), so that the fall penalty dominates and CMA-ES looks for survival.
+W="--set objective.weights.CoT=0.1 --set objective.weights.MusAct=0.15 \
+   --set objective.weights.HeadStab=0.15 --set objective.weights.FGImpact=0.1"
+# stage 6: survival weighting around stage 4 (stopped at generation 298, best 16.37: no better)
+$G run scenarios/h1922_gait.yaml --seeds 6 --generations 600 --init results/h1922_gait/stage4_10s/best.par \
+  --set optimizer.init_use_best=true --set controller.auto_std_factor=0.03 --set optimizer.stop_window=150 \
+  --set optimizer.sigma=0.33 $W \
+  --out results/h1922_gait/stage6_survival
+# stage 7: survival weighting, sigma 1 and a 0.9 m/s speed floor (stopped at generation 286, best 38.59)
+$G run scenarios/h1922_gait.yaml --seeds 6 --generations 600 --init results/h1922_gait/stage4_10s/best.par \
+  --set optimizer.init_use_best=true --set controller.auto_std_factor=0.03 --set optimizer.stop_window=150 \
+  $W --set objective.min_speed=0.9 \
+  --out results/h1922_gait/stage7_fast
+# stage 8: survival weighting with the trunk-yaw PD bounds widened to KP <0,1000>, KV <0,200>
+# (the optimum of stage 4 had KV at 49 of 50). Seed 2 walks 10 s from generation 263.
+# Stopped by SIGTERM at generation 423 and finished with `--resume ... --generations 423`.
+# Its best (KP 291, KV 49.5) lies inside the study's original bounds.
+$G run scenarios/h1922_gait.yaml --seeds 6 --generations 423 --init results/h1922_gait/stage4_10s/best.par \
+  --set optimizer.init_use_best=true --set controller.auto_std_factor=0.03 --set optimizer.stop_window=150 \
+  --set optimizer.sigma=0.33 $W \
+  --set 'controller.trunk[2].KP=150~7.5<0,1000>' --set 'controller.trunk[2].KV=30~1.5<0,200>' \
+  --out results/h1922_gait/stage8_yawgain
+# stage 9 (shipped): the study's objective itself (CoT 1, MusAct 1.5, HeadStab 1.5, FGImpact 1) around
+# stage 8's best, sigma 0.1. Stopped by SIGTERM at generation 309 (three seeds had stopped on the
+# progress rule) and finished with `--resume results/h1922_gait/stage9_10s --generations 309`.
+$G run scenarios/h1922_gait.yaml --seeds 6 --generations 309 --init results/h1922_gait/stage8_yawgain/best.par \
+  --set optimizer.init_use_best=true --set controller.auto_std_factor=0.03 --set optimizer.stop_window=150 \
+  --set optimizer.sigma=0.1 \
+  --out results/h1922_gait/stage9_10s
