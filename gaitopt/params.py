@@ -183,7 +183,7 @@ def write_par(path: str | Path, spec: ParamSpec, best: np.ndarray, *,
     mean = best if mean is None else mean
     std = spec.std if std is None else std
     w = max(len(n) for n in spec.names) + 2
-    lines = [f"{n:<{w}}\t{b:.10g}\t{m:.10g}\t{s:.10g}"
+    lines = [f"{n:<{w}}\t{b:.17g}\t{m:.17g}\t{s:.10g}"  # 17 digits: exact doubles
              for n, b, m, s in zip(spec.names, best, mean, std)]
     tmp = path.with_name(path.name + ".tmp")
     tmp.write_text("\n".join(lines) + "\n")

@@ -25,7 +25,7 @@ def test_shipped_gait_walks_the_full_10_s(capsys):
 def test_shipped_gait_reproduces_the_optimisers_fitness(capsys):
     summary = json.loads((SHIPPED / "summary.json").read_text())
     s = _simulate(SHIPPED / "scenario.yaml", capsys)
-    # the .par holds 10 significant digits, so agreement is close but not bit-exact
-    assert s["fitness"] == pytest.approx(summary["fitness"], rel=1e-5)
-    assert s["distance"] == pytest.approx(summary["distance"], rel=1e-5)
+    # the .par holds every double exactly (17 digits), so the numbers are the optimiser's
+    assert s["fitness"] == summary["fitness"]
+    assert s["distance"] == summary["distance"]
     assert s["fell"] == summary["fell"]
