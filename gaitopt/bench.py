@@ -23,11 +23,11 @@ import numpy as np
 from gaitopt.errors import DataError
 from gaitopt.model import Model, default_init_state, load_model
 from gaitopt.simulation import (
+    BatchViews,
     ConstantController,
     SimConfig,
-    _Bound,
-    _place_on_ground,
     initial_state,
+    place_on_ground,
     simulate,
 )
 
@@ -41,9 +41,9 @@ def _engine(model: Model, qpos: np.ndarray, qvel: np.ndarray, seconds: float) ->
     m = model.mj
     b = mujoco.batch.Batch(m, nsim=len(qpos), nthread=0, persistent=True)
     b.reset()
-    bound = _Bound(b)
+    bound = BatchViews(b)
     q = qpos.copy()
-    q[:, model.dof("pelvis_ty")] = _place_on_ground(b, bound, model, q, 1.0)
+    q[:, model.dof("pelvis_ty")] = place_on_ground(b, bound, model, q, 1.0)
     bound.qpos[:], bound.qvel[:] = q, qvel
     bound.act[:, m.actuator_actadr[model.muscle_ids]] = 0.01
     bound.ctrl[:, model.muscle_ids] = 0.01

@@ -22,7 +22,7 @@ from gaitopt.model import Model
 from gaitopt.trajectory import Observation, Trajectory
 
 __all__ = ["SimConfig", "Observation", "Controller", "ConstantController", "simulate",
-           "initial_state"]
+           "initial_state", "BatchViews", "place_on_ground"]
 
 _VEL = mujoco.mjtStage.mjSTAGE_VEL.value
 _ACC = mujoco.mjtStage.mjSTAGE_ACC.value
@@ -107,7 +107,7 @@ def initial_state(model: Model, positions: dict[str, float], velocities: dict[st
     return qpos, qvel
 
 
-class _Bound:
+class BatchViews:
     """Live (K x ...) views of the batch's fields that the loop reads."""
 
     def __init__(self, b: mujoco.batch.Batch) -> None:
@@ -117,13 +117,13 @@ class _Bound:
             setattr(self, f, b.bind(f))
 
 
-def _grf(model: Model, bound: _Bound) -> np.ndarray:
+def _grf(model: Model, bound: BatchViews) -> np.ndarray:
     """Ground reaction force on each foot (K x 2 x 3) [N]."""
     s = model.sensor
     return np.stack([bound.sensordata[:, s["grf_r"]], bound.sensordata[:, s["grf_l"]]], axis=1)
 
 
-def _place_on_ground(b: mujoco.batch.Batch, bound: _Bound, model: Model, qpos: np.ndarray,
+def place_on_ground(b: mujoco.batch.Batch, bound: BatchViews, model: Model, qpos: np.ndarray,
                      load: float) -> np.ndarray:
     """Pelvis heights (K,) at which the static vertical GRF is `load` body weights.
 
@@ -159,7 +159,7 @@ def _place_on_ground(b: mujoco.batch.Batch, bound: _Bound, model: Model, qpos: n
     return 0.5 * (lo + hi)
 
 
-def _observe(model: Model, bound: _Bound, t: float) -> Observation:
+def _observe(model: Model, bound: BatchViews, t: float) -> Observation:
     mi = model.muscle_ids
     return Observation(
         time=t, qpos=bound.qpos, qvel=bound.qvel,
@@ -187,7 +187,7 @@ class _Recorder:
         self._limit[np.arange(len(model.limit_ids)), model.limit_dofs] = 1.0
         self._damping = m.dof_damping.copy()
 
-    def record(self, i: int, t: float, model: Model, bound: _Bound, obs: Observation,
+    def record(self, i: int, t: float, model: Model, bound: BatchViews, obs: Observation,
                u: np.ndarray, state: np.ndarray | None, alive: np.ndarray) -> None:
         c, s, mi = self.ch, model.sensor, model.muscle_ids
         self.time[i] = t
@@ -242,11 +242,11 @@ def simulate(model: Model, controller: Controller, qpos: np.ndarray, qvel: np.nd
     nctrl = round(config.duration * config.control_rate)
     dt_ctrl = 1.0 / config.control_rate
     b = mujoco.batch.Batch(m, nsim=K, nthread=config.nthread, persistent=True)
-    bound = _Bound(b)
+    bound = BatchViews(b)
     b.reset(stage=mujoco.mjtStage.mjSTAGE_NONE.value)
     warnings0 = b.warning[:, :, 0].sum(axis=1)
     qpos = qpos.copy()
-    qpos[:, model.dof("pelvis_ty")] = _place_on_ground(b, bound, model, qpos, config.initial_load)
+    qpos[:, model.dof("pelvis_ty")] = place_on_ground(b, bound, model, qpos, config.initial_load)
     bound.qpos[:], bound.qvel[:], bound.act[:] = qpos, qvel, 0.0
     b.forward(stage=_ACC)
     obs = _observe(model, bound, 0.0)
