@@ -2,7 +2,7 @@
 # Curriculum for the shipped walking result: 4 s, then 10 s simulations.
 # Each stage reads its initial .par from the committed results/h1922_gait/ and writes to $OUT
 # (default results/h1922_gait_rerun), so every stage can be rerun on its own and compared with
-# its committed counterpart: `OUT=/tmp/x bash curriculum.sh` reruns them all (about 3 h).
+# its committed counterpart: `OUT=/tmp/x bash curriculum.sh` reruns them all (about 3.5 h).
 # (Stages 1-8 wrote .par files with 10 significant digits; the writer now keeps 17, so a chain
 # fed by its own fresh outputs would drift from the committed histories after stage 1.)
 set -e
@@ -62,3 +62,17 @@ $G run scenarios/h1922_gait.yaml --seeds 6 --generations 309 --init results/h192
   --set optimizer.init_use_best=true --set controller.auto_std_factor=0.03 --set optimizer.stop_window=150 \
   --set optimizer.sigma=0.1 \
   --out $OUT/stage9_10s
+# stage 10: a speed attempt around stage 9 with the stage-6 weights and a 1.0 m/s speed floor;
+# every seed stopped on the progress rule by generation 314, best 16.85 (walks 10 s but at
+# 0.84 m/s, so the speed penalty stays): a dead end.
+$G run scenarios/h1922_gait.yaml --seeds 6 --generations 600 --init results/h1922_gait/stage9_10s/best.par \
+  --set optimizer.init_use_best=true --set controller.auto_std_factor=0.03 --set optimizer.stop_window=150 \
+  --set optimizer.sigma=0.33 $W --set objective.min_speed=1.0 \
+  --out $OUT/stage10_speed
+# stage 11: robustness, the study's objective over 15 s simulations around stage 9 (which falls
+# at 12.2 s when run for 15 s). Stopped by SIGTERM at generation 148 with best 32.20 (walks about
+# 11.5 s), no better than its start: a checkpoint to continue.
+$G run scenarios/h1922_gait.yaml --seeds 6 --generations 600 --init results/h1922_gait/stage9_10s/best.par \
+  --set optimizer.init_use_best=true --set controller.auto_std_factor=0.03 --set optimizer.stop_window=150 \
+  --set optimizer.sigma=0.1 --set simulation.duration=15.0 \
+  --out $OUT/stage11_15s
