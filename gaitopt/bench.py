@@ -73,8 +73,19 @@ def _reflex(K: int):  # noqa: ANN202
                                            control_rate=200.0), q, v
 
 
+def _read_baseline(path: Path) -> dict[int, dict]:
+    """Rows of an earlier `gaitopt bench --json` output, by world count."""
+    if not path.is_file():
+        raise DataError(f"{path}: baseline file not found")
+    try:
+        return {r["worlds"]: r for r in json.loads(path.read_text().splitlines()[-1])["rows"]}
+    except (ValueError, KeyError, IndexError, TypeError) as e:
+        raise DataError(f"{path}: not a `gaitopt bench --json` output ({e})") from None
+
+
 def run_bench(*, worlds: list[int], seconds: float = 2.0, baseline: str | None = None) -> dict:
     """Measure each world count; returns per-world seconds per 10 s of gait."""
+    base = _read_baseline(Path(baseline)) if baseline else {}  # fail before measuring
     model = load_model("h1922")
     pos, vel = default_init_state()
     cores = os.cpu_count() or 1
@@ -95,18 +106,10 @@ def run_bench(*, worlds: list[int], seconds: float = 2.0, baseline: str | None =
                      "realtime_per_core_reflex": 10.0 / (c * cores)})
     res = {"cores": cores, "timestep": model.mj.opt.timestep, "control_rate": 200.0,
            "simulated_seconds": seconds, "rows": rows, "target": "closed/engine <= 1.3 at K >= 17"}
-    if baseline:
-        path = Path(baseline)
-        if not path.is_file():
-            raise DataError(f"{path}: baseline file not found")
-        try:
-            base = {r["worlds"]: r for r in json.loads(path.read_text().splitlines()[-1])["rows"]}
-        except (ValueError, KeyError, IndexError) as e:
-            raise DataError(f"{path}: not a `gaitopt bench --json` output ({e})") from None
-        for r in rows:
-            if r["worlds"] in base:
-                r["vs_baseline"] = r["closed_loop_s_per_10s"] / base[r["worlds"]][
-                    "closed_loop_s_per_10s"]
+    for r in rows:
+        if r["worlds"] in base:
+            r["vs_baseline"] = r["closed_loop_s_per_10s"] / base[r["worlds"]][
+                "closed_loop_s_per_10s"]
     return res
 
 
