@@ -217,6 +217,19 @@ class _Recorder:
                 v[dead, i] = v[dead, i - 1]
 
 
+QVEL_LIMIT = 1e3  # |qvel| [rad/s or m/s] above which a world counts as diverged
+
+
+def _warning_count(b: mujoco.batch.Batch) -> np.ndarray:
+    """Warnings raised so far per world (K,).
+
+    `Batch.warning` is (K x mjNWARNING x 2) of mjWarningStat (lastinfo, number):
+    column 0 is the index the last warning named (DOF 0 or actuator 0 reads 0),
+    column 1 is the count.
+    """
+    return b.warning[:, :, 1].sum(axis=1)
+
+
 def simulate(model: Model, controller: Controller, qpos: np.ndarray, qvel: np.ndarray, *,
              config: SimConfig = SimConfig()) -> Trajectory:
     """Simulate K worlds in lockstep and record them.
@@ -244,7 +257,7 @@ def simulate(model: Model, controller: Controller, qpos: np.ndarray, qvel: np.nd
     b = mujoco.batch.Batch(m, nsim=K, nthread=config.nthread, persistent=True)
     bound = BatchViews(b)
     b.reset(stage=mujoco.mjtStage.mjSTAGE_NONE.value)
-    warnings0 = b.warning[:, :, 0].sum(axis=1)
+    warnings0 = _warning_count(b)
     qpos = qpos.copy()
     qpos[:, model.dof("pelvis_ty")] = place_on_ground(b, bound, model, qpos, config.initial_load)
     bound.qpos[:], bound.qvel[:], bound.act[:] = qpos, qvel, 0.0
@@ -269,9 +282,11 @@ def simulate(model: Model, controller: Controller, qpos: np.ndarray, qvel: np.nd
         except mujoco.batch.SimulationError:
             diverged[ids[b.status[ids] != 0]] = True
         t = n * dt_ctrl
-        warnings = b.warning[:, :, 0].sum(axis=1)  # MuJoCo resets a world that blows up
-        ok = (np.isfinite(bound.qpos).all(axis=1) & np.isfinite(bound.qvel).all(axis=1)
-              & (warnings == warnings0))
+        # MuJoCo resets a world that blows up (and zeroes bad controls), so a finite state
+        # alone proves nothing: any new warning counts, and so does a runaway speed
+        ok = (np.isfinite(bound.qpos).all(axis=1)
+              & (np.abs(bound.qvel) < QVEL_LIMIT).all(axis=1)  # False for NaN too
+              & (_warning_count(b) == warnings0))
         diverged |= alive & ~ok
         com_z = bound.sensordata[:, model.sensor["com_pos"]][:, 2]
         fell |= alive & ok & (com_z < config.fall_fraction * com0)
