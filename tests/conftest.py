@@ -16,3 +16,9 @@ SHIPPED = ROOT / "results" / "h1922_gait" / "stage9_10s"
 @pytest.fixture(scope="session")
 def model():
     return load_model("h1922")
+
+
+@pytest.fixture(scope="session")
+def shipped() -> Path:
+    """The shipped walking result's run folder."""
+    return SHIPPED

@@ -138,6 +138,36 @@ def test_heel_strikes_interpolates_and_rejects_chatter():
                                             alive=alive)[0], [0.502, 1.602])
 
 
+def test_toe_off_chatter_is_not_a_heel_strike():
+    t = np.arange(0, 4.0, 0.005)
+    fz = np.zeros_like(t)
+    for t0 in (0.2, 1.3, 2.4):  # stance 0.7 s, swing 0.4 s
+        fz += np.clip((t - t0) / 0.1, 0, 1) * (t < t0 + 0.7)
+    # toe-off chatter 0.55 s after each strike: the force flickers around 0.02 BW
+    for t0 in (0.2, 1.3, 2.4):
+        near = (t >= t0 + 0.7) & (t < t0 + 0.75)
+        fz[near] = 0.02 + 0.01 * np.cos(np.pi * np.arange(near.sum()))
+    # min_cycle alone takes the chatter (0.7 s after a strike) for a strike and then drops
+    # the true strike 0.4 s later
+    np.testing.assert_allclose(heel_strikes(fz[None], t, threshold=0.02, min_cycle=0.4)[0],
+                               [0.202, 0.9075, 2.0075, 3.1075], atol=1e-9)
+    strikes = heel_strikes(fz[None], t, threshold=0.02, min_cycle=0.4, min_swing=0.15)[0]
+    np.testing.assert_allclose(strikes, [0.202, 1.302, 2.402], atol=1e-9)
+
+
+def test_shipped_gait_cycles_have_no_fragments(shipped):
+    traj = Trajectory.load(shipped / "trajectory.npz")
+    config = EvaluationConfig()
+    for foot in (0, 1):
+        fz = traj.grf[:, :, foot, 2] / traj.body_weight
+        strikes = heel_strikes(fz, traj.time, threshold=config.threshold_bw,
+                               min_cycle=config.min_cycle_s, min_swing=config.min_swing_s,
+                               alive=traj.alive)[0]
+        # the gait's stride lasts 1.1-1.2 s; the old rule left fragments of 0.44-0.70 s
+        assert len(strikes) >= 8
+        assert np.diff(strikes).min() > 1.0
+
+
 def test_normalise_cycles_is_exact_for_linear_and_periodic_signals():
     t = np.arange(0, 3.0, 0.001)
     x = np.stack([t, np.sin(2 * np.pi * (t - 0.25) / 1.1)], axis=-1)

@@ -31,6 +31,8 @@ class EvaluationConfig:
         body weight upward [BW].
       min_cycle_s: a strike closer than this to the previous accepted strike of the same
         foot is contact chatter and ignored [s].
+      min_swing_s: a strike must follow at least this long an unloaded foot (vertical GRF
+        below ``threshold_bw`` throughout); shorter dips are toe-off chatter [s].
       skip_cycles: complete gait cycles dropped at the start (transient).
       average_cycles: the complete cycles after those that are averaged.
       legs: reference leg: "right", "left" or "both" (cycles of both legs pooled; the
@@ -49,6 +51,7 @@ class EvaluationConfig:
 
     threshold_bw: float = 0.02
     min_cycle_s: float = 0.4
+    min_swing_s: float = 0.15
     skip_cycles: int = 2
     average_cycles: int = 5
     legs: str = "right"
@@ -185,6 +188,7 @@ def _fraction(value: Any, *, where: str, key: str, base_dir: Any) -> float:
 _PARSERS = {
     "threshold_bw": _fraction,
     "min_cycle_s": _positive_float,
+    "min_swing_s": _positive_float,
     "skip_cycles": _count(0),
     "average_cycles": _count(1),
     "legs": _legs,

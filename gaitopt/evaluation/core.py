@@ -181,7 +181,8 @@ def _emg_references(config: EvaluationConfig) -> dict[str, ReferenceCurve]:
 def _strikes(traj: Trajectory, side: str, config: EvaluationConfig) -> list[np.ndarray]:
     fz = traj.grf[:, :, _FOOT[side], 2] / traj.body_weight
     return heel_strikes(fz, traj.time, threshold=config.threshold_bw,
-                        min_cycle=config.min_cycle_s, alive=traj.alive)
+                        min_cycle=config.min_cycle_s, min_swing=config.min_swing_s,
+                        alive=traj.alive)
 
 
 def _used(strikes: np.ndarray, config: EvaluationConfig) -> np.ndarray:

@@ -8,37 +8,49 @@ __all__ = ["cycle_average", "heel_strikes", "normalise_cycles"]
 
 
 def heel_strikes(fz: np.ndarray, time: np.ndarray, *, threshold: float, min_cycle: float,
-                 alive: np.ndarray | None = None) -> list[np.ndarray]:
+                 min_swing: float = 0.0, alive: np.ndarray | None = None) -> list[np.ndarray]:
     """Heel-strike times of one foot: the vertical GRF crossing ``threshold`` upward.
 
-    The crossing time is interpolated linearly between the two samples around it. A
-    crossing less than ``min_cycle`` after the previous accepted one is contact chatter
-    and is dropped. Only pairs of consecutive alive samples are searched.
+    The crossing time is interpolated linearly between the two samples around it. Two rules
+    reject contact chatter: the foot must have been unloaded (below ``threshold``) without
+    a break for at least ``min_swing`` before the crossing, so a force that flickers around
+    the threshold at toe-off is not a new strike; and a crossing less than ``min_cycle``
+    after the previous accepted one is dropped. Only pairs of consecutive alive samples
+    are searched; a foot never loaded before a crossing counts as unloaded since the start.
 
     Args:
       fz: (K x T) vertical GRF of the foot [BW].
       time: (T) sample times [s].
       threshold: crossing level [BW], e.g. 0.02.
       min_cycle: shortest accepted interval between strikes [s].
+      min_swing: shortest unloaded time before an accepted strike [s].
       alive: (K x T) mask of simulated samples; all alive if None.
 
     Returns:
       K arrays of strike times [s], increasing.
 
-    >>> heel_strikes(np.array([[0, 0, 1, 1, 0, 0, 1, 0, 1.]]), np.arange(9.), threshold=.5,
-    ...              min_cycle=3)[0].tolist()
-    [1.5, 5.5]
+    >>> fz = np.array([[0, 0, 1, 1, 0, 1, 0, 0, 0, 1.]])
+    >>> heel_strikes(fz, np.arange(10.), threshold=.5, min_cycle=3)[0].tolist()
+    [1.5, 4.5, 8.5]
+    >>> heel_strikes(fz, np.arange(10.), threshold=.5, min_cycle=3, min_swing=2)[0].tolist()
+    [1.5, 8.5]
     """
     fz = np.atleast_2d(fz)
     ok = np.ones(fz.shape, bool) if alive is None else np.atleast_2d(alive).astype(bool)
-    up = (fz[:, :-1] < threshold) & (fz[:, 1:] >= threshold) & ok[:, :-1] & ok[:, 1:]
+    loaded = fz >= threshold
+    up = ~loaded[:, :-1] & loaded[:, 1:] & ok[:, :-1] & ok[:, 1:]
+    # index of the last loaded sample at or before each sample (-1: none yet)
+    idx = np.where(loaded, np.arange(fz.shape[1]), -1)
+    last_loaded = np.maximum.accumulate(idx, axis=1)
     out = []
     for k in range(fz.shape[0]):
         (j,) = np.nonzero(up[k])
         f0, f1 = fz[k, j], fz[k, j + 1]
         t = time[j] + (threshold - f0) / (f1 - f0) * (time[j + 1] - time[j])
+        prev = last_loaded[k, j]
+        unloaded = np.where(prev >= 0, time[j] - time[np.maximum(prev, 0)], np.inf)
         kept: list[float] = []
-        for tk in t:
+        for tk in t[unloaded >= min_swing]:
             if not kept or tk - kept[-1] >= min_cycle:
                 kept.append(float(tk))
         out.append(np.array(kept))
