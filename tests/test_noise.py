@@ -1,0 +1,46 @@
+"""Motor noise, initial perturbations and draws (gaitopt.noise)."""
+
+import numpy as np
+
+from gaitopt.noise import NoiseSpec, NoisyController, aggregate
+from gaitopt.simulation import ConstantController
+
+
+def _excitations(spec: NoiseSpec, draw: np.ndarray, nstep: int = 400, u: float = 0.5):
+    ctrl = NoisyController(ConstantController(len(draw), 22, u), spec, draw, nstep=nstep,
+                           nmuscle=22)
+    out = [ctrl.reset(None)[0]]
+    out += [ctrl.step(None)[0] for _ in range(nstep)]
+    return np.stack(out, axis=1)  # (K x T x 22)
+
+
+def test_motor_noise_is_proportional_and_clamped():
+    draw = np.array([0, 1])
+    u = _excitations(NoiseSpec(motor=0.01, draws=2), draw)
+    rel = (u - 0.5) / 0.5
+    assert abs(rel.std() - 0.01) < 0.0005  # 17,644 samples: SD of the SD estimate ~5e-5
+    assert abs(rel.mean()) < 0.0005
+    big = _excitations(NoiseSpec(motor=2.0, draws=2), draw)
+    assert big.min() == 0.01 and big.max() == 1.0
+
+
+def test_noise_depends_only_on_seed_and_draw():
+    spec = NoiseSpec(motor=0.01, draws=3, seed=7)
+    a = _excitations(spec, np.array([2, 0, 1, 0]))
+    b = _excitations(spec, np.array([0, 2]))
+    np.testing.assert_array_equal(a[1], a[3])  # same draw, same noise
+    np.testing.assert_array_equal(a[0], b[1])  # independent of the batch around it
+    assert not np.array_equal(a[0], a[1])
+    other = _excitations(NoiseSpec(motor=0.01, draws=3, seed=8), np.array([0]))
+    assert not np.array_equal(other[0], a[1])
+
+
+def test_no_noise_leaves_the_controller_alone():
+    u = _excitations(NoiseSpec(draws=2), np.array([0, 1]))
+    assert (u == 0.5).all()
+
+
+def test_aggregate_quantile_between_mean_and_worst():
+    v = np.array([1.0, 2.0, 3.0, 10.0, 0.0, 0.0, 0.0, 4.0])
+    np.testing.assert_allclose(aggregate(v, 4, "quantile", q=0.75), [4.75, 1.0])
+    np.testing.assert_allclose(aggregate(v, 4, "worst"), [10.0, 4.0])
