@@ -28,6 +28,7 @@ import numpy as np
 from gaitopt.errors import ScenarioError, did_you_mean
 from gaitopt.evaluation import EvaluationConfig, exptrack_cost
 from gaitopt.model import Model, active_force, force_length
+from gaitopt.noise import AGGREGATES, NoiseSpec
 from gaitopt.trajectory import Trajectory
 
 __all__ = ["ObjectiveConfig", "CRITERIA", "criteria", "fitness", "Fitness", "metabolic_power",
@@ -60,6 +61,10 @@ class ObjectiveConfig:
     failure_fitness: float = 1000.0  # a diverged simulation
     min_distance: float = 1.0  # m
     slow_twitch_ratio: float = 0.5
+    draws: int = 1  # simulations per candidate, each with its own noise (gaitopt.noise)
+    aggregate: str = "mean"  # of the draws' fitness: mean | worst | quantile
+    quantile: float = 0.75  # the quantile of `aggregate: quantile`
+    noise: NoiseSpec = NoiseSpec()  # `noise: {motor, motor_base, initial, seed}`
 
     @classmethod
     def from_mapping(cls, d: dict, *, where: str) -> ObjectiveConfig:
@@ -80,14 +85,58 @@ class ObjectiveConfig:
                 v = {c: float(w) for c, w in v.items()}
                 if k == "normalisation":
                     v = {**default_normalisation(), **v}
+            elif k in _DRAW_KEYS:
+                v = _DRAW_KEYS[k](v, f"{where}.{k}")
             elif isinstance(v, bool) or not isinstance(v, int | float):
                 raise ScenarioError(f"{where}.{k}: expected a number, got {v!r}")
             kw[k] = v
         out = cls(**kw)
+        out = dataclasses.replace(out, noise=dataclasses.replace(out.noise, draws=out.draws))
         missing = [c for c in out.weights if c != "ExpTrack" and c not in out.normalisation]
         if missing:
             raise ScenarioError(f"{where}.normalisation: no factor for {missing[0]}")
         return out
+
+
+def _draws(v: object, where: str) -> int:
+    if isinstance(v, bool) or not isinstance(v, int) or v < 1:
+        raise ScenarioError(f"{where}: expected an integer >= 1, got {v!r}")
+    return v
+
+
+def _aggregate(v: object, where: str) -> str:
+    if v not in AGGREGATES:
+        raise ScenarioError(f"{where}: unknown aggregate {v!r}; expected one of "
+                            f"{', '.join(AGGREGATES)}")
+    return str(v)
+
+
+def _quantile(v: object, where: str) -> float:
+    if isinstance(v, bool) or not isinstance(v, int | float) or not 0 <= v <= 1:
+        raise ScenarioError(f"{where}: expected a number between 0 and 1, got {v!r}")
+    return float(v)
+
+
+def _noise(v: object, where: str) -> NoiseSpec:
+    if not isinstance(v, dict):
+        raise ScenarioError(f"{where}: expected a mapping with keys motor, motor_base, "
+                            "initial, seed")
+    keys = ("motor", "motor_base", "initial", "seed")
+    kw = {}
+    for k, x in v.items():
+        if k not in keys:
+            raise ScenarioError(f"{where}.{k}: unknown key{did_you_mean(str(k), keys)}")
+        if k == "seed":
+            if isinstance(x, bool) or not isinstance(x, int) or x < 0:
+                raise ScenarioError(f"{where}.seed: expected an integer >= 0, got {x!r}")
+        elif (isinstance(x, bool) or not isinstance(x, int | float) or not math.isfinite(x)
+              or x < 0):
+            raise ScenarioError(f"{where}.{k}: expected a number >= 0, got {x!r}")
+        kw[k] = x if k == "seed" else float(x)
+    return NoiseSpec(**kw)
+
+
+_DRAW_KEYS = {"draws": _draws, "aggregate": _aggregate, "quantile": _quantile, "noise": _noise}
 
 
 def _alive_dt(traj: Trajectory) -> np.ndarray:

@@ -2,18 +2,22 @@
 
 `build_problem` compiles the model and the reflex table once; `Problem.simulate`
 runs any (K x P) batch of parameter vectors in one lockstep simulation, and
-`Problem.evaluate` turns it into the fitness the optimiser minimises.
+`Problem.evaluate` turns it into the fitness the optimiser minimises. With
+``objective.draws`` > 1 every candidate is simulated once per noise draw, as extra worlds of
+the same batch, and the draws' fitness is aggregated (gaitopt.noise).
 """
 
 from __future__ import annotations
 
 import dataclasses
 
+import mujoco
 import numpy as np
 
 from gaitopt.controller import ReflexController, ReflexTable, build_table
 from gaitopt.errors import ScenarioError
 from gaitopt.model import Model, load_model
+from gaitopt.noise import NoisyController, aggregate, initial_perturbation
 from gaitopt.objectives import Fitness, fitness
 from gaitopt.params import ParamSpec, read_par
 from gaitopt.scenario import Scenario, check_dof_names
@@ -33,10 +37,19 @@ class Problem:
     params: ParamSpec  # the table's parameters, with an init file applied
     skipped: tuple[str, ...]  # names in the init file that the scenario does not have
 
-    def initial_qpos(self, theta: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        """Initial (qpos, qvel) for each parameter vector, (K x nv) each."""
+    def initial_qpos(self, theta: np.ndarray, draw: np.ndarray | None = None
+                     ) -> tuple[np.ndarray, np.ndarray]:
+        """Initial (qpos, qvel) for each parameter vector, (K x nv) each.
+
+        ``draw`` (K) gives each world's noise draw for the initial-state perturbation.
+        """
         ist = self.scenario.initial_state
         offsets = np.zeros((theta.shape[0], self.model.mj.nv))
+        noise = self.scenario.objective.noise
+        if noise.initial > 0:
+            m = self.model.mj
+            hinges = m.jnt_dofadr[m.jnt_type == mujoco.mjtJoint.mjJNT_HINGE]
+            offsets += initial_perturbation(noise, _draws(draw, len(theta)), hinges, m.nv)
         for j, ix in enumerate(self.table.offset_params):
             if ix >= 0:
                 offsets[:, j] = theta[:, ix]
@@ -46,8 +59,13 @@ class Problem:
         return initial_state(self.model, ist.positions, ist.velocities, theta.shape[0], offsets)
 
     def simulate(self, theta: np.ndarray, *, duration: float | None = None,
-                 record_rate: float | None = None) -> Trajectory:
-        """Simulate K parameter vectors (K x P) in one batch."""
+                 record_rate: float | None = None, draw: np.ndarray | None = None
+                 ) -> Trajectory:
+        """Simulate K parameter vectors (K x P) in one batch.
+
+        ``draw`` (K) is each world's noise draw (default 0); without noise in the
+        objective it changes nothing.
+        """
         theta = np.atleast_2d(np.asarray(theta, float))
         if theta.shape[1] != len(self.params):
             raise ScenarioError(f"simulate(): params: trailing dimension must be "
@@ -57,7 +75,12 @@ class Problem:
                    if v is not None}
         sim = dataclasses.replace(sim, **changes) if changes else sim
         ctrl = ReflexController(self.model, self.table, theta, control_rate=sim.control_rate)
-        qpos, qvel = self.initial_qpos(theta)
+        noise = self.scenario.objective.noise
+        if noise.motor > 0 or noise.motor_base > 0:
+            ctrl = NoisyController(ctrl, noise, _draws(draw, len(theta)),
+                                   nstep=round(sim.duration * sim.control_rate),
+                                   nmuscle=self.model.nmuscle)
+        qpos, qvel = self.initial_qpos(theta, draw)
         return simulate(self.model, ctrl, qpos, qvel, config=sim)
 
     def fitness(self, traj: Trajectory) -> Fitness:
@@ -66,11 +89,28 @@ class Problem:
                        evaluation=scn.evaluation)
 
     def evaluate(self, theta: np.ndarray) -> tuple[np.ndarray, np.ndarray, dict[str, np.ndarray]]:
-        """The optimiser's callable: (cost (K,), failed (K,), extras of (K,) arrays)."""
-        fit = self.fitness(self.simulate(theta))
-        extras = {"speed": fit.speed, "end_time": fit.end_time, "fell": fit.fell,
+        """The optimiser's callable: (cost (K,), failed (K,), extras of (K,) arrays).
+
+        With N draws the K candidates run as K x N worlds (candidate-major). The cost is
+        the scenario's aggregate of the draws; a candidate failed if every draw
+        diverged; the extras are means over the draws (``fell``: the fraction that fell).
+        """
+        theta = np.atleast_2d(np.asarray(theta, float))
+        obj = self.scenario.objective
+        n = obj.draws
+        fit = self.fitness(self.simulate(np.repeat(theta, n, axis=0),
+                                         draw=np.tile(np.arange(n), len(theta))))
+        extras = {"speed": fit.speed, "end_time": fit.end_time, "fell": fit.fell.astype(float),
                   **{f"J.{k}": v for k, v in fit.terms.items()}}
-        return fit.total, fit.diverged, extras
+        if n == 1:  # unchanged layout and dtypes for the noise-free objective
+            return fit.total, fit.diverged, {**extras, "fell": fit.fell}
+        cost = aggregate(fit.total, n, obj.aggregate, q=obj.quantile)
+        failed = fit.diverged.reshape(-1, n).all(axis=1)
+        return cost, failed, {k: v.reshape(-1, n).mean(axis=1) for k, v in extras.items()}
+
+
+def _draws(draw: np.ndarray | None, k: int) -> np.ndarray:
+    return np.zeros(k, int) if draw is None else np.asarray(draw, int)
 
 
 def build_problem(scenario: Scenario, *, init_file: str | None = None,

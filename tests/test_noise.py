@@ -44,3 +44,26 @@ def test_aggregate_quantile_between_mean_and_worst():
     v = np.array([1.0, 2.0, 3.0, 10.0, 0.0, 0.0, 0.0, 4.0])
     np.testing.assert_allclose(aggregate(v, 4, "quantile", q=0.75), [4.75, 1.0])
     np.testing.assert_allclose(aggregate(v, 4, "worst"), [10.0, 4.0])
+
+
+def test_draws_are_extra_worlds_and_reproduce():
+    from gaitopt.params import read_par
+    from gaitopt.problem import build_problem
+    from gaitopt.scenario import load_scenario
+    from tests.conftest import SCENARIO, SHIPPED
+
+    over = ["simulation.duration=2.0"]
+    plain = build_problem(load_scenario(SCENARIO, over))
+    noisy = build_problem(load_scenario(SCENARIO, [
+        *over, "objective.draws=3", "objective.aggregate=worst",
+        "objective.noise={motor: 0.05, initial: 0.002, seed: 1}"]))
+    par = read_par(SHIPPED / "best.par")
+    theta = np.array([par.best[n] for n in plain.params.names])[None]
+    cost0 = plain.evaluate(theta)[0]
+    # the three draws, each simulated alone, and the aggregate over them
+    single = [noisy.fitness(noisy.simulate(theta, draw=np.array([d]))).total[0]
+              for d in range(3)]
+    cost, failed, extras = noisy.evaluate(np.repeat(theta, 2, axis=0))
+    np.testing.assert_array_equal(cost, [max(single)] * 2)
+    assert len(set(single)) == 3 and cost0 not in single
+    assert failed.tolist() == [False, False] and extras["speed"].shape == (2,)
