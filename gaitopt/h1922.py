@@ -16,7 +16,7 @@ from __future__ import annotations
 import math
 import sys
 
-__all__ = ["MUSCLES", "build_xml", "GROUND_CONTACT", "TIMESTEP"]
+__all__ = ["MUSCLES", "build_xml", "GROUND_CONTACT", "TIMESTEP", "OPTIONS"]
 
 # Engine settings, chosen by measurement (README "Model"): implicitfast at 2.5 ms gives two
 # physics substeps per 5 ms (200 Hz) control step.
@@ -24,6 +24,17 @@ TIMESTEP = 0.0025
 # Contact softness: a soft onset that reaches ~4-5 mm rest penetration under body
 # weight, as Hyfydy's Hunt-Crossley spheres (k = 11006.4) do (README "Contact").
 GROUND_CONTACT = {"solref": "0.01 1", "solimp": "0 0.95 0.01", "friction": "0.9 0.005 0.0001"}
+# Hyfydy-like contact (option `contact: hunt_crossley`): explicit sphere-ground pairs whose
+# soft-constraint parameters were fitted to Hunt-Crossley k = 5503.2, c = 1 and to the
+# Hollars creep slope (docs/physics.md "Contact"; gaitopt/contact.py measures them).
+HC_CONTACT = {"solref": "0.0175 0.45", "solimp": "0 0.95 0.02", "solreffriction": "0.5 1",
+              "friction": "0.9 0.9 0.005 0.0001 0.0001"}
+# Named model options (scenario `model: {name: h1922, muscles: ..., contact: ...}`); the
+# first value of each is the default, today's model bit for bit.
+OPTIONS = {"muscles": ("rigid", "compliant"), "contact": ("mujoco", "hunt_crossley")}
+# Compliant muscle (gaitopt/muscle.py): activation time constants and minimum excitation
+ACTIVATION = (0.01, 0.04)
+MIN_EXCITATION = 0.01
 
 # body: (mass kg, principal inertia Ixx Iyy Izz about the COM (facts frame),
 #        COM relative to the parent joint (facts frame; the pelvis frame is its COM))
@@ -178,7 +189,16 @@ def _leg(side: str, ind: str) -> str:
 {ind}</body>""", sites["pelvis"], com
 
 
-def _tendons_and_muscles() -> tuple[str, str]:
+def _compliant_muscle(name: str, fmax: float, lopt: float, lslack: float, pen: float) -> str:
+    from gaitopt.muscle import MAGIC
+    prm = (fmax, lopt, lslack, pen, MUSCLE_SHAPE["vmax"], *ACTIVATION, FIBER_DAMPING,
+           MIN_EXCITATION, MAGIC)
+    return (f'  <general name="{name}" tendon="{name}" dyntype="user" actdim="2" gaintype="fixed" '
+            f'gainprm="0" biastype="user" dynprm="{" ".join(f"{x:.10g}" for x in prm)}" '
+            f'ctrlrange="{MIN_EXCITATION} 1" user="{fmax} {pen}"/>')
+
+
+def _tendons_and_muscles(compliant: bool = False) -> tuple[str, str]:
     tendons, muscles = [], []
     sh = MUSCLE_SHAPE
     r0, r1 = OPERATING_RANGE
@@ -191,8 +211,13 @@ def _tendons_and_muscles() -> tuple[str, str]:
                     els.append(f'    <geom geom="knee_wrap_{s}" sidesite="knee_side_{s}"/>')
                 else:
                     els.append(f'    <site site="{m}_{s}_{i}"/>')
-            tendons.append(f'  <spatial name="{m}_{s}" damping="{damping:.6g}">\n'
+            # the compliant fibre carries its own damping; the rigid one lives on the path
+            damp = "" if compliant else f' damping="{damping:.6g}"'
+            tendons.append(f'  <spatial name="{m}_{s}"{damp}>\n'
                            + "\n".join(els) + "\n  </spatial>")
+            if compliant:
+                muscles.append(_compliant_muscle(f"{m}_{s}", fmax, lopt, lslack, pen))
+                continue
             lr = (lslack + r0 * lopt, lslack + r1 * lopt)
             muscles.append(
                 f'  <muscle name="{m}_{s}" class="muscle" tendon="{m}_{s}" force="{fmax * math.cos(pen):.10g}" '
@@ -217,11 +242,34 @@ def _limit_actuators() -> str:
     return "\n".join(out)
 
 
-def build_xml() -> str:
-    """The MJCF text of the H1922-like model."""
+def _contact_pairs() -> str:
+    c = HC_CONTACT
+    return "\n".join(
+        f'    <pair geom1="ground" geom2="{g}_{s}" condim="3" friction="{c["friction"]}" '
+        f'solref="{c["solref"]}" solimp="{c["solimp"]}" solreffriction="{c["solreffriction"]}"/>'
+        for s in ("r", "l") for g in SPHERES)
+
+
+def check_options(options: dict[str, str], where: str = "model") -> dict[str, str]:
+    """Fill in defaults; an unknown option or value raises ValueError naming the choices."""
+    out = {k: v[0] for k, v in OPTIONS.items()}
+    for k, v in options.items():
+        if k not in OPTIONS:
+            raise ValueError(f"{where}.{k}: unknown model option (valid: {', '.join(OPTIONS)})")
+        if v not in OPTIONS[k]:
+            raise ValueError(f"{where}.{k}: unknown value '{v}' (valid: {', '.join(OPTIONS[k])})")
+        out[k] = v
+    return out
+
+
+def build_xml(muscles: str = "rigid", contact: str = "mujoco") -> str:
+    """The MJCF text of the H1922-like model with the named options (OPTIONS)."""
+    check_options({"muscles": muscles, "contact": contact})
     legs = {s: _leg(s, "      ") for s in ("r", "l")}
     pelvis_sites = "\n      ".join(legs["r"][1] + legs["l"][1])
-    tendons, muscles = _tendons_and_muscles()
+    tendons, muscles = _tendons_and_muscles(compliant=muscles == "compliant")
+    hc = contact == "hunt_crossley"
+    pairs = f"  <contact>\n{_contact_pairs()}\n  </contact>\n" if hc else ""
     head = _mj(_add(HEAD, BODIES["torso"][2]))
     lumbar = _mj(LUMBAR)
     lumbar_torso = _mj(BODIES["torso"][2])
@@ -251,7 +299,7 @@ def build_xml() -> str:
   </asset>
   <worldbody>
     <light name="sun" pos="0 0 4" dir="0 0 -1" directional="true"/>
-    <geom name="ground" type="plane" size="0 0 1" contype="1" conaffinity="2" condim="3"
+    <geom name="ground" type="plane" size="0 0 1" contype="{0 if hc else 1}" conaffinity="{0 if hc else 2}" condim="3"
           friction="{GROUND_CONTACT["friction"]}" material="grid"/>
     <body name="pelvis" pos="0 0 0">
       <camera name="side" mode="trackcom" pos="0.5 -3 1.0" xyaxes="1 0 0 0 0.3 1"/>
@@ -277,7 +325,7 @@ def build_xml() -> str:
       </body>
     </body>
   </worldbody>
-  <tendon>
+{pairs}  <tendon>
 {tendons}
   </tendon>
   <actuator>
@@ -308,4 +356,5 @@ def build_xml() -> str:
 
 
 if __name__ == "__main__":
-    sys.stdout.write(build_xml())
+    # python -m gaitopt.h1922 [muscles=compliant] [contact=hunt_crossley]
+    sys.stdout.write(build_xml(**dict(a.split("=", 1) for a in sys.argv[1:])))

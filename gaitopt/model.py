@@ -21,7 +21,7 @@ from gaitopt.errors import DataError, ModelError
 __all__ = [
     "Model", "load_model", "read_zml_state", "default_init_state", "model_facts",
     "set_pose", "SIDES", "MUSCLE_BASE_NAMES", "force_length", "force_velocity",
-    "force_passive", "muscle_shape", "active_force",
+    "force_passive", "muscle_shape", "active_force", "model_xml",
 ]
 
 SIDES = ("r", "l")
@@ -57,6 +57,8 @@ class Model:
     foot_bodies: np.ndarray  # (2,) body ids of calcn_r, calcn_l
     sensor: dict[str, slice]
     leg_length: float  # SCONE Leg: sum of body-origin (COM) distances femur-tibia-foot [m]
+    options: dict = dataclasses.field(default_factory=dict)  # named h1922 options, if any
+    compliant: bool = False  # muscles are gaitopt.muscle compliant-tendon actuators
 
     @property
     def body_weight(self) -> float:
@@ -73,10 +75,35 @@ class Model:
         return self.muscle_names.index(name)
 
 
-def _compile(source: str | Path) -> tuple[mujoco.MjModel, str]:
+def _options(source: str | Path | dict) -> tuple[str | Path, dict[str, str]]:
+    """Split a model spec (a name/path, or {name: h1922, muscles: ..., contact: ...})."""
+    if not isinstance(source, dict):
+        return source, {}
+    opts = {k: v for k, v in source.items() if k != "name"}
+    name = source.get("name", "h1922")
+    if opts and str(name) != "h1922":
+        raise ModelError(f"model.{next(iter(opts))}: options apply only to the built-in "
+                         f"'h1922' (got name '{name}')")
+    from gaitopt import h1922
+    try:
+        full = h1922.check_options(opts)
+    except ValueError as e:
+        raise ModelError(str(e)) from None
+    return name, {k: v for k, v in full.items() if v != h1922.OPTIONS[k][0]}
+
+
+def model_xml(model: Model) -> str:
+    """The MJCF text a model was compiled from (results folders keep a copy)."""
+    if model.source == "h1922":
+        from gaitopt.h1922 import build_xml
+        return build_xml(**model.options)
+    return Path(model.source).read_text()
+
+
+def _compile(source: str | Path, options: dict | None = None) -> tuple[mujoco.MjModel, str]:
     if str(source) == "h1922":
         from gaitopt import h1922
-        return mujoco.MjModel.from_xml_string(h1922.build_xml()), "h1922"
+        return mujoco.MjModel.from_xml_string(h1922.build_xml(**(options or {}))), "h1922"
     path = Path(source)
     if not path.is_file():
         raise ModelError(f"{path}: model file not found (use 'h1922' for the built-in model)")
@@ -87,15 +114,23 @@ def _compile(source: str | Path) -> tuple[mujoco.MjModel, str]:
         raise ModelError(f"{path}: malformed model: {first}") from None
 
 
-def load_model(source: str | Path = "h1922") -> Model:
-    """Compile an MJCF path, or 'h1922' for the built-in model; resolve its names."""
-    m, src = _compile(source)
+def load_model(source: str | Path | dict = "h1922") -> Model:
+    """Compile an MJCF path, or 'h1922' for the built-in model; resolve its names.
+
+    source may also be a mapping {name: h1922, muscles: rigid|compliant,
+    contact: mujoco|hunt_crossley} (gaitopt.h1922.OPTIONS; the first value is the default).
+    """
+    from gaitopt import muscle as hill
+    source, options = _options(source)
+    m, src = _compile(source, options)
     where = src
     names = lambda obj, n: tuple(mujoco.mj_id2name(m, obj, i) for i in range(n))  # noqa: E731
     dof_names = names(mujoco.mjtObj.mjOBJ_JOINT, m.njnt)
     act_names = names(mujoco.mjtObj.mjOBJ_ACTUATOR, m.nu)
+    user = mujoco.mjtDyn.mjDYN_USER
     muscle_ids = np.array([i for i in range(m.nu) if m.actuator_dyntype[i]
-                           == mujoco.mjtDyn.mjDYN_MUSCLE], dtype=int)
+                           == mujoco.mjtDyn.mjDYN_MUSCLE or (m.actuator_dyntype[i] == user
+                           and m.actuator_dynprm[i, 9] == hill.MAGIC)], dtype=int)
     if len(muscle_ids) == 0:
         raise ModelError(f"{where}: model has no muscle actuators")
     try:
@@ -115,12 +150,18 @@ def load_model(source: str | Path = "h1922") -> Model:
         raise ModelError(f"{where}: model lacks bodies calcn_r/calcn_l")
     limit_ids = np.array([i for i, n in enumerate(act_names) if n.startswith("limit_")], int)
     limit_dofs = m.jnt_dofadr[m.actuator_trnid[limit_ids, 0]] if len(limit_ids) else limit_ids
-    lr = m.actuator_lengthrange[muscle_ids]
-    rng = m.actuator_gainprm[muscle_ids, :2]
-    lopt = (lr[:, 1] - lr[:, 0]) / (rng[:, 1] - rng[:, 0])
-    lslack = lr[:, 0] - rng[:, 0] * lopt
-    pennation = m.actuator_user[muscle_ids, 1] if m.nuser_actuator >= 2 else 0 * lopt
-    fmax = m.actuator_gainprm[muscle_ids, 2] / np.cos(pennation)
+    compliant = hill.is_compliant(m, muscle_ids)
+    if compliant:
+        hill.install()
+        prm = hill.params(m, muscle_ids)
+        fmax, lopt, lslack, pennation = prm[:, 0], prm[:, 1], prm[:, 2], prm[:, 3]
+    else:
+        lr = m.actuator_lengthrange[muscle_ids]
+        rng = m.actuator_gainprm[muscle_ids, :2]
+        lopt = (lr[:, 1] - lr[:, 0]) / (rng[:, 1] - rng[:, 0])
+        lslack = lr[:, 0] - rng[:, 0] * lopt
+        pennation = m.actuator_user[muscle_ids, 1] if m.nuser_actuator >= 2 else 0 * lopt
+        fmax = m.actuator_gainprm[muscle_ids, 2] / np.cos(pennation)
     d = mujoco.MjData(m)
     mujoco.mj_kinematics(m, d)
     femur, tibia = (mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_BODY, b) for b in ("femur_r",
@@ -133,7 +174,7 @@ def load_model(source: str | Path = "h1922") -> Model:
                  limit_ids=limit_ids, limit_dofs=np.asarray(limit_dofs, int), fmax=fmax,
                  lopt=lopt, lslack=lslack, pennation=pennation,
                  body_mass=float(m.body_mass.sum()), foot_bodies=foot, sensor=sensor,
-                 leg_length=float(leg))
+                 leg_length=float(leg), options=options, compliant=compliant)
 
 
 _ZML_BLOCK = re.compile(r"(\w+)\s*\{([^}]*)\}")
