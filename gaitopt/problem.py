@@ -88,6 +88,13 @@ class Problem:
         return fitness(self.model, traj, config=scn.objective, duration=scn.simulation.duration,
                        evaluation=scn.evaluation)
 
+    def draw_fitness(self, theta: np.ndarray) -> Fitness:
+        """Fitness of every (candidate, draw) world: K x N worlds, candidate-major."""
+        theta = np.atleast_2d(np.asarray(theta, float))
+        n = self.scenario.objective.draws
+        return self.fitness(self.simulate(np.repeat(theta, n, axis=0),
+                                          draw=np.tile(np.arange(n), len(theta))))
+
     def evaluate(self, theta: np.ndarray) -> tuple[np.ndarray, np.ndarray, dict[str, np.ndarray]]:
         """The optimiser's callable: (cost (K,), failed (K,), extras of (K,) arrays).
 
@@ -95,11 +102,9 @@ class Problem:
         the scenario's aggregate of the draws; a candidate failed if every draw
         diverged; the extras are means over the draws (``fell``: the fraction that fell).
         """
-        theta = np.atleast_2d(np.asarray(theta, float))
         obj = self.scenario.objective
         n = obj.draws
-        fit = self.fitness(self.simulate(np.repeat(theta, n, axis=0),
-                                         draw=np.tile(np.arange(n), len(theta))))
+        fit = self.draw_fitness(theta)
         extras = {"speed": fit.speed, "end_time": fit.end_time, "fell": fit.fell.astype(float),
                   **{f"J.{k}": v for k, v in fit.terms.items()}}
         if n == 1:  # unchanged layout and dtypes for the noise-free objective

@@ -16,6 +16,7 @@ from pathlib import Path
 
 import numpy as np
 
+from gaitopt.noise import aggregate
 from gaitopt.optimiser import GenerationLog, LockstepCMA, StopReason
 from gaitopt.params import write_par
 from gaitopt.problem import Problem, build_problem
@@ -102,6 +103,15 @@ def finish(problem: Problem, opt: LockstepCMA, folder: Path) -> dict:
         "skipped_init_names": list(problem.skipped),
         "out_dir": str(folder),
     }
+    obj = problem.scenario.objective
+    if obj.draws > 1:  # the optimiser's fitness aggregates the draws; the trajectory is draw 0
+        fd = problem.draw_fitness(x[None])
+        summary["fitness"] = float(aggregate(fd.total, obj.draws, obj.aggregate,
+                                             q=obj.quantile)[0])
+        summary["draws"] = {"n": obj.draws, "aggregate": obj.aggregate,
+                            "fitness": fd.total.tolist(), "end_time": fd.end_time.tolist(),
+                            "fell": fd.fell.tolist(), "trajectory": "draw 0"}
+    summary["simulations"] = summary["evaluations"] * obj.draws
     if not math.isclose(summary["fitness"], opt.best_f[s], rel_tol=1e-9, abs_tol=1e-9):
         summary["note"] = "re-simulated fitness differs from the optimiser's record"
     write_text(folder / "summary.json", json.dumps(summary, indent=2) + "\n")

@@ -67,3 +67,24 @@ def test_draws_are_extra_worlds_and_reproduce():
     np.testing.assert_array_equal(cost, [max(single)] * 2)
     assert len(set(single)) == 3 and cost0 not in single
     assert failed.tolist() == [False, False] and extras["speed"].shape == (2,)
+
+
+def test_run_with_draws_books_the_draws_and_reproduces(tmp_path):
+    import json
+    import subprocess
+    import sys
+
+    from tests.conftest import SCENARIO, SHIPPED
+    r = subprocess.run(
+        [sys.executable, "-m", "gaitopt.cli", "run", str(SCENARIO), "--seeds", "1",
+         "--generations", "2", "--init", str(SHIPPED / "best.par"),
+         "--set", "simulation.duration=1.0", "--set", "optimizer.popsize=4",
+         "--set", "optimizer.sigma=0.03", "--set", "optimizer.init_use_best=true",
+         "--set", "objective.draws=2", "--set", "objective.noise={motor: 0.01}",
+         "--out", "a", "--json"], capture_output=True, text=True, cwd=tmp_path, timeout=300)
+    assert r.returncode == 0, r.stderr
+    s = json.loads(r.stdout.splitlines()[-1])
+    assert "note" not in s  # the re-simulated draws give the optimiser's fitness
+    assert s["draws"]["n"] == 2 and len(s["draws"]["fitness"]) == 2
+    assert s["fitness"] == sum(s["draws"]["fitness"]) / 2
+    assert s["simulations"] == 2 * s["evaluations"] == 2 * 2 * 4

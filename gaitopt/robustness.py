@@ -1,0 +1,73 @@
+"""How robust is a gait: one parameter vector simulated under fresh noise, all draws in one batch.
+
+`check` answers the three questions of a robust gait (issue 12): does it keep walking well
+beyond its horizon (no noise, a long duration), does it survive motor noise (N draws of
+proportional motor noise, with seeds the optimisation never saw), and how sensitive is it
+to its own parameters (N draws of a relative perturbation of every parameter). A draw
+"walks" when it neither falls nor diverges before the end of the simulation.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+
+import numpy as np
+
+from gaitopt.noise import NoiseSpec
+from gaitopt.problem import Problem
+
+__all__ = ["CHECK_SEED", "RobustnessResult", "check"]
+
+CHECK_SEED = 1_000_003  # noise seed of the check: unlike any optimisation's default (0)
+
+
+@dataclasses.dataclass(frozen=True)
+class RobustnessResult:
+    """The draws of one check, each (N,)."""
+
+    duration: float
+    motor_noise: float
+    param_noise: float
+    seed: int
+    end_time: np.ndarray
+    walked: np.ndarray
+    speed: np.ndarray
+    fitness: np.ndarray
+
+    def summary(self) -> dict:
+        n, k = len(self.walked), int(self.walked.sum())
+        return {"draws": n, "walked": k, "duration": self.duration,
+                "motor_noise": self.motor_noise, "param_noise": self.param_noise,
+                "seed": self.seed, "end_time": self.end_time.tolist(),
+                "median_end_time": float(np.median(self.end_time)),
+                "speed": self.speed.tolist(), "fitness": self.fitness.tolist()}
+
+
+def check(problem: Problem, theta: np.ndarray, *, duration: float, draws: int = 1,
+          motor_noise: float = 0.0, param_noise: float = 0.0,
+          seed: int = CHECK_SEED) -> RobustnessResult:
+    """Simulate ``draws`` noisy copies of ``theta`` (P) for ``duration`` seconds.
+
+    Motor noise replaces the scenario's own objective noise (proportional SD
+    ``motor_noise``, draws seeded from ``seed``). ``param_noise`` multiplies every
+    parameter by (1 + param_noise x N(0, 1)), clipped to its bounds; draw 0 of a check
+    without noise is the unperturbed gait.
+    """
+    scn = problem.scenario
+    noise = NoiseSpec(motor=motor_noise, seed=seed, draws=draws)
+    objective = dataclasses.replace(scn.objective, noise=noise, draws=draws)
+    sim = dataclasses.replace(scn.simulation, duration=duration)
+    prob = dataclasses.replace(problem, scenario=dataclasses.replace(scn, objective=objective,
+                                                                     simulation=sim))
+    X = np.repeat(np.asarray(theta, float)[None], draws, axis=0)
+    if param_noise > 0:
+        z = np.random.default_rng(np.random.SeedSequence(seed, spawn_key=(2,))).standard_normal(
+            X.shape)
+        spec = problem.params
+        X = np.clip(X * (1.0 + param_noise * z), spec.lower, spec.upper)
+    traj = prob.simulate(X, draw=np.arange(draws))
+    fit = prob.fitness(traj)
+    walked = ~traj.fell & ~traj.diverged
+    return RobustnessResult(duration=duration, motor_noise=motor_noise, param_noise=param_noise,
+                            seed=seed, end_time=traj.end_time.copy(), walked=walked,
+                            speed=fit.speed, fitness=fit.total)
