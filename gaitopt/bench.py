@@ -1,129 +1,189 @@
-"""`gaitopt bench`: wall time per 10 s of simulated gait, engine limit vs closed loop.
+"""`gaitopt bench`: the cost of simulating walking worlds, engine against closed loop.
 
-(a) engine limit: the same worlds stepped open loop inside one `Batch.step` call
-per measurement (no Python per step); (b) `simulation.simulate` closed loop with a
-trivial (constant) controller; (c) the same with the full reflex controller of
-`scenarios/h1922_gait.yaml`. Worlds never stop on a fall here (fall_fraction 0),
-so every measurement steps every world for the whole time. Figures are per world:
-wall seconds x 10 / simulated seconds / K.
+Every measurement runs `Problem.simulate` of the shipped scenario on K copies of
+the shipped gait (`results/h1922_gait/stage9_10s/best.par`), each with a small
+jitter of its parameters, so the worlds walk and stay alive, as the good part of
+a CMA-ES population does. While it runs, the time spent inside `Batch.step` (the
+engine) and inside the controller's `step` is summed; the rest is observation,
+recording and the loop. CPU use is (user + sys) / wall of the process.
+
+The measurement uses only the public API (`load_scenario`, `build_problem`,
+`Problem.simulate`), so `--baseline DIR` runs the very same code against another
+source checkout (e.g. `git archive <commit> | tar -x -C DIR`) in a subprocess,
+interleaved with this one: before and after then come from one run. `--baseline
+F.json` compares with an earlier `gaitopt bench --json` instead. docs/performance.md
+explains how to read the numbers.
 """
 
 from __future__ import annotations
 
+import dataclasses
 import json
-import math
 import os
+import subprocess
+import sys
 import time
 from pathlib import Path
 
-import mujoco
-import mujoco.batch
-import numpy as np
+__all__ = ["measure", "run_bench", "format_bench"]
 
-from gaitopt.errors import DataError
-from gaitopt.model import Model, default_init_state, load_model
-from gaitopt.simulation import (
-    BatchViews,
-    ConstantController,
-    SimConfig,
-    initial_state,
-    place_on_ground,
-    simulate,
-)
-
-__all__ = ["run_bench", "format_bench"]
-
-SCENARIO = Path(__file__).resolve().parents[1] / "scenarios" / "h1922_gait.yaml"
+ROOT = Path(__file__).resolve().parents[1]
+SCENARIO = "scenarios/h1922_gait.yaml"
+GAIT = "results/h1922_gait/stage9_10s/best.par"
+METHOD = "walking-worlds-v1"
 
 
-def _engine(model: Model, qpos: np.ndarray, qvel: np.ndarray, seconds: float) -> float:
-    """Open-loop wall time: the same start as `simulate`, then all steps in one C call."""
-    m = model.mj
-    b = mujoco.batch.Batch(m, nsim=len(qpos), nthread=0, persistent=True)
-    b.reset()
-    bound = BatchViews(b)
-    q = qpos.copy()
-    q[:, model.dof("pelvis_ty")] = place_on_ground(b, bound, model, q, 1.0)
-    bound.qpos[:], bound.qvel[:] = q, qvel
-    bound.act[:, m.actuator_actadr[model.muscle_ids]] = 0.01
-    bound.ctrl[:, model.muscle_ids] = 0.01
-    b.forward()
-    n = round(seconds / m.opt.timestep)
-    t0 = time.perf_counter()
-    b.step(nstep=n)
-    return time.perf_counter() - t0
+class _Timer:
+    """Wall seconds summed over calls of the wrapped functions."""
+
+    def __init__(self) -> None:
+        self.engine = self.controller = 0.0
+
+    def wrap(self, fn, field: str):  # noqa: ANN001, ANN202
+        def timed(*a, **kw):  # noqa: ANN002, ANN003, ANN202
+            t0 = time.perf_counter()
+            try:
+                return fn(*a, **kw)
+            finally:
+                setattr(self, field, getattr(self, field) + time.perf_counter() - t0)
+        return timed
 
 
-def _closed(model: Model, qpos: np.ndarray, qvel: np.ndarray, seconds: float,
-            controller: object) -> float:
-    cfg = SimConfig(duration=seconds, fall_fraction=0.0)
-    t0 = time.perf_counter()
-    simulate(model, controller, qpos, qvel, config=cfg)  # type: ignore[arg-type]
-    return time.perf_counter() - t0
+def measure(K: int, *, seconds: float, nthread: int, jitter: float = 1e-3,
+            root: Path | None = None) -> dict:
+    """Simulate K jittered copies of the shipped gait for `seconds`; the timings."""
+    import mujoco.batch
+    import numpy as np
 
-
-def _reflex(K: int):  # noqa: ANN202
-    from gaitopt.controller import ReflexController
+    import gaitopt.controller as ctl
+    from gaitopt.params import read_par
     from gaitopt.problem import build_problem
     from gaitopt.scenario import load_scenario
-    problem = build_problem(load_scenario(SCENARIO))
-    theta = np.tile(problem.params.mean, (K, 1))
-    q, v = problem.initial_qpos(theta)
-    return problem.model, ReflexController(problem.model, problem.table, theta,
-                                           control_rate=200.0), q, v
+
+    root = root or ROOT
+    problem = build_problem(load_scenario(root / SCENARIO))
+    par = read_par(root / GAIT)
+    spec = problem.params
+    theta0 = np.array([par.best.get(n, m) for n, m in zip(spec.names, spec.mean)])
+    noise = np.random.default_rng(K).standard_normal((K, len(theta0)))
+    noise[0] = 0.0  # world 0 is the shipped gait itself
+    theta = theta0 + jitter * np.asarray(spec.std) * noise
+    sim = dataclasses.replace(problem.scenario.simulation, duration=seconds, nthread=nthread)
+    problem = dataclasses.replace(problem, scenario=dataclasses.replace(problem.scenario,
+                                                                        simulation=sim))
+    timer = _Timer()
+    saved = mujoco.batch.Batch, ctl.ReflexController.step
+
+    class TimedBatch(saved[0]):
+        step = timer.wrap(saved[0].step, "engine")
+
+    mujoco.batch.Batch = TimedBatch
+    ctl.ReflexController.step = timer.wrap(saved[1], "controller")
+    try:
+        problem.simulate(theta[:1], duration=0.05)  # warm-up (compilation, caches)
+        timer.engine = timer.controller = 0.0
+        cpu0, t0 = os.times(), time.perf_counter()
+        traj = problem.simulate(theta)
+        wall, cpu1 = time.perf_counter() - t0, os.times()
+    finally:
+        mujoco.batch.Batch, ctl.ReflexController.step = saved
+    world_s, sim_dt = K * seconds, problem.model.mj.opt.timestep
+    cores = nthread or os.cpu_count() or 1
+    return {"worlds": K, "nthread": nthread, "simulated_s": seconds,
+            "alive": int(traj.alive[:, -1].sum()),
+            "engine_s": timer.engine, "controller_s": timer.controller,
+            "other_s": wall - timer.engine - timer.controller, "total_s": wall,
+            "us_per_world_step_engine": 1e6 * timer.engine / world_s * sim_dt,
+            "realtime_per_core_engine": world_s / (timer.engine * cores),
+            "realtime_per_core": world_s / (wall * cores),
+            "ratio_total_engine": wall / timer.engine,
+            "cpu_use": (cpu1.user + cpu1.system - cpu0.user - cpu0.system) / wall,
+            "load": os.getloadavg()[0]}
 
 
-def _read_baseline(path: Path) -> dict[int, dict]:
-    """Rows of an earlier `gaitopt bench --json` output, by world count."""
+def _measure_elsewhere(src: Path, K: int, nthreads: list[int], seconds: float) -> list[dict]:
+    """`measure` for each thread count, by this file's code, on the gaitopt package in `src`."""
+    code = ("import json, runpy, sys; ns = runpy.run_path(sys.argv[1]); "
+            "print(json.dumps([ns['measure'](int(sys.argv[2]), root=ns['Path'].cwd(), "
+            "seconds=float(sys.argv[3]), nthread=n) for n in json.loads(sys.argv[4])]))")
+    env = {**os.environ, "PYTHONPATH": str(src)}
+    out = subprocess.run([sys.executable, "-c", code, __file__, str(K), str(seconds),
+                          json.dumps(list(nthreads))],
+                         cwd=src, env=env, capture_output=True, text=True, check=False)
+    if out.returncode != 0:
+        from gaitopt.errors import DataError
+        last = (out.stderr.strip().splitlines() or ["no output"])[-1]
+        raise DataError(f"{src}: the baseline checkout could not be measured ({last})")
+    return json.loads(out.stdout.strip().splitlines()[-1])
+
+
+def _read_baseline(path: Path) -> dict[tuple[int, int], dict] | Path:
+    """A source checkout (to measure) or rows of an earlier `--json` output."""
+    from gaitopt.errors import DataError
+    if path.is_dir():
+        if not (path / "gaitopt" / "simulation.py").is_file():
+            raise DataError(f"{path}: not a gaitopt source checkout (no gaitopt/simulation.py)")
+        return path
     if not path.is_file():
         raise DataError(f"{path}: baseline file not found")
     try:
-        return {r["worlds"]: r for r in json.loads(path.read_text().splitlines()[-1])["rows"]}
-    except (ValueError, KeyError, IndexError, TypeError) as e:
+        res = json.loads(path.read_text().splitlines()[-1])
+        if res.get("method") != METHOD:
+            raise ValueError(f"method {res.get('method')!r}, expected {METHOD!r}")
+        return {(r["worlds"], r["nthread"]): r for r in res["rows"]}
+    except (ValueError, KeyError, IndexError, TypeError, AttributeError) as e:
         raise DataError(f"{path}: not a `gaitopt bench --json` output ({e})") from None
 
 
-def run_bench(*, worlds: list[int], seconds: float = 2.0, baseline: str | None = None) -> dict:
-    """Measure each world count; returns per-world seconds per 10 s of gait."""
+def run_bench(*, worlds: list[int], seconds: float = 1.0, nthreads: list[int] = (1, 2),
+              baseline: str | None = None) -> dict:
+    """Measure each (world count, thread count); optionally a baseline beside it."""
     base = _read_baseline(Path(baseline)) if baseline else {}  # fail before measuring
-    model = load_model("h1922")
-    pos, vel = default_init_state()
-    cores = os.cpu_count() or 1
-    rows = []
-    for K in worlds:
-        q, v = initial_state(model, pos, vel, K)
-        scale = 10.0 / seconds / K
-        a = _engine(model, q, v, seconds) * scale
-        b = _closed(model, q, v, seconds, ConstantController(K, model.nmuscle)) * scale
-        c = math.nan
-        if SCENARIO.is_file():  # a source checkout: the shipped reflex scenario
-            rm, rc, rq, rv = _reflex(K)
-            c = _closed(rm, rq, rv, seconds, rc) * scale
-        rows.append({"worlds": K, "engine_s_per_10s": a, "closed_loop_s_per_10s": b,
-                     "reflex_s_per_10s": c, "ratio_closed_engine": b / a,
-                     "ratio_reflex_engine": c / a,
-                     "realtime_per_core_closed": 10.0 / (b * cores),
-                     "realtime_per_core_reflex": 10.0 / (c * cores)})
-    res = {"cores": cores, "timestep": model.mj.opt.timestep, "control_rate": 200.0,
-           "simulated_seconds": seconds, "rows": rows, "target": "closed/engine <= 1.3 at K >= 17"}
+    rows, base_rows = [], []
+    for K in worlds:  # interleaved, so both see about the same machine load
+        if isinstance(base, Path):
+            base_rows += _measure_elsewhere(base, K, nthreads, seconds)
+        rows += [measure(K, seconds=seconds, nthread=n) for n in nthreads]
+    if isinstance(base, dict):
+        base_rows = [base[(r["worlds"], r["nthread"])] for r in rows
+                     if (r["worlds"], r["nthread"]) in base]
+    by = {(r["worlds"], r["nthread"]): r for r in base_rows}
     for r in rows:
-        if r["worlds"] in base:
-            r["vs_baseline"] = r["closed_loop_s_per_10s"] / base[r["worlds"]][
-                "closed_loop_s_per_10s"]
-    return res
+        b = by.get((r["worlds"], r["nthread"]))
+        if b:
+            r["speedup_vs_baseline"] = r["realtime_per_core"] / b["realtime_per_core"]
+    for table in (rows, base_rows):
+        one = {r["worlds"]: r for r in table if r["nthread"] == 1}
+        for r in table:
+            if r["nthread"] != 1 and r["worlds"] in one:
+                r["thread_speedup"] = one[r["worlds"]]["total_s"] / r["total_s"]
+    return {"method": METHOD, "cores": os.cpu_count(), "rows": rows, "baseline": base_rows,
+            "baseline_source": str(baseline) if baseline else None,
+            "bars": "K >= 102: total <= 1.3 x engine; >= 2x the baseline's real time per core"}
+
+
+def _table(rows: list[dict]) -> list[str]:
+    out = ["  worlds thr alive  engine  ctrl   other  total [s]  total/eng  x rt/core "
+           "(eng, total)  cpu  load  thr-speedup  vs base"]
+    for r in rows:
+        sp = f"{r['thread_speedup']:6.2f}" if "thread_speedup" in r else "      "
+        vb = f"{r['speedup_vs_baseline']:6.2f}x" if "speedup_vs_baseline" in r else ""
+        out.append(f"  {r['worlds']:6d} {r['nthread']:3d} {r['alive']:5d} {r['engine_s']:7.3f} "
+                   f"{r['controller_s']:6.3f} {r['other_s']:6.3f} {r['total_s']:7.3f}   "
+                   f"{r['ratio_total_engine']:8.2f}  {r['realtime_per_core_engine']:8.1f} "
+                   f"{r['realtime_per_core']:8.1f}      {r['cpu_use']:4.2f} {r['load']:5.2f}"
+                   f"       {sp}  {vb}")
+    return out
 
 
 def format_bench(res: dict) -> str:
-    lines = [f"gaitopt bench: {res['cores']} cores, timestep {res['timestep'] * 1000:g} ms, "
-             f"control {res['control_rate']:g} Hz; wall seconds per 10 s of gait, per world",
-             "  worlds   engine   closed  reflex   closed/engine  reflex/engine  "
-             "x real-time/core (closed, reflex)"]
-    for r in res["rows"]:
-        base = f"  ({r['vs_baseline']:.2f}x baseline)" if "vs_baseline" in r else ""
-        lines.append(f"  {r['worlds']:6d}  {r['engine_s_per_10s']:7.4f}  "
-                     f"{r['closed_loop_s_per_10s']:7.4f} {r['reflex_s_per_10s']:7.4f}   "
-                     f"{r['ratio_closed_engine']:10.2f}   {r['ratio_reflex_engine']:12.2f}   "
-                     f"{r['realtime_per_core_closed']:8.1f}, "
-                     f"{r['realtime_per_core_reflex']:.1f}{base}")
-    lines.append(f"  target: {res['target']}")
+    rows = res["rows"]
+    sec = rows[0]["simulated_s"] if rows else 0.0
+    lines = [f"gaitopt bench: {res['cores']} cores; K walking worlds (shipped gait, jittered) "
+             f"for {sec:g} s simulated; wall seconds per measurement", "this checkout:"]
+    lines += _table(rows)
+    if res["baseline"]:
+        lines += [f"baseline ({res['baseline_source']}):"] + _table(res["baseline"])
+    lines.append(f"  bars: {res['bars']}")
     return "\n".join(lines)
+

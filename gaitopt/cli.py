@@ -176,7 +176,8 @@ def cmd_run(args: argparse.Namespace) -> int:
 # ---------------------------------------------------------------- bench, report
 def cmd_bench(args: argparse.Namespace) -> int:
     from gaitopt.bench import format_bench, run_bench
-    res = run_bench(worlds=args.worlds, seconds=args.seconds, baseline=args.baseline)
+    res = run_bench(worlds=args.worlds, seconds=args.seconds, nthreads=args.threads,
+                    baseline=args.baseline)
     _emit(args, format_bench(res), res)
     return 0
 
@@ -243,12 +244,13 @@ def _parser() -> argparse.ArgumentParser:
                     "127.0.0.1)")
     sp.add_argument("--seed-group", type=int, default=5, help="seeds per Dask task")
 
-    sp = add("bench", cmd_bench, "Wall time per 10 s of simulated gait: engine limit vs "
-             "closed loop at several world counts.")
-    sp.add_argument("--worlds", type=int, nargs="+", default=[1, 17, 510])
-    sp.add_argument("--seconds", type=float, default=2.0,
-                    help="simulated seconds per measurement (scaled to 10 s)")
-    sp.add_argument("--baseline", help="JSON from an earlier `gaitopt bench --json` to compare")
+    sp = add("bench", cmd_bench, "Cost of simulating walking worlds: engine vs closed loop, "
+             "per world count and thread count (docs/performance.md).")
+    sp.add_argument("--worlds", type=int, nargs="+", default=[1, 17, 102, 510])
+    sp.add_argument("--seconds", type=float, default=1.0, help="simulated seconds per measurement")
+    sp.add_argument("--threads", type=int, nargs="+", default=[1, 2], help="engine thread counts")
+    sp.add_argument("--baseline", help="a gaitopt source checkout to measure beside this one, "
+                    "or JSON from an earlier `gaitopt bench --json`")
 
     sp = add("report", cmd_report, "Evaluate results against experimental data: tables, "
              "figures, index page, video.")

@@ -15,6 +15,7 @@ import enum
 
 import numpy as np
 
+from gaitopt.controller_kernels import gait_transition_kernel, reflex_terms, rotation_terms
 from gaitopt.controller_spec import ControllerSpec, ReflexSpec
 from gaitopt.model import SIDES, Model
 from gaitopt.params import Param, ParamSpec
@@ -47,25 +48,11 @@ def gait_transition(state: np.ndarray, load: np.ndarray, sag: np.ndarray, *,
     sag: foot COM minus pelvis COM along x, in leg lengths (K x 2). Thresholds on
     load are per world (K,); position thresholds are in leg lengths.
     """
-    st, sw = stance_threshold[:, None], swing_threshold[:, None]
-    stance_ok, swing_ok = load > st, load <= sw
-    late_ok, liftoff_ok, landing_ok = sag < late_stance, sag < liftoff, sag > landing
-    other = stance_ok[:, ::-1]
-    behind, ahead = sag < sag[:, ::-1], sag > sag[:, ::-1]
-    to_liftoff = other & behind
-    S = GaitState
-    unknown = np.where(stance_ok, np.where(to_liftoff, S.LIFTOFF,
-                                           np.where(late_ok, S.LATE_STANCE, S.EARLY_STANCE)),
-                       np.where(landing_ok, S.LANDING, S.SWING))
-    early = np.where(to_liftoff, S.LIFTOFF, np.where(late_ok, S.LATE_STANCE, S.EARLY_STANCE))
-    late = np.where(to_liftoff | liftoff_ok, S.LIFTOFF, S.LATE_STANCE)
-    lift = np.where(swing_ok, S.SWING, S.LIFTOFF)
-    swing = np.where(stance_ok & ahead, S.EARLY_STANCE,
-                     np.where(~stance_ok & landing_ok, S.LANDING, S.SWING))
-    land = np.where(stance_ok, S.EARLY_STANCE, S.LANDING)
-    return np.select([state == UNKNOWN, state == S.EARLY_STANCE, state == S.LATE_STANCE,
-                      state == S.LIFTOFF, state == S.SWING],
-                     [unknown, early, late, lift, swing], land).astype(np.int8)
+    out = np.empty_like(state, dtype=np.int8)
+    gait_transition_kernel(state, load, sag, np.asarray(stance_threshold, float),
+                           np.asarray(swing_threshold, float), float(late_stance),
+                           float(liftoff), float(landing), out)
+    return out
 
 
 def body_euler(quat: np.ndarray, angvel: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -76,16 +63,13 @@ def body_euler(quat: np.ndarray, angvel: np.ndarray) -> tuple[np.ndarray, np.nda
     frame: returns (K x B x 3) angles (c, a, b) about (x, y, z), and the angular
     velocity in the y-up frame (K x B x 3).
     """
-    w, x, y, z = np.moveaxis(quat, -1, 0)
-    R = np.stack([
-        np.stack([1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w)], -1),
-        np.stack([2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w)], -1),
-        np.stack([2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y)], -1),
-    ], -2)
-    Rf = _C.T @ R @ _C
-    b = np.arcsin(np.clip(Rf[..., 1, 0], -1.0, 1.0))
-    a = np.arctan2(-Rf[..., 2, 0], Rf[..., 0, 0])
-    c = np.arctan2(-Rf[..., 1, 2], Rf[..., 1, 1])
+    K, B = quat.shape[:2]
+    r10, r20, r00, r12, r11 = rf = np.empty((5, K, B))
+    rotation_terms(np.ascontiguousarray(quat, float).reshape(K, B * 4),
+                   np.arange(0, 4 * B, 4), rf)
+    b = np.arcsin(np.clip(r10, -1.0, 1.0))  # numpy's arcsin/arctan2: see controller_kernels
+    a = np.arctan2(-r20, r00)
+    c = np.arctan2(-r12, r11)
     return np.stack([c, a, b], -1), angvel @ _C
 
 
@@ -244,28 +228,35 @@ class ReflexController:
         self.buf = np.zeros((self.depth, K, table.nsignal))
         self.n = 0
         self.state = np.full((K, 2), UNKNOWN, np.int8)
-        ntarget = model.nmuscle + 3
-        self.route = np.zeros((len(table.target), ntarget))
+        self.route = np.zeros((len(table.target), model.nmuscle + 3))
         self.route[np.arange(len(table.target)), table.target] = 1.0
         self.always = table.leg < 0
         self.leg = np.where(self.always, 0, table.leg)
-        s = model.sensor
-        self._quat = [s[f"{b}_quat"] for b in BODIES]
-        self._angvel = [s[f"{b}_angvel"] for b in BODIES]
+        s, adr = model.sensor, np.arange(model.mj.nsensordata)
+        self._quat = np.concatenate([adr[s[f"{b}_quat"]] for b in BODIES])
+        self._angvel = np.concatenate([adr[s[f"{b}_angvel"]] for b in BODIES])
+        nm, nv = model.nmuscle, model.mj.nv
+        edges = np.cumsum([0, nm, nm, nm, nv, nv, 9, 9, 1])
+        self._rows = [slice(i, j) for i, j in zip(edges[:-1], edges[1:])]
 
     @property
     def gait_state(self) -> np.ndarray:
         return self.state
 
-    def _signals(self, obs: Observation) -> np.ndarray:
+    def read_sensors(self, obs: Observation, row: np.ndarray) -> None:
+        """The controller's one sensor read: write the signal row (K x nsignal) of `obs`.
+
+        Layout (build_table's signal indices): F, L, V per muscle, qpos, qvel, body
+        orientation and angular velocity (torso, femurs; 3 each), then 1.
+        """
         sd = obs.sensordata
-        quat = np.stack([sd[:, q] for q in self._quat], 1)
-        angvel = np.stack([sd[:, w] for w in self._angvel], 1)
-        ori, omega = body_euler(quat, angvel)
         K = sd.shape[0]
-        return np.concatenate([obs.force, obs.fiber_length, obs.fiber_velocity, obs.qpos,
-                               obs.qvel, ori.reshape(K, 9), omega.reshape(K, 9),
-                               np.ones((K, 1))], axis=1)
+        ori, omega = body_euler(sd[:, self._quat].reshape(K, 3, 4),
+                                sd[:, self._angvel].reshape(K, 3, 3))
+        parts = (obs.force, obs.fiber_length, obs.fiber_velocity, obs.qpos, obs.qvel,
+                 ori.reshape(K, 9), omega.reshape(K, 9), 1.0)
+        for sl, x in zip(self._rows, parts):
+            row[:, sl] = x
 
     def _update_state(self, obs: Observation) -> None:
         m, s, sd = self.model, self.model.sensor, obs.sensordata
@@ -281,17 +272,16 @@ class ReflexController:
 
     def _output(self) -> tuple[np.ndarray, np.ndarray]:
         t = self.t
-        slot = (self.n - t.delay) % self.depth
-        x = t.mirror * self.buf[slot, :, t.source].T  # (K x terms)
-        x = t.sign * (x - self.off)
-        x = np.where(t.clamp, np.maximum(x, 0.0), x)
-        active = self.always | (((t.mask >> self.state[:, self.leg]) & 1) == 1)
-        out = (self.gain * x * active) @ self.route
+        y = np.empty(self.gain.shape)
+        reflex_terms(self.buf, self.n, self.state, t.source, t.delay, t.mirror, t.sign,
+                     t.clamp, t.mask, self.leg, self.always, self.gain, self.off, y)
+        out = y @ self.route
         nm = self.model.nmuscle
         return np.clip(out[:, :nm], 0.01, 1.0), np.clip(out[:, nm:], -1000.0, 1000.0)
 
     def reset(self, obs: Observation) -> tuple[np.ndarray, np.ndarray]:
-        self.buf[:] = self._signals(obs)[None]
+        self.read_sensors(obs, self.buf[0])
+        self.buf[1:] = self.buf[0]
         self.n = 0
         self.state[:] = UNKNOWN
         self._update_state(obs)
@@ -299,6 +289,6 @@ class ReflexController:
 
     def step(self, obs: Observation) -> tuple[np.ndarray, np.ndarray]:
         self.n += 1
-        self.buf[self.n % self.depth] = self._signals(obs)
+        self.read_sensors(obs, self.buf[self.n % self.depth])
         self._update_state(obs)
         return self._output()

@@ -1,7 +1,6 @@
 """The lockstep batch simulator: ground placement, weight bearing, falls, determinism."""
 
 import dataclasses
-import json
 
 import numpy as np
 import pytest
@@ -99,19 +98,3 @@ def test_bad_rates_are_reported():
         SimConfig(control_rate=300.0).substeps(0.0025)
     with pytest.raises(Exception, match="record_rate"):
         SimConfig(record_rate=70.0).record_every()
-
-
-def test_bench_measures_every_world_count_and_reads_a_baseline(tmp_path):
-    from gaitopt.bench import run_bench
-    from gaitopt.errors import DataError
-    res = run_bench(worlds=[1, 2], seconds=0.05)
-    assert [r["worlds"] for r in res["rows"]] == [1, 2]
-    for r in res["rows"]:  # figures, not targets: only that each is a positive time
-        assert r["engine_s_per_10s"] > 0 and r["closed_loop_s_per_10s"] > 0
-        assert r["reflex_s_per_10s"] > 0
-    base = tmp_path / "base.json"
-    base.write_text(json.dumps(res) + "\n")
-    again = run_bench(worlds=[2], seconds=0.05, baseline=str(base))
-    assert again["rows"][0]["vs_baseline"] > 0
-    with pytest.raises(DataError, match="baseline file not found"):
-        run_bench(worlds=[1], seconds=0.05, baseline=str(tmp_path / "missing.json"))

@@ -1,0 +1,35 @@
+"""`gaitopt bench`: walking worlds, engine and controller time, baselines."""
+
+import json
+
+import pytest
+from conftest import ROOT
+
+from gaitopt.bench import run_bench
+from gaitopt.errors import DataError
+
+
+def test_bench_times_walking_worlds_and_compares_a_checkout(tmp_path):
+    res = run_bench(worlds=[2], seconds=0.05, nthreads=[1, 2], baseline=str(ROOT))
+    assert [(r["worlds"], r["nthread"]) for r in res["rows"]] == [(2, 1), (2, 2)]
+    for r in res["rows"] + res["baseline"]:
+        assert r["alive"] == 2  # the shipped gait's worlds walk, none fell
+        assert r["engine_s"] > 0 and r["controller_s"] > 0
+        assert r["total_s"] > r["engine_s"] + r["controller_s"]  # plus observation, recording
+        assert 0 < r["cpu_use"] <= 2.5
+    assert "thread_speedup" in res["rows"][1] and "speedup_vs_baseline" in res["rows"][0]
+    base = tmp_path / "base.json"
+    base.write_text(json.dumps(res) + "\n")
+    again = run_bench(worlds=[2], seconds=0.05, nthreads=[1], baseline=str(base))
+    assert again["baseline"][0]["total_s"] == res["rows"][0]["total_s"]
+
+
+def test_bench_rejects_bad_baselines_before_measuring(tmp_path):
+    with pytest.raises(DataError, match="baseline file not found"):
+        run_bench(worlds=[1], baseline=str(tmp_path / "missing.json"))
+    old = tmp_path / "old.json"
+    old.write_text(json.dumps({"rows": [{"worlds": 1, "closed_loop_s_per_10s": 0.1}]}))
+    with pytest.raises(DataError, match="not a `gaitopt bench --json` output"):
+        run_bench(worlds=[1], baseline=str(old))
+    with pytest.raises(DataError, match="not a gaitopt source checkout"):
+        run_bench(worlds=[1], baseline=str(tmp_path))
