@@ -16,6 +16,7 @@ from pathlib import Path
 
 import numpy as np
 
+from gaitopt.errors import ResumeError
 from gaitopt.noise import aggregate
 from gaitopt.optimiser import GenerationLog, LockstepCMA, StopReason
 from gaitopt.params import write_par
@@ -134,11 +135,19 @@ def run_scenario(path: Path, *, overrides: list[str], out_root: Path | None = No
                  out_dir: Path | None = None, log: Callable[[str], None] = print) -> dict:
     """Optimise a scenario into a new results folder; returns the summary."""
     scenario = load_scenario(path, overrides)
-    problem = build_problem(scenario)
     if out_dir is None:
         out_dir = new_run_dir(out_root or Path("results"), scenario.name)
-    else:
-        out_dir.mkdir(parents=True, exist_ok=True)
+    if scenario.stages:
+        from gaitopt.stages import run_stages
+        return run_stages(scenario, overrides=overrides, out_dir=out_dir, log=log)
+    return run_loaded(scenario, overrides=overrides, out_dir=out_dir, log=log)
+
+
+def run_loaded(scenario: Scenario, *, overrides: list[str], out_dir: Path,
+               log: Callable[[str], None] = print) -> dict:
+    """Optimise a loaded scenario into ``out_dir``; returns the summary."""
+    problem = build_problem(scenario)
+    out_dir.mkdir(parents=True, exist_ok=True)
     write_run_header(out_dir, scenario.mapping, overrides, source=scenario.path)
     opt = _start(problem, scenario)
     log(f"{scenario.path}: {len(problem.params)} parameters, {len(opt.seeds)} seeds x "
@@ -152,6 +161,12 @@ def run_scenario(path: Path, *, overrides: list[str], out_root: Path | None = No
 def resume_run(folder: Path, *, log: Callable[[str], None] = print,
                generations: int | None = None) -> dict:
     """Continue an interrupted run from its checkpoint; same result as uninterrupted."""
+    from gaitopt.stages import STAGES_FILE, resume_stages
+    if (folder / STAGES_FILE).is_file():
+        if generations is not None:
+            raise ResumeError(f"{folder}: --generations sets one stage's limit; resume the "
+                              "stage's own folder with it, or edit the stage list")
+        return resume_stages(folder, log=log)
     mapping, source, opt = open_resume(folder)
     scenario = scenario_from_mapping(mapping, path=source)
     if generations is not None:

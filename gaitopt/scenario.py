@@ -22,12 +22,13 @@ from gaitopt.objectives import ObjectiveConfig
 from gaitopt.optimiser import OptimizerConfig
 from gaitopt.params import Param, parse_param
 from gaitopt.simulation import SimConfig
+from gaitopt.stages import Stage, parse_stages
 
 __all__ = ["Scenario", "InitialState", "load_scenario", "load_mapping", "apply_overrides",
            "scenario_from_mapping", "check_dof_names"]
 
 SECTIONS = ("include", "method", "model", "simulation", "initial_state", "controller",
-            "objective", "optimizer", "evaluation")
+            "objective", "optimizer", "evaluation", "stages")
 TRANSLATIONS = ("pelvis_tx", "pelvis_ty", "pelvis_tz")
 
 
@@ -53,6 +54,7 @@ class Scenario:
     objective: ObjectiveConfig
     optimizer: OptimizerConfig
     evaluation: EvaluationConfig
+    stages: tuple[Stage, ...] = ()  # a staged run's restarts (gaitopt.stages)
 
     @property
     def name(self) -> str:
@@ -208,4 +210,5 @@ def scenario_from_mapping(d: dict, *, path: Path) -> Scenario:
                                                where=f"{w}: optimizer"),
         evaluation=EvaluationConfig.from_mapping(_section(d, "evaluation", w),
                                                  where=f"{w}: evaluation", base_dir=path.parent),
+        stages=parse_stages(d.get("stages"), where=f"{w}: stages"),
     )

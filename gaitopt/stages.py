@@ -1,0 +1,205 @@
+"""Stages: one `gaitopt run` that chains CMA-ES restarts, each from the last one's best.
+
+A scenario's ``stages:`` section lists the stages in order (docs/stages.md)::
+
+    stages:
+      - name: survive             # [a-z0-9_]+, names the stage folder
+        generations: 60
+        set: {simulation.duration: 4.0, optimizer.sigma: 1.0}   # dotted overrides
+      - name: walk
+        generations: 600
+      - name: robust
+        generations: 300
+        from: walk                # restart from another finished stage (default: the last)
+        set: {objective.draws: 4, objective.noise: {motor: 0.01}}
+
+Each stage is an ordinary run of the scenario with its ``set`` overrides, its
+``generations`` and, after the first, ``optimizer.init_file`` = the previous (or ``from``)
+stage's ``best.par`` with ``init_use_best``. Stage *i* runs in ``<run>/NN_<name>/`` with
+its own checkpoints, so `resume` continues inside or between stages; ``stages.json``
+holds the stage list's fingerprint, and a resume whose stage list differs is refused.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import hashlib
+import json
+import re
+import shutil
+from collections.abc import Callable
+from pathlib import Path
+
+import yaml
+
+from gaitopt.errors import ResumeError, ScenarioError, did_you_mean
+
+__all__ = ["STAGES_FILE", "Stage", "parse_stages", "run_stages", "resume_stages"]
+
+STAGES_FILE = "stages.json"
+_NAME = re.compile(r"[a-z0-9_]+")
+_KEYS = ("name", "generations", "set", "from")
+
+
+@dataclasses.dataclass(frozen=True)
+class Stage:
+    """One restart of a staged run."""
+
+    name: str
+    generations: int
+    set: tuple[tuple[str, object], ...] = ()  # dotted override key, YAML value
+    start: str = ""  # the stage whose best starts this one; "" = the previous one
+
+    def overrides(self) -> list[str]:
+        return [f"{k}={_yaml(v)}" for k, v in self.set] + [
+            f"optimizer.generations={self.generations}"]
+
+
+def _yaml(v: object) -> str:
+    return yaml.safe_dump(v, default_flow_style=True, width=10_000).strip().removesuffix(
+        "\n...").strip()
+
+
+def parse_stages(value: object, *, where: str) -> tuple[Stage, ...]:
+    """Check the structure of a ``stages`` list (values are checked per stage at run start).
+
+    >>> parse_stages([{"name": "a", "generations": 5, "set": {"optimizer.sigma": 0.3}}],
+    ...              where="s")[0].overrides()
+    ['optimizer.sigma=0.3', 'optimizer.generations=5']
+    """
+    if value is None:
+        return ()
+    if not isinstance(value, list) or not value:
+        raise ScenarioError(f"{where}: expected a non-empty list of stages")
+    out: list[Stage] = []
+    for i, st in enumerate(value):
+        at = f"{where}[{i}]"
+        if not isinstance(st, dict):
+            raise ScenarioError(f"{at}: expected a mapping with keys {', '.join(_KEYS)}")
+        for k in st:
+            if k not in _KEYS:
+                raise ScenarioError(f"{at}.{k}: unknown key{did_you_mean(str(k), _KEYS)}")
+        name, gens = st.get("name"), st.get("generations")
+        if not isinstance(name, str) or not _NAME.fullmatch(name):
+            raise ScenarioError(f"{at}.name: expected a name of a-z, 0-9 and _, got {name!r}")
+        if name in {s.name for s in out}:
+            raise ScenarioError(f"{at}.name: '{name}' names an earlier stage too")
+        if isinstance(gens, bool) or not isinstance(gens, int) or gens < 1:
+            raise ScenarioError(f"{at}.generations: expected an integer >= 1, got {gens!r}")
+        sets = st.get("set") or {}
+        if not isinstance(sets, dict) or not all(isinstance(k, str) for k in sets):
+            raise ScenarioError(f"{at}.set: expected a mapping of dotted keys to values")
+        if any(k.split(".")[0].split("[")[0] == "stages" for k in sets):
+            raise ScenarioError(f"{at}.set: a stage cannot set 'stages'")
+        start = st.get("from", "")
+        if start and start not in {s.name for s in out}:
+            raise ScenarioError(f"{at}.from: '{start}' is not an earlier stage")
+        out.append(Stage(name, gens, tuple(sets.items()), start))
+    return tuple(out)
+
+
+def fingerprint(stages_mapping: object) -> str:
+    return hashlib.sha256(json.dumps(stages_mapping, sort_keys=True).encode()).hexdigest()
+
+
+def _folder(run: Path, i: int, st: Stage) -> Path:
+    return run / f"{i + 1:02d}_{st.name}"
+
+
+def _stage_scenarios(mapping: dict, source: Path, stages: tuple[Stage, ...]) -> list:
+    """Every stage's validated scenario (without its init file), before anything runs."""
+    from gaitopt.scenario import apply_overrides, scenario_from_mapping
+    base = {k: v for k, v in mapping.items() if k != "stages"}
+    out = []
+    for i, st in enumerate(stages):
+        where = f"{source}: stages[{i}] ({st.name})"
+        try:
+            out.append(scenario_from_mapping(apply_overrides(base, st.overrides(), where=where),
+                                             path=source))
+        except ScenarioError as e:  # name the stage in the scenario's own message
+            msg = str(e).removeprefix(f"{source}: ")
+            raise ScenarioError(msg if msg.startswith(where) else f"{where}: {msg}") from None
+    return out
+
+
+def run_stages(scenario, *, overrides: list[str], out_dir: Path,  # noqa: ANN001 (Scenario)
+               log: Callable[[str], None] = print) -> dict:
+    """Run a staged scenario into the new folder ``out_dir``; returns the final summary."""
+    from gaitopt.results import write_run_header, write_text
+    _stage_scenarios(scenario.mapping, scenario.path, scenario.stages)  # fail before running
+    out_dir.mkdir(parents=True, exist_ok=True)
+    write_run_header(out_dir, scenario.mapping, overrides, source=scenario.path)
+    write_text(out_dir / STAGES_FILE, json.dumps({
+        "version": 1, "fingerprint": fingerprint(scenario.mapping["stages"]),
+        "stages": [_folder(out_dir, i, s).name for i, s in enumerate(scenario.stages)]},
+        indent=2) + "\n")
+    return _continue(out_dir, scenario.mapping, scenario.path, scenario.stages, log)
+
+
+def resume_stages(folder: Path, *, log: Callable[[str], None] = print) -> dict:
+    """Continue a staged run: inside the stage that was running, then the rest."""
+    mapping, source = _header(folder)
+    stages = parse_stages(mapping.get("stages"), where=f"{folder / 'scenario.yaml'}: stages")
+    try:
+        saved = json.loads((folder / STAGES_FILE).read_text())
+        ok = saved["fingerprint"] == fingerprint(mapping.get("stages"))
+    except (OSError, ValueError, KeyError, TypeError):
+        raise ResumeError(f"{folder / STAGES_FILE}: unreadable stage record") from None
+    if not ok:
+        raise ResumeError(f"{folder}: the stage list in scenario.yaml no longer matches "
+                          f"{STAGES_FILE}; start a new run instead of resuming this one")
+    return _continue(folder, mapping, source, stages, log)
+
+
+def _header(folder: Path) -> tuple[dict, Path]:
+    """A staged run folder's resolved scenario and the path that names it."""
+    try:
+        mapping = yaml.safe_load((folder / "scenario.yaml").read_text())
+    except (OSError, yaml.YAMLError):
+        raise ResumeError(f"{folder / 'scenario.yaml'}: missing or malformed") from None
+    if not isinstance(mapping, dict):
+        raise ResumeError(f"{folder / 'scenario.yaml'}: expected a mapping of sections")
+    src = folder / "source.txt"
+    return mapping, Path(src.read_text().strip()) if src.is_file() else folder / "scenario.yaml"
+
+
+def _continue(folder: Path, mapping: dict, source: Path, stages: tuple[Stage, ...],
+              log: Callable[[str], None]) -> dict:
+    from gaitopt.results import CHECKPOINT, write_text
+    from gaitopt.run import resume_run, run_loaded
+    from gaitopt.scenario import apply_overrides, scenario_from_mapping
+    _stage_scenarios(mapping, source, stages)
+    base = {k: v for k, v in mapping.items() if k != "stages"}
+    names = [s.name for s in stages]
+    done: dict[str, dict] = {}
+    for i, st in enumerate(stages):
+        sub = _folder(folder, i, st)
+        tag = f"[stage {i + 1}/{len(stages)} {st.name}]"
+        say = (lambda m, tag=tag: log(f"{tag} {m}"))  # noqa: E731
+        if (sub / "summary.json").is_file():
+            done[st.name] = json.loads((sub / "summary.json").read_text())
+            say(f"done before: fitness {done[st.name]['fitness']:.4f}")
+            continue
+        if (sub / CHECKPOINT).is_file():
+            done[st.name] = resume_run(sub, log=say)
+            continue
+        over = st.overrides()
+        if i > 0:
+            j = names.index(st.start or names[i - 1])
+            best = _folder(folder, j, stages[j]) / "best.par"
+            over += [f"optimizer.init_file={best.resolve()}", "optimizer.init_use_best=true"]
+        scn = scenario_from_mapping(apply_overrides(base, over, where=tag), path=source)
+        done[st.name] = run_loaded(scn, overrides=over, out_dir=sub, log=say)
+    final = done[stages[-1].name]
+    last = _folder(folder, len(stages) - 1, stages[-1])
+    shutil.copyfile(last / "best.par", folder / "best.par.tmp")
+    (folder / "best.par.tmp").replace(folder / "best.par")
+    summary = {**final, "out_dir": str(folder), "final_stage": last.name,
+               "stages": [{"name": s.name, "folder": _folder(folder, i, s).name,
+                           "fitness": done[s.name]["fitness"],
+                           "generations": done[s.name]["generations"],
+                           "end_time": done[s.name]["end_time"],
+                           "speed": done[s.name]["speed"]}
+                          for i, s in enumerate(stages)]}
+    write_text(folder / "summary.json", json.dumps(summary, indent=2) + "\n")
+    return summary

@@ -1,0 +1,83 @@
+"""Staged runs: restarts chained inside one `gaitopt run`, checkpointed and resumable."""
+
+import json
+import signal
+import subprocess
+import sys
+
+import pytest
+
+from gaitopt.cli import main
+from tests.conftest import SCENARIO, SHIPPED
+
+STAGED = f"""include: {SCENARIO}
+simulation: {{duration: 0.5}}
+optimizer: {{seeds: 1, popsize: 4, sigma: 0.03, init_file: {SHIPPED / 'best.par'},
+            init_use_best: true, checkpoint_every: 1}}
+stages:
+  - {{name: first, generations: 2}}
+  - {{name: second, generations: 3, set: {{simulation.duration: 0.6, optimizer.sigma: 0.01}}}}
+"""
+
+
+def _cli(*args, cwd):
+    return subprocess.run([sys.executable, "-m", "gaitopt.cli", *args, "--json"],
+                          capture_output=True, text=True, cwd=cwd, timeout=300)
+
+
+def test_stages_chain_restarts_and_resume_is_identical(tmp_path):
+    (tmp_path / "staged.yaml").write_text(STAGED)
+    r = _cli("run", "staged.yaml", "--out", "a", cwd=tmp_path)
+    assert r.returncode == 0, r.stderr
+    s = json.loads(r.stdout.splitlines()[-1])
+    assert [st["folder"] for st in s["stages"]] == ["01_first", "02_second"]
+    assert s["final_stage"] == "02_second" and s["generations"] == 3
+    assert "[stage 2/2 second] gen" in r.stderr
+    second = (tmp_path / "a" / "02_second" / "overrides.txt").read_text()
+    assert f"optimizer.init_file={(tmp_path / 'a' / '01_first' / 'best.par').resolve()}" in second
+    assert (tmp_path / "a" / "best.par").read_text() == (
+        tmp_path / "a" / "02_second" / "best.par").read_text()
+    # interrupted inside stage 2, then resumed: the same result as the uninterrupted run
+    p = subprocess.Popen([sys.executable, "-m", "gaitopt.cli", "run", "staged.yaml",
+                          "--out", "b"], cwd=tmp_path, stderr=subprocess.PIPE, text=True)
+    for line in p.stderr:
+        if line.startswith("[stage 2/2 second] gen"):
+            p.send_signal(signal.SIGTERM)
+            break
+    p.communicate(timeout=120)
+    assert p.returncode == 130
+    assert not (tmp_path / "b" / "02_second" / "summary.json").exists()
+    r2 = _cli("run", "--resume", "b", cwd=tmp_path)
+    assert r2.returncode == 0, r2.stderr
+    s2 = json.loads(r2.stdout.splitlines()[-1])
+    assert s2["fitness"] == s["fitness"] and s2["stages"] == s["stages"]
+
+
+def test_a_changed_stage_list_is_refused_on_resume(tmp_path, capsys):
+    (tmp_path / "staged.yaml").write_text(STAGED.replace("generations: 3", "generations: 1"))
+    assert main(["run", str(tmp_path / "staged.yaml"), "--out", str(tmp_path / "a")]) == 0
+    scn = tmp_path / "a" / "scenario.yaml"
+    scn.write_text(scn.read_text().replace("generations: 1", "generations: 9"))
+    capsys.readouterr()
+    assert main(["run", "--resume", str(tmp_path / "a")]) == 2
+    err = capsys.readouterr().err.strip()
+    assert err.endswith("the stage list in scenario.yaml no longer matches stages.json; "
+                        "start a new run instead of resuming this one")
+    assert len(err.splitlines()) == 1
+
+
+@pytest.mark.parametrize(("stages", "message"), [
+    ("[]", "stages: expected a non-empty list of stages"),
+    ("[{name: a, generations: 2, sigma: 1}]", "stages[0].sigma: unknown key"),
+    ("[{name: a, generations: 0}]", "stages[0].generations: expected an integer >= 1, got 0"),
+    ("[{name: a, generations: 2, from: b}]", "stages[0].from: 'b' is not an earlier stage"),
+    ("[{name: a, generations: 2, set: {optimizer.sigmaa: 1}}]",
+     "stages[0] (a): optimizer.sigmaa: unknown key"),
+])
+def test_bad_stage_lists_are_one_line_errors(tmp_path, capsys, stages, message):
+    head = STAGED[:STAGED.index("stages:")]
+    (tmp_path / "bad.yaml").write_text(head + f"stages: {stages}\n")
+    assert main(["run", str(tmp_path / "bad.yaml"), "--out", str(tmp_path / "o")]) == 2
+    err = capsys.readouterr().err.strip()
+    assert message in err and len(err.splitlines()) == 1
+    assert not (tmp_path / "o" / "01_a").exists()
