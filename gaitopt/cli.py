@@ -137,6 +137,35 @@ def cmd_simulate(args: argparse.Namespace) -> int:
     return 0
 
 
+def cmd_robustness(args: argparse.Namespace) -> int:
+    from gaitopt.problem import build_problem
+    from gaitopt.robustness import par_vector, standard_checks
+    from gaitopt.scenario import load_scenario
+    for key in ("long", "noisy", "perturbed", "level"):
+        v = getattr(args, key)
+        if not (np.isfinite(v) and (v > 0 or key == "level" and v == 0)):
+            raise GaitoptError(f"gaitopt robustness: --{key}: expected a positive number, "
+                               f"got {v}")
+    if args.draws < 1:
+        raise GaitoptError(f"gaitopt robustness: --draws: expected an integer >= 1, "
+                           f"got {args.draws}")
+    problem = build_problem(load_scenario(args.scenario, _scenario_overrides(args, [])))
+    theta = par_vector(problem, args.params) if args.params else problem.params.mean
+    res = standard_checks(problem, theta, long=args.long, noisy=args.noisy,
+                          perturbed=args.perturbed, draws=args.draws, level=args.level,
+                          seed=args.seed)
+    pct = f"{100 * args.level:g} %"
+    lr = res["long"]
+    lines = [f"long run, no noise: {'walked' if lr.walked[0] else 'fell at'} "
+             f"{lr.end_time[0]:.2f} of {lr.duration:g} s at {lr.speed[0]:.2f} m/s"]
+    for key, what in (("motor_noise", "motor noise"), ("param_noise", "parameter noise")):
+        r = res[key]
+        lines.append(f"{what} {pct}: {int(r.walked.sum())} of {len(r.walked)} draws walked "
+                     f"{r.duration:g} s (median end {np.median(r.end_time):.2f} s, seed {r.seed})")
+    _emit(args, "\n".join(lines), {k: r.summary() for k, r in res.items()})
+    return 0
+
+
 # ---------------------------------------------------------------- run
 def cmd_run(args: argparse.Namespace) -> int:
     from gaitopt.run import resume_run, run_scenario
@@ -228,6 +257,19 @@ def _parser() -> argparse.ArgumentParser:
     sp.add_argument("--params", help="SCONE .par file (its best values are used)")
     sp.add_argument("--duration", type=float, help="override simulation.duration [s]")
     sp.add_argument("--out", help="folder for channels.csv, coordinates.sto, trajectory.npz")
+    sp.add_argument("--set", action="append", metavar="KEY=VALUE", help="override a scenario key")
+
+    sp = add("robustness", cmd_robustness, "Robustness of a gait: a long run without noise, "
+             "and draws of motor noise and of parameter noise (fresh seeds).")
+    sp.add_argument("scenario")
+    sp.add_argument("--params", help="SCONE .par file (its best values are used)")
+    sp.add_argument("--long", type=float, default=30.0, help="long-run duration [s]")
+    sp.add_argument("--noisy", type=float, default=20.0, help="motor-noise draw duration [s]")
+    sp.add_argument("--perturbed", type=float, default=10.0,
+                    help="parameter-noise draw duration [s]")
+    sp.add_argument("--draws", type=int, default=20, help="draws per noisy check")
+    sp.add_argument("--level", type=float, default=0.01, help="noise SD, relative (0.01 = 1 %%)")
+    sp.add_argument("--seed", type=int, default=1_000_003, help="noise seed of the draws")
     sp.add_argument("--set", action="append", metavar="KEY=VALUE", help="override a scenario key")
 
     sp = add("run", cmd_run, "Optimise a scenario with CMA-ES (seeds in lockstep).")

@@ -71,3 +71,24 @@ def check(problem: Problem, theta: np.ndarray, *, duration: float, draws: int = 
     return RobustnessResult(duration=duration, motor_noise=motor_noise, param_noise=param_noise,
                             seed=seed, end_time=traj.end_time.copy(), walked=walked,
                             speed=fit.speed, fitness=fit.total)
+
+
+def par_vector(problem: Problem, path: str) -> np.ndarray:
+    """A .par file's best values as the problem's parameter vector (means where absent)."""
+    from gaitopt.params import read_par
+    par = read_par(path)
+    return np.array([par.best.get(n, m) for n, m in zip(problem.params.names,
+                                                        problem.params.mean)])
+
+
+def standard_checks(problem: Problem, theta: np.ndarray, *, long: float = 30.0,
+                    noisy: float = 20.0, perturbed: float = 10.0, draws: int = 20,
+                    level: float = 0.01, seed: int = CHECK_SEED) -> dict[str, RobustnessResult]:
+    """The three checks of a robust gait (issue 12): a long run without noise, ``draws``
+    draws of motor noise at ``level`` for ``noisy`` seconds, and ``draws`` draws of a
+    relative parameter perturbation at ``level`` for ``perturbed`` seconds."""
+    return {"long": check(problem, theta, duration=long, seed=seed),
+            "motor_noise": check(problem, theta, duration=noisy, draws=draws,
+                                 motor_noise=level, seed=seed),
+            "param_noise": check(problem, theta, duration=perturbed, draws=draws,
+                                 param_noise=level, seed=seed)}

@@ -88,3 +88,24 @@ def test_run_with_draws_books_the_draws_and_reproduces(tmp_path):
     assert s["draws"]["n"] == 2 and len(s["draws"]["fitness"]) == 2
     assert s["fitness"] == sum(s["draws"]["fitness"]) / 2
     assert s["simulations"] == 2 * s["evaluations"] == 2 * 2 * 4
+
+
+def test_robustness_command_counts_walking_draws(capsys):
+    import json
+
+    from gaitopt.cli import main
+    from tests.conftest import SCENARIO, SHIPPED
+    common = ["robustness", str(SCENARIO), "--params", str(SHIPPED / "best.par"), "--long", "2",
+              "--noisy", "2", "--perturbed", "2", "--draws", "3", "--json"]
+    assert main([*common, "--level", "0"]) == 0
+    calm = json.loads(capsys.readouterr().out.splitlines()[-1])
+    # without noise every draw is the shipped gait, which walks
+    assert [calm[k]["walked"] for k in ("long", "motor_noise", "param_noise")] == [1, 3, 3]
+    assert calm["motor_noise"]["end_time"] == [2.0] * 3
+    assert main([*common, "--level", "0.3"]) == 0
+    rough = json.loads(capsys.readouterr().out.splitlines()[-1])
+    assert rough["param_noise"]["walked"] == 0  # 30 % on every parameter fells it in 0.5 s
+    assert max(rough["param_noise"]["end_time"]) < 2.0
+    assert main([*common, "--draws", "0"]) == 2
+    assert capsys.readouterr().err.strip() == (
+        "gaitopt: gaitopt robustness: --draws: expected an integer >= 1, got 0")
