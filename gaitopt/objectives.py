@@ -31,7 +31,8 @@ from gaitopt.model import Model, active_force, force_length
 from gaitopt.noise import AGGREGATES, NoiseSpec
 from gaitopt.trajectory import Trajectory
 
-__all__ = ["ObjectiveConfig", "CRITERIA", "criteria", "fitness", "Fitness", "metabolic_power",
+__all__ = ["ObjectiveConfig", "CRITERIA", "criteria", "fitness", "fitness_channels", "Fitness",
+           "metabolic_power",
            "cost_of_transport", "muscle_activity", "head_stability", "foot_ground_impact",
            "default_normalisation"]
 
@@ -214,6 +215,18 @@ def foot_ground_impact(traj: Trajectory, *, min_distance: float = 1.0) -> np.nda
 
 
 CRITERIA = ("CoT", "MusAct", "HeadStab", "FGImpact", "ExpTrack")
+# Trajectory channels each criterion reads; `fitness` itself reads qpos (the ankle) and
+# com_pos (distance). ExpTrack reads many (gait events, joint angles, moments): all.
+_CHANNELS = {"CoT": ("excitation", "activation", "fiber_length", "fiber_velocity"),
+             "MusAct": ("activation",), "HeadStab": ("head_acc",), "FGImpact": ("grf",)}
+
+
+def fitness_channels(config: ObjectiveConfig) -> tuple[str, ...] | None:
+    """The channels `fitness` needs for this objective (None: all of them)."""
+    names = [c for c, w in config.weights.items() if w > 0]
+    if any(c not in _CHANNELS for c in names):
+        return None
+    return tuple(dict.fromkeys(["qpos", "com_pos"] + [x for c in names for x in _CHANNELS[c]]))
 
 
 def criteria(model: Model, traj: Trajectory, names: tuple[str, ...], *, config: ObjectiveConfig,

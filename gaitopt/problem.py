@@ -18,7 +18,7 @@ from gaitopt.controller import ReflexController, ReflexTable, build_table
 from gaitopt.errors import ScenarioError
 from gaitopt.model import Model, load_model
 from gaitopt.noise import NoisyController, aggregate, initial_perturbation
-from gaitopt.objectives import Fitness, fitness
+from gaitopt.objectives import Fitness, fitness, fitness_channels
 from gaitopt.params import ParamSpec, read_par
 from gaitopt.scenario import Scenario, check_dof_names
 from gaitopt.simulation import SimConfig, initial_state, simulate
@@ -59,12 +59,12 @@ class Problem:
         return initial_state(self.model, ist.positions, ist.velocities, theta.shape[0], offsets)
 
     def simulate(self, theta: np.ndarray, *, duration: float | None = None,
-                 record_rate: float | None = None, draw: np.ndarray | None = None
-                 ) -> Trajectory:
+                 record_rate: float | None = None, draw: np.ndarray | None = None,
+                 channels: tuple[str, ...] | None = None) -> Trajectory:
         """Simulate K parameter vectors (K x P) in one batch.
 
         ``draw`` (K) is each world's noise draw (default 0); without noise in the
-        objective it changes nothing.
+        objective it changes nothing. ``channels``: record only these (default all).
         """
         theta = np.atleast_2d(np.asarray(theta, float))
         if theta.shape[1] != len(self.params):
@@ -81,7 +81,7 @@ class Problem:
                                    nstep=round(sim.duration * sim.control_rate),
                                    nmuscle=self.model.nmuscle)
         qpos, qvel = self.initial_qpos(theta, draw)
-        return simulate(self.model, ctrl, qpos, qvel, config=sim)
+        return simulate(self.model, ctrl, qpos, qvel, config=sim, channels=channels)
 
     def fitness(self, traj: Trajectory) -> Fitness:
         scn = self.scenario
@@ -89,11 +89,15 @@ class Problem:
                        evaluation=scn.evaluation)
 
     def draw_fitness(self, theta: np.ndarray) -> Fitness:
-        """Fitness of every (candidate, draw) world: K x N worlds, candidate-major."""
+        """Fitness of every (candidate, draw) world: K x N worlds, candidate-major.
+
+        Only the channels the objective reads are recorded.
+        """
         theta = np.atleast_2d(np.asarray(theta, float))
         n = self.scenario.objective.draws
         return self.fitness(self.simulate(np.repeat(theta, n, axis=0),
-                                          draw=np.tile(np.arange(n), len(theta))))
+                                          draw=np.tile(np.arange(n), len(theta)),
+                                          channels=fitness_channels(self.scenario.objective)))
 
     def evaluate(self, theta: np.ndarray) -> tuple[np.ndarray, np.ndarray, dict[str, np.ndarray]]:
         """The optimiser's callable: (cost (K,), failed (K,), extras of (K,) arrays).

@@ -11,6 +11,7 @@ recorded samples repeat the last values with `alive` False.
 from __future__ import annotations
 
 import dataclasses
+from collections.abc import Collection
 from typing import Protocol
 
 import mujoco
@@ -19,6 +20,7 @@ import numpy as np
 
 from gaitopt.errors import GaitoptError
 from gaitopt.model import Model
+from gaitopt.recorder import Recorder
 from gaitopt.trajectory import Observation, Trajectory
 
 __all__ = ["SimConfig", "Observation", "Controller", "ConstantController", "simulate",
@@ -26,7 +28,6 @@ __all__ = ["SimConfig", "Observation", "Controller", "ConstantController", "simu
 
 _VEL = mujoco.mjtStage.mjSTAGE_VEL.value
 _ACC = mujoco.mjtStage.mjSTAGE_ACC.value
-_G = np.array([0.0, 0.0, 9.81])
 
 
 @dataclasses.dataclass(frozen=True)
@@ -169,54 +170,6 @@ def _observe(model: Model, bound: BatchViews, t: float) -> Observation:
         grf=_grf(model, bound), sensordata=bound.sensordata)
 
 
-class _Recorder:
-    """Preallocated (K x T x ...) channels, filled every `every` control steps."""
-
-    def __init__(self, model: Model, nworld: int, nsample: int) -> None:
-        K, T, nv, nm = nworld, nsample, model.mj.nv, model.nmuscle
-        shapes = {"qpos": (nv,), "qvel": (nv,), "excitation": (nm,), "activation": (nm,),
-                  "force": (nm,), "fiber_length": (nm,), "fiber_velocity": (nm,),
-                  "grf": (2, 3), "head_acc": (3,), "com_pos": (3,), "com_vel": (3,),
-                  "actuator_moment": (nv,), "passive_moment": (nv,)}
-        self.ch = {k: np.zeros((K, T) + s) for k, s in shapes.items()}
-        self.ch["gait_state"] = np.full((K, T, 2), -1, dtype=np.int8)
-        self.ch["alive"] = np.zeros((K, T), dtype=bool)
-        self.time = np.zeros(T)
-        m = model.mj
-        self._limit = np.zeros((len(model.limit_ids), nv))
-        self._limit[np.arange(len(model.limit_ids)), model.limit_dofs] = 1.0
-        self._damping = m.dof_damping.copy()
-
-    def record(self, i: int, t: float, model: Model, bound: BatchViews, obs: Observation,
-               u: np.ndarray, state: np.ndarray | None, alive: np.ndarray) -> None:
-        c, s, mi = self.ch, model.sensor, model.muscle_ids
-        self.time[i] = t
-        c["qpos"][:, i], c["qvel"][:, i] = bound.qpos, bound.qvel
-        c["excitation"][:, i] = u
-        c["activation"][:, i] = bound.act[:, model.mj.actuator_actadr[mi]]
-        c["force"][:, i] = -bound.actuator_force[:, mi]
-        c["fiber_length"][:, i], c["fiber_velocity"][:, i] = obs.fiber_length, obs.fiber_velocity
-        c["grf"][:, i] = obs.grf
-        c["head_acc"][:, i] = bound.sensordata[:, s["head_acc"]] - _G
-        c["com_pos"][:, i] = bound.sensordata[:, s["com_pos"]]
-        c["com_vel"][:, i] = bound.sensordata[:, s["com_vel"]]
-        limit = bound.actuator_force[:, model.limit_ids] @ self._limit
-        joint_damping = -self._damping * bound.qvel
-        c["passive_moment"][:, i] = limit + bound.qfrc_spring + joint_damping
-        c["actuator_moment"][:, i] = bound.qfrc_actuator - limit + bound.qfrc_damper - joint_damping
-        if state is not None:
-            c["gait_state"][:, i] = state
-        c["alive"][:, i] = alive
-
-    def hold(self, i: int, dead: np.ndarray) -> None:
-        """Repeat the previous sample for worlds that stopped."""
-        if i == 0 or not dead.any():
-            return
-        for k, v in self.ch.items():
-            if k != "alive":
-                v[dead, i] = v[dead, i - 1]
-
-
 QVEL_LIMIT = 1e3  # |qvel| [rad/s or m/s] above which a world counts as diverged
 
 
@@ -231,7 +184,8 @@ def _warning_count(b: mujoco.batch.Batch) -> np.ndarray:
 
 
 def simulate(model: Model, controller: Controller, qpos: np.ndarray, qvel: np.ndarray, *,
-             config: SimConfig = SimConfig()) -> Trajectory:
+             config: SimConfig = SimConfig(), channels: Collection[str] | None = None
+             ) -> Trajectory:
     """Simulate K worlds in lockstep and record them.
 
     Args:
@@ -241,6 +195,8 @@ def simulate(model: Model, controller: Controller, qpos: np.ndarray, qvel: np.nd
         which the feet carry `config.initial_load` body weights.
       qvel: initial velocities (K x nv).
       config: durations and rates.
+      channels: the `Trajectory` channels to record (recorder.CHANNELS); None: all.
+        The others have no samples, (K x 0 x ...).
 
     Returns:
       The recorded `Trajectory` (K x T x ...), T = duration x record_rate + 1.
@@ -268,11 +224,11 @@ def simulate(model: Model, controller: Controller, qpos: np.ndarray, qvel: np.nd
     bound.act[:, m.actuator_actadr[model.muscle_ids]] = np.clip(u, 0.01, 1.0)
     b.forward(stage=_ACC)
     com0 = bound.sensordata[:, model.sensor["com_pos"]][:, 2].copy()
-    rec = _Recorder(model, K, nctrl // every + 1)
+    rec = Recorder(model, bound, K, nctrl // every + 1, channels)
     alive = np.ones(K, bool)
     fell, diverged = np.zeros(K, bool), np.zeros(K, bool)
     end_time = np.full(K, nctrl * dt_ctrl)
-    rec.record(0, 0.0, model, bound, obs, u, controller.gait_state, alive)
+    rec.record(0, alive, u, controller.gait_state, grf=obs.grf)
     for n in range(1, nctrl + 1):
         bound.ctrl[:, model.muscle_ids] = u
         bound.ctrl[:, model.lumbar_ids] = tau
@@ -295,15 +251,11 @@ def simulate(model: Model, controller: Controller, qpos: np.ndarray, qvel: np.nd
         alive &= ~stopped
         obs = _observe(model, bound, t)
         u, tau = controller.step(obs)
-        if n % every == 0:
-            i = n // every
-            rec.record(i, t, model, bound, obs, u, controller.gait_state, alive)
-            rec.hold(i, ~alive)
+        if n % every == 0 and alive.any():
+            rec.record(n // every, alive, u, controller.gait_state)
         if not alive.any():
-            for j in range(n // every + 1, len(rec.time)):
-                rec.time[j] = j * every * dt_ctrl
-                rec.hold(j, ~alive)
             break
+    time = np.arange(nctrl // every + 1) * every * dt_ctrl
     return Trajectory(dof_names=model.dof_names, muscle_names=model.muscle_names,
-                      body_mass=model.body_mass, time=rec.time, fell=fell, diverged=diverged,
-                      end_time=end_time, **rec.ch)
+                      body_mass=model.body_mass, time=time, fell=fell, diverged=diverged,
+                      end_time=end_time, **rec.trajectory_channels())

@@ -33,7 +33,9 @@ alive              (K x T)             world still simulated at that sample
 Per world (K): ``fell`` (COM dropped below the fall height), ``diverged``
 (non-finite state or an engine warning) and ``end_time`` [s], the time at which
 the world stopped (the duration if it ran to the end). Samples after a world
-stopped repeat its last values and have ``alive`` False.
+stopped repeat its last values and have ``alive`` False. A channel that was not
+recorded (``simulate(channels=...)``, as the optimiser records only what its
+objective reads) has no samples: (K x 0 x ...).
 """
 
 from __future__ import annotations

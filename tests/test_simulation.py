@@ -5,6 +5,7 @@ import dataclasses
 import numpy as np
 import pytest
 
+from gaitopt.errors import GaitoptError
 from gaitopt.model import default_init_state
 from gaitopt.simulation import ConstantController, SimConfig, initial_state, simulate
 
@@ -98,3 +99,27 @@ def test_bad_rates_are_reported():
         SimConfig(control_rate=300.0).substeps(0.0025)
     with pytest.raises(Exception, match="record_rate"):
         SimConfig(record_rate=70.0).record_every()
+
+
+def test_selected_channels_match_a_full_recording(model):
+    """Recording fewer channels changes no number; a stopped world's row holds its last
+    alive sample in every channel; the others have no samples."""
+    pos, vel = default_init_state()
+    q, v = initial_state(model, pos, vel, 2)
+    v[1] = 0.0  # world 1 starts still, world 0 pitches forward: they fall at different times
+    ctrl = [ConstantController(2, 22, e) for e in (0.01, 0.01)]
+    cfg = SimConfig(duration=1.5, record_rate=100.0)
+    full = simulate(model, ctrl[0], q, v, config=cfg)
+    few = simulate(model, ctrl[1], q, v, config=cfg, channels=("qpos", "grf"))
+    assert full.fell.all() and full.end_time[0] != full.end_time[1]
+    np.testing.assert_array_equal(few.qpos, full.qpos)
+    np.testing.assert_array_equal(few.grf, full.grf)
+    np.testing.assert_array_equal(few.alive, full.alive)
+    assert few.activation.shape == (2, 0, 22) and few.com_pos.shape == (2, 0, 3)
+    for k in range(2):
+        last = np.flatnonzero(full.alive[k])[-1]
+        for f in ("qpos", "activation", "grf", "actuator_moment"):
+            x = getattr(full, f)[k]
+            assert (x[last + 1:] == x[last]).all() and not (x[last] == 0).all()
+    with pytest.raises(GaitoptError, match="unknown channel 'qpoz'"):
+        simulate(model, ctrl[0], q, v, config=SimConfig(duration=0.01), channels=("qpoz",))
