@@ -21,7 +21,7 @@ from gaitopt.errors import DataError, ModelError
 __all__ = [
     "Model", "load_model", "read_zml_state", "default_init_state", "model_facts",
     "set_pose", "SIDES", "MUSCLE_BASE_NAMES", "force_length", "force_velocity",
-    "force_passive", "muscle_shape", "active_force", "model_xml",
+    "force_passive", "muscle_shape", "active_force", "model_xml", "fibre_force_length",
 ]
 
 SIDES = ("r", "l")
@@ -276,8 +276,25 @@ def muscle_shape(model: Model) -> dict[str, np.ndarray]:
     return {"lmin": g[:, 4], "lmax": g[:, 5], "vmax": g[:, 6], "fpmax": g[:, 7], "fvmax": g[:, 8]}
 
 
+def fibre_force_length(model: Model, L: np.ndarray) -> np.ndarray:
+    """The model's active force-length factor at fibre length L [l_opt] (... x 22)."""
+    if model.compliant:
+        from gaitopt.muscle import fl_array
+        return fl_array(L)
+    s = muscle_shape(model)
+    return force_length(L, s["lmin"], s["lmax"])
+
+
 def active_force(model: Model, act: np.ndarray, L: np.ndarray, V: np.ndarray) -> np.ndarray:
-    """Active fibre force a fL fV Fmax [N] (... x 22); V in l_opt/s."""
+    """Active fibre force a fL fV Fmax [N] (... x 22); V in l_opt/s.
+
+    Rigid muscles: MuJoCo's curves; compliant: Millard 2012 (gaitopt.muscle), v_max
+    from the actuator's parameters.
+    """
+    if model.compliant:
+        from gaitopt.muscle import fl_array, fv_array, params
+        vmax = params(model.mj, model.muscle_ids)[:, 4]
+        return act * fl_array(L) * fv_array(V / vmax) * model.fmax
     s = muscle_shape(model)
     return act * force_length(L, s["lmin"], s["lmax"]) * force_velocity(
         V / s["vmax"], s["fvmax"]) * model.fmax

@@ -32,8 +32,8 @@ from numba.core import cgutils
 from numba.extending import intrinsic
 
 __all__ = ["DYNPRM", "MAGIC", "TENDON_STRAIN_AT_FMAX", "fl", "fp", "fv", "tendon_force",
-           "install", "is_compliant", "params", "equilibrium", "muscle_signals",
-           "init_fibres"]
+           "fl_array", "fv_array", "install", "is_compliant", "params", "equilibrium",
+           "muscle_signals", "init_fibres"]
 
 # dynprm slots: Fmax N, l_opt m, l_slack m, pennation rad, v_max l_opt/s, tau_act s,
 # tau_deact s, fibre damping xi, minimum excitation, MAGIC
@@ -311,6 +311,22 @@ def is_compliant(m: mujoco.MjModel, ids: np.ndarray) -> bool:
 def params(m: mujoco.MjModel, ids: np.ndarray) -> np.ndarray:
     """(22 x 10) dynprm rows of the muscles."""
     return np.ascontiguousarray(m.actuator_dynprm[ids])
+
+
+def fl_array(ln: np.ndarray) -> np.ndarray:
+    """f_L over an array (numpy; the same curve as `fl`)."""
+    x = np.asarray(ln, float) - 1.0
+    inside = (x > 0.46899 - 1.0) & (x < 0.80528)
+    return np.where(inside, 1.5 * x ** 3 - 2.75 * x * x + 1.0, 0.0)
+
+
+def fv_array(vn: np.ndarray) -> np.ndarray:
+    """f_V over an array (numpy; the same curve as `fv`)."""
+    v = np.asarray(vn, float)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        short = 0.227 * (v + 1.0) / (0.227 - v)
+        long = (1.6 * v + 0.110) / (0.110 + v)
+    return np.where(v <= -1.0, 0.0, np.where(v < 0.0, short, long))
 
 
 @njit(cache=True, nogil=True)

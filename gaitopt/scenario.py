@@ -47,7 +47,7 @@ class Scenario:
 
     path: Path
     mapping: dict
-    model: str
+    model: str | dict  # a name/path, or {name: h1922, <option>: <value>} (gaitopt.model)
     simulation: SimConfig
     initial_state: InitialState
     controller: ControllerSpec
@@ -177,7 +177,11 @@ def load_scenario(path: str | Path, overrides: list[str] = ()) -> Scenario:
 def _resolve_paths(d: dict, base: Path) -> dict:
     """Make the mapping's file references absolute, so a saved copy stands alone."""
     d = copy.deepcopy(d)
-    if d.get("model", "h1922") != "h1922":
+    model = d.get("model", "h1922")
+    if isinstance(model, dict):  # {name: h1922, muscles: ..., contact: ...} (gaitopt.model)
+        if str(model.get("name", "h1922")) != "h1922":
+            model["name"] = str((base / str(model["name"])).resolve())
+    elif model != "h1922":
         d["model"] = str((base / str(d["model"])).resolve())
     opt = d.get("optimizer")
     if isinstance(opt, dict) and opt.get("init_file"):

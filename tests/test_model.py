@@ -124,3 +124,35 @@ def test_missing_and_malformed_model_files(tmp_path):
 def test_load_model_from_path_equals_builtin():
     a, b = load_model(ROOT / "models" / "h1922.xml"), load_model("h1922")
     assert a.dof_names == b.dof_names and np.array_equal(a.fmax, b.fmax)
+
+
+def test_model_options_default_is_todays_model_bit_for_bit():
+    assert h1922.build_xml(muscles="rigid", contact="mujoco") == h1922.build_xml()
+    a = load_model({"name": "h1922"})
+    assert a.options == {} and not a.compliant
+    xml = h1922.build_xml(muscles="compliant", contact="hunt_crossley")
+    assert xml != h1922.build_xml() and 'cone="elliptic"' in xml
+
+
+def test_compliant_option_keeps_the_muscle_table(model):
+    c = load_model({"name": "h1922", "muscles": "compliant", "contact": "hunt_crossley"})
+    assert c.compliant and c.muscle_names == model.muscle_names
+    for k in ("fmax", "lopt", "lslack", "pennation"):
+        np.testing.assert_allclose(getattr(c, k), getattr(model, k), rtol=1e-9)
+    m = c.mj
+    assert (m.actuator_dyntype[c.muscle_ids] == mujoco.mjtDyn.mjDYN_USER).all()
+    assert (m.actuator_actnum[c.muscle_ids] == 2).all()
+    assert m.npair == 6 and not m.tendon_damping.any()  # damping lives in the fibre
+
+
+def test_unknown_model_option_is_a_one_line_error(tmp_path):
+    for opt, text in (("muscles: elastic", "model.muscles: unknown value 'elastic' (valid: "
+                       "rigid, compliant)"),
+                      ("tendons: compliant", "model.tendons: unknown model option (valid: "
+                       "muscles, contact)")):
+        r = subprocess.run([sys.executable, "-m", "gaitopt.cli", "simulate",
+                            str(ROOT / "scenarios" / "h1922_gait.yaml"), "--duration", "0.01",
+                            "--set", f"model={{name: h1922, {opt}}}"],
+                           capture_output=True, text=True)
+        assert r.returncode == 2
+        assert r.stderr.count("\n") == 1 and text in r.stderr

@@ -1,0 +1,141 @@
+"""The compliant-tendon muscle: curves, single-muscle tests, callbacks inside Batch."""
+
+from __future__ import annotations
+
+import math
+
+import mujoco
+import mujoco.batch
+import numpy as np
+import pytest
+
+from gaitopt import checks
+from gaitopt import muscle as hill
+from gaitopt.h1922 import build_xml
+from gaitopt.model import default_init_state, load_model, set_pose
+
+
+def test_curves_match_the_facts() -> None:
+    assert hill.fl(1.0) == 1.0
+    assert hill.fl(0.46) == 0.0 and hill.fl(1.81) == 0.0
+    assert abs(hill.fl(0.47)) < 0.01 and abs(hill.fl(1.80)) < 0.01
+    assert hill.fp(1.0) == 0.0 and hill.fp(1.5) == pytest.approx(0.4535, abs=1e-4)
+    assert hill.fv(0.0) == 1.0 and hill.fv(-1.0) == 0.0
+    assert hill.fv(-1e-9) == pytest.approx(hill.fv(1e-9), abs=1e-6)
+    assert hill.fv(100.0) == pytest.approx(1.6, abs=0.002)
+    assert hill.tendon_force(hill.TENDON_STRAIN_AT_FMAX) == pytest.approx(1.0, abs=1e-12)
+    assert hill.TENDON_STRAIN_AT_FMAX == pytest.approx(0.0485, abs=1e-4)
+    v = np.linspace(-1.2, 1.5, 28)
+    np.testing.assert_allclose(hill.fv_array(v), [hill.fv(x) for x in v])
+    np.testing.assert_allclose(hill.fl_array(v + 1), [hill.fl(x + 1) for x in v])
+
+
+def test_isometric_matches_the_analytic_equilibrium_and_strain_at_fmax() -> None:
+    rows = checks.isometric((0.7, 1.0, 1.3))
+    np.testing.assert_allclose(rows[:, 1], rows[:, 2], rtol=1e-4)
+    np.testing.assert_allclose(rows[:, 0], (0.7, 1.0, 1.3), rtol=1e-4)
+    lce, f, _, strain = checks.isometric((1.0,), muscle=(2000.0, 0.1, 0.2, 0.0))[0]
+    assert f == pytest.approx(2000.0, rel=1e-4)
+    assert strain == pytest.approx(0.0485, abs=2e-4)
+
+
+def test_isokinetic_force_follows_the_force_velocity_curve() -> None:
+    rows = checks.isokinetic((-0.5, -0.2, 0.2))
+    np.testing.assert_allclose(rows[:, 2], rows[:, 3], rtol=1e-3)
+    assert np.all(np.diff(rows[:, 2]) > 0.1)  # shortening weakens, lengthening strengthens
+    np.testing.assert_array_equal(np.sign(rows[:, 1]), np.sign(rows[:, 0]))  # fibre follows
+
+
+def test_quick_release_shortens_at_the_force_velocity_speed() -> None:
+    rows = checks.quick_release((0.3, 0.7))
+    assert np.all(rows[:, 2] < 0)
+    np.testing.assert_allclose(rows[:, 2], rows[:, 3], rtol=0.05, atol=0.002)
+
+
+def _step_rigid(n: int) -> np.ndarray:
+    m = mujoco.MjModel.from_xml_string(build_xml())
+    d = mujoco.MjData(m)
+    d.qpos[2] = 1.0
+    d.ctrl[:22] = 0.5
+    for _ in range(n):
+        mujoco.mj_step(m, d)
+    return d.qpos.copy()
+
+
+def test_callbacks_leave_other_actuators_alone() -> None:
+    hill.install()
+    with_cb = _step_rigid(50)
+    bias, dyn = mujoco.get_mjcb_act_bias(), mujoco.get_mjcb_act_dyn()
+    mujoco.set_mjcb_act_bias(None)
+    mujoco.set_mjcb_act_dyn(None)
+    try:
+        without = _step_rigid(50)
+    finally:
+        mujoco.set_mjcb_act_bias(bias)
+        mujoco.set_mjcb_act_dyn(dyn)
+    np.testing.assert_array_equal(with_cb, without)
+    # a user actuator that is not a gaitopt muscle gets no force
+    xml = checks.muscle_xml(1000, 0.1, 0.2, 0.0, length=0.35).replace(str(hill.MAGIC), "7")
+    m = mujoco.MjModel.from_xml_string(xml)
+    d = mujoco.MjData(m)
+    d.act[:] = 1.0, 0.1
+    mujoco.mj_forward(m, d)
+    assert d.actuator_force[0] == 0.0 and not d.act_dot.any()
+
+
+def _compliant_batch(K: int, nthread: int, bad: int | None = None) -> tuple:
+    model = load_model({"name": "h1922", "muscles": "compliant"})
+    m = model.mj
+    d = mujoco.MjData(m)
+    pos, _ = default_init_state()
+    set_pose(model, pos, d)
+    d.qpos[model.dof("pelvis_ty")] = 1.0
+    b = mujoco.batch.Batch(m, nsim=K, nthread=nthread, persistent=True)
+    qpos, act, ctrl = b.bind("qpos"), b.bind("act"), b.bind("ctrl")
+    b.reset(stage=mujoco.mjtStage.mjSTAGE_NONE.value)
+    qpos[:] = d.qpos
+    act[:] = 0.0
+    act[:, m.actuator_actadr[model.muscle_ids]] = 0.2
+    ctrl[:, model.muscle_ids] = np.linspace(0.05, 0.9, K)[:, None]
+    if bad is not None:
+        act[bad, m.actuator_actadr[model.muscle_ids[3]] + 1] = np.nan
+    try:
+        b.step(nstep=40)
+    except mujoco.batch.SimulationError:
+        pass
+    return model, b, qpos.copy(), act.copy()
+
+
+def test_batch_threads_match_and_start_at_equilibrium() -> None:
+    model, _, q1, a1 = _compliant_batch(4, 1)
+    _, _, q2, a2 = _compliant_batch(4, 2)
+    np.testing.assert_array_equal(q1, q2)
+    np.testing.assert_array_equal(a1, a2)
+    lce = a1[:, model.mj.actuator_actadr[model.muscle_ids] + 1] / model.lopt
+    assert np.all((lce > 0.3) & (lce < 1.8))
+
+
+def test_non_finite_fibre_state_marks_only_that_world() -> None:
+    model, b, qpos, act = _compliant_batch(3, 2, bad=1)
+    warn = b.warning[:, :, 1].sum(axis=1)  # (K x mjNWARNING x (lastinfo, number))
+    assert warn[1] > 0  # MuJoCo saw the non-finite force and reset that world
+    assert warn[0] == 0 and warn[2] == 0
+    assert np.isfinite(qpos[[0, 2]]).all() and np.isfinite(act[[0, 2]]).all()
+
+
+def test_equilibrium_at_the_initial_pose_balances_every_muscle() -> None:
+    model = load_model({"name": "h1922", "muscles": "compliant"})
+    d = mujoco.MjData(model.mj)
+    pos, _ = default_init_state()
+    set_pose(model, pos, d)
+    mujoco.mj_forward(model.mj, d)
+    lmt = d.actuator_length[model.muscle_ids]
+    p = hill.params(model.mj, model.muscle_ids)
+    lce = hill.equilibrium(p, lmt[None], np.full((1, 22), 0.05))[0]
+    for j in range(model.nmuscle):
+        muscle = tuple(p[j, :4])
+        f_ref, x_ref = checks.static_force(lmt[j], 0.05, muscle)
+        assert lce[j] == pytest.approx(x_ref, rel=1e-6), model.muscle_names[j]
+        w = p[j, 1] * math.sin(p[j, 3])
+        strain = (lmt[j] - math.sqrt(lce[j] ** 2 - w * w) - p[j, 2]) / p[j, 2]
+        assert p[j, 0] * hill.tendon_force(strain) == pytest.approx(f_ref, rel=1e-5, abs=1e-6)
