@@ -48,6 +48,9 @@ def _scenario_overrides(args: argparse.Namespace, extra: list[str]) -> list[str]
 
 # ---------------------------------------------------------------- model
 def cmd_model(args: argparse.Namespace) -> int:
+    if args.check:
+        from gaitopt.checks import run_check
+        return run_check(args, _emit)
     from gaitopt.model import default_init_state, load_model, model_facts, read_zml_state
     model = load_model(args.model)
     pos, _ = read_zml_state(args.init) if args.init else default_init_state()
@@ -250,6 +253,8 @@ def _parser() -> argparse.ArgumentParser:
              "moment arms at the initial pose.")
     sp.add_argument("model", nargs="?", default="h1922", help="MJCF path or 'h1922' (default)")
     sp.add_argument("--init", help="SCONE .zml initial state (default InitStateH1922Gait10)")
+    sp.add_argument("--check", action="store_true", help="measure the compliant muscle and "
+                    "hunt_crossley contact against their analytic laws (gaitopt.checks)")
 
     sp = add("simulate", cmd_simulate, "Simulate a scenario from its parameter means or a "
              ".par file's best values and summarise the gait.")
