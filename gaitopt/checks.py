@@ -10,6 +10,7 @@ on the force balance written out here, not the muscle module's Newton solver).
 from __future__ import annotations
 
 import math
+from pathlib import Path
 
 import mujoco
 import numpy as np
@@ -19,7 +20,8 @@ from gaitopt import contact
 from gaitopt import muscle as hill
 
 __all__ = ["muscle_xml", "static_force", "isometric", "isokinetic", "quick_release",
-           "contact_checks", "check_report"]
+           "contact_checks", "check_report", "initial_equilibrium", "timestep_accuracy",
+           "check_model", "run_check"]
 
 # a test muscle: Fmax N, l_opt, l_slack m, pennation rad (H1922 soleus-like)
 TEST_MUSCLE = (3549.0, 0.044, 0.248, 0.4939)
@@ -205,3 +207,80 @@ def check_report() -> list[str]:
     lines.append("  slip: traction F_t/F_n  slip speed [m/s] sim / Hollars")
     lines += [f"    {t:.2f}  {v:.4f} / {vh:.4f}" for t, v, vh in c["slips"]]
     return lines
+
+
+COMPLIANT = {"name": "h1922", "muscles": "compliant", "contact": "hunt_crossley"}
+SCONE_PAR = "scenarios/init/H1922GaitRS2Hfd5.par"
+
+
+def _scone_problem(root: Path, model: dict | str = COMPLIANT):  # noqa: ANN202
+    import dataclasses
+
+    from gaitopt.params import read_par
+    from gaitopt.problem import build_problem
+    from gaitopt.scenario import load_scenario
+    scn = load_scenario(root / "scenarios" / "h1922_gait.yaml")
+    problem = build_problem(dataclasses.replace(scn, model=model))
+    par = read_par(root / SCONE_PAR)
+    theta = np.array([par.best.get(n, m) for n, m in zip(problem.params.names,
+                                                           problem.params.mean)])
+    return problem, theta
+
+
+def initial_equilibrium(root: Path) -> list[tuple]:
+    """Per muscle at SCONE's initial pose (its .par offsets) and first activations:
+    (name, a, l_ce / l_opt compliant, rigid-tendon (l_mt - l_s) / l_opt, strain, F_T [N])."""
+    problem, theta = _scone_problem(root)
+    model = problem.model
+    traj = problem.simulate(theta[None], duration=0.005)
+    d = mujoco.MjData(model.mj)
+    d.qpos[:] = problem.initial_qpos(theta[None])[0][0]
+    mujoco.mj_forward(model.mj, d)
+    lmt = d.actuator_length[model.muscle_ids]
+    a = traj.activation[0, 0]
+    p = hill.params(model.mj, model.muscle_ids)
+    lce = hill.equilibrium(p, lmt[None], a[None])[0]
+    w = model.lopt * np.sin(model.pennation)
+    strain = (lmt - np.sqrt(lce ** 2 - w ** 2) - model.lslack) / model.lslack
+    force = model.fmax * np.array([hill.tendon_force(e) for e in strain])
+    return [(n, a[j], lce[j] / model.lopt[j], (lmt[j] - model.lslack[j]) / model.lopt[j],
+             strain[j], force[j]) for j, n in enumerate(model.muscle_names)]
+
+
+def timestep_accuracy(root: Path, seconds: float = 1.0) -> dict[str, float]:
+    """Max leg joint-angle error [rad] of SCONE's parameters, closed loop, 2.5 ms vs 0.25 ms."""
+    runs = {}
+    for dt in (0.0025, 0.00025):
+        problem, theta = _scone_problem(root)
+        problem.model.mj.opt.timestep = dt
+        runs[dt] = problem.simulate(theta[None], duration=seconds)
+    a, b = runs[0.0025], runs[0.00025]
+    legs = [i for i, n in enumerate(problem.model.dof_names)
+            if n.split("_")[0] in ("hip", "knee", "ankle")]
+    alive = a.alive[0] & b.alive[0]
+    err = np.abs(a.qpos[0][:, legs] - b.qpos[0][:, legs])[alive]
+    return {"max_rad": float(err.max()), "rms_rad": float(np.sqrt((err ** 2).mean())),
+            "seconds": float(a.time[alive][-1]), "walked_2.5ms": float(a.end_time[0]),
+            "walked_0.25ms": float(b.end_time[0])}
+
+
+def check_model(root: Path) -> list[str]:
+    """`gaitopt model --check`: single-muscle and contact checks, then the closed-loop ones."""
+    lines = check_report()
+    lines += ["equilibrium at SCONE's initial pose (its offsets, first activations; "
+              "compliant + hunt_crossley):",
+              "  muscle         a      l_ce/l_opt  rigid (l_mt-l_s)/l_opt  strain[%]  F_T[N]"]
+    lines += [f"  {n:<14}{a:.3f}  {lc:9.3f}  {lr:12.3f}  {100 * e:12.2f}  {f:8.1f}"
+              for n, a, lc, lr, e, f in initial_equilibrium(root)]
+    acc = timestep_accuracy(root)
+    lines.append(f"timestep: 1 s closed loop (SCONE .par), 2.5 ms vs 0.25 ms: max leg joint-angle "
+                 f"error {acc['max_rad']:.4f} rad, rms {acc['rms_rad']:.4f} rad over "
+                 f"{acc['seconds']:.2f} s")
+    return lines
+
+
+def run_check(args: object, emit: object) -> int:
+    """The CLI's `model --check` (emit: cli._emit, which also handles --json)."""
+    lines = check_model(Path(__file__).resolve().parents[1])
+    emit(args, "\n".join(lines), {"check": lines})
+    return 0
