@@ -45,17 +45,17 @@ class Problem:
         """
         ist = self.scenario.initial_state
         offsets = np.zeros((theta.shape[0], self.model.mj.nv))
-        noise = self.scenario.objective.noise
-        if noise.initial > 0:
-            m = self.model.mj
-            hinges = m.jnt_dofadr[m.jnt_type == mujoco.mjtJoint.mjJNT_HINGE]
-            offsets += initial_perturbation(noise, _draws(draw, len(theta)), hinges, m.nv)
         for j, ix in enumerate(self.table.offset_params):
             if ix >= 0:
                 offsets[:, j] = theta[:, ix]
         for dof, v in ist.offsets.items():  # fixed offsets
             if isinstance(v, float):
                 offsets[:, self.model.dof(dof)] = v
+        noise = self.scenario.objective.noise
+        if noise.initial > 0:
+            m = self.model.mj
+            hinges = m.jnt_dofadr[m.jnt_type == mujoco.mjtJoint.mjJNT_HINGE]
+            offsets += initial_perturbation(noise, _draws(draw, len(theta)), hinges, m.nv)
         return initial_state(self.model, ist.positions, ist.velocities, theta.shape[0], offsets)
 
     def simulate(self, theta: np.ndarray, *, duration: float | None = None,

@@ -64,7 +64,9 @@ def test_draws_are_extra_worlds_and_reproduce():
     single = [noisy.fitness(noisy.simulate(theta, draw=np.array([d]))).total[0]
               for d in range(3)]
     cost, failed, extras = noisy.evaluate(np.repeat(theta, 2, axis=0))
-    np.testing.assert_array_equal(cost, [max(single)] * 2)
+    # alone or in a batch of 6 worlds: equal to rounding (the batch size changes the last
+    # bits, 1e-14, as it did before draws existed)
+    np.testing.assert_allclose(cost, [max(single)] * 2, rtol=1e-12)
     assert len(set(single)) == 3 and cost0 not in single
     assert failed.tolist() == [False, False] and extras["speed"].shape == (2,)
 
@@ -109,3 +111,25 @@ def test_robustness_command_counts_walking_draws(capsys):
     assert main([*common, "--draws", "0"]) == 2
     assert capsys.readouterr().err.strip() == (
         "gaitopt: gaitopt robustness: --draws: expected an integer >= 1, got 0")
+
+
+def test_initial_perturbation_moves_the_hinges_only():
+    from gaitopt.params import read_par
+    from gaitopt.problem import build_problem
+    from gaitopt.scenario import load_scenario
+    from tests.conftest import SCENARIO, SHIPPED
+
+    plain = build_problem(load_scenario(SCENARIO))
+    noisy = build_problem(load_scenario(SCENARIO, [
+        "objective.draws=2", "objective.noise={initial: 0.01}"]))
+    par = read_par(SHIPPED / "best.par")
+    theta = np.repeat(np.array([par.best[n] for n in plain.params.names])[None], 3, axis=0)
+    q0, v0 = plain.initial_qpos(theta)
+    q, v = noisy.initial_qpos(theta, np.array([0, 1, 0]))
+    d = q - q0
+    slides = [plain.model.dof(n) for n in ("pelvis_tx", "pelvis_ty", "pelvis_tz")]
+    assert (d[:, slides] == 0).all() and (v == v0).all()
+    hinges = np.setdiff1d(np.arange(d.shape[1]), slides)
+    assert 0.005 < d[:, hinges].std() < 0.02  # SD 0.01 rad over 16 hinges
+    np.testing.assert_array_equal(d[0], d[2])
+    assert (d[0, hinges] != d[1, hinges]).all()
