@@ -1,7 +1,7 @@
 """The `gaitopt` command line: the only module that prints, exits or reads argv.
 
-User errors (GaitoptError) print one line and exit 2; an interrupt exits 130 after
-the checkpoint is written; anything else is a bug and shows its traceback
+User errors (GaitoptError, and argparse's) print one line and exit 2; an interrupt
+exits 130 and says what was saved; anything else is a bug and shows its traceback
 (`GAITOPT_DEBUG=1` shows tracebacks for user errors too).
 """
 
@@ -9,10 +9,12 @@ from __future__ import annotations
 
 import argparse
 import json
+import math
 import os
 import signal
 import sys
 from pathlib import Path
+from typing import NoReturn
 
 import numpy as np
 
@@ -98,7 +100,7 @@ def simulation_summary(traj, fit) -> dict:  # noqa: ANN001 (Trajectory, Fitness)
 def cmd_simulate(args: argparse.Namespace) -> int:
     from gaitopt.params import read_par
     from gaitopt.problem import build_problem
-    from gaitopt.results import write_channels_csv, write_sto
+    from gaitopt.results import write_channels_csv, write_npz, write_sto, write_text
     from gaitopt.scenario import load_scenario
     scn = load_scenario(args.scenario, _scenario_overrides(args, []))
     problem = build_problem(scn)
@@ -126,8 +128,8 @@ def cmd_simulate(args: argparse.Namespace) -> int:
         out.mkdir(parents=True, exist_ok=True)
         write_channels_csv(out / "channels.csv", traj)
         write_sto(out / "coordinates.sto", traj)
-        traj.save(out / "trajectory.npz")
-        (out / "summary.json").write_text(json.dumps(s, indent=2) + "\n")
+        write_npz(out / "trajectory.npz", traj)
+        write_text(out / "summary.json", json.dumps(s, indent=2) + "\n")
         s["out"] = str(out)
     fall = f"fell at {s['fall_time']:.2f} s" if s["fell"] else "did not fall"
     lines = [f"simulated {s['simulated_time']:.2f} s: {fall}; distance {s['distance']:.2f} m, "
@@ -170,10 +172,26 @@ def cmd_robustness(args: argparse.Namespace) -> int:
 
 
 # ---------------------------------------------------------------- run
+def _refuse_on_resume(args: argparse.Namespace) -> None:
+    """--resume continues a run as it was: only --generations may change (docs/reliability.md)."""
+    given = [flag for flag, v in (("SCENARIO", args.scenario), ("--set", args.set),
+                                  ("--seeds", args.seeds), ("--init", args.init),
+                                  ("--out", args.out), ("--executor dask",
+                                                        args.executor == "dask"),
+                                  ("--scheduler", args.scheduler), ("--security",
+                                                                    args.security))
+             if v]
+    if given:
+        raise GaitoptError(f"gaitopt run --resume {args.resume}: {', '.join(given)} cannot "
+                           "change a run being resumed (its scenario.yaml and checkpoint fix "
+                           "it); only --generations may be given; start a new run instead")
+
+
 def cmd_run(args: argparse.Namespace) -> int:
     from gaitopt.run import resume_run, run_scenario
     log = (lambda m: None) if args.quiet else _err
     if args.resume:
+        _refuse_on_resume(args)
         summary = resume_run(Path(args.resume), log=log, generations=args.generations)
     else:
         if not args.scenario:
@@ -193,7 +211,7 @@ def cmd_run(args: argparse.Namespace) -> int:
                                                               Path(args.scenario).stem)
             summary = run_seed_groups(Path(args.scenario).resolve(), overrides=overrides,
                                       out_dir=out, group_size=args.seed_group,
-                                      address=args.scheduler, log=log)
+                                      address=args.scheduler, security=args.security, log=log)
         else:
             summary = run_scenario(Path(args.scenario), overrides=overrides,
                                    out_dir=Path(args.out) if args.out else None, log=log)
@@ -214,9 +232,25 @@ def cmd_bench(args: argparse.Namespace) -> int:
     return 0
 
 
+def _check_npz_files(paths: list[Path]) -> None:
+    """Every .npz a report reads opens and passes its CRC check (else one line naming it)."""
+    import zipfile
+    import zlib
+    for p in paths:
+        for f in sorted({*p.glob("*.npz"), *p.glob("runs/*/*.npz")}):
+            try:
+                with zipfile.ZipFile(f) as z:
+                    bad = z.testzip()
+            except (zipfile.BadZipFile, zlib.error, EOFError, OSError) as e:
+                raise GaitoptError(f"{f}: truncated or damaged .npz file ({e})") from None
+            if bad is not None:
+                raise GaitoptError(f"{f}: damaged .npz file (bad CRC in {bad})")
+
+
 def cmd_report(args: argparse.Namespace) -> int:
     from gaitopt import usdeid
     paths = [Path(p) for p in args.results]
+    _check_npz_files(paths)
     out = Path(args.out) if args.out else paths[0] / "report"
     if all(usdeid.is_usdeid_result(p) for p in paths):
         res = usdeid.report(paths[0], out_dir=out)
@@ -236,8 +270,42 @@ def cmd_sweep(args: argparse.Namespace) -> int:
 
 
 # ---------------------------------------------------------------- parser
+def cmd_convert_checkpoint(args: argparse.Namespace) -> int:
+    from gaitopt.results import convert_legacy_checkpoint
+    done = [str(convert_legacy_checkpoint(Path(f))) for f in args.folders]
+    _emit(args, "\n".join(f"wrote {p}" for p in done), {"converted": done})
+    return 0
+
+
+def _positive_int(text: str) -> int:
+    try:
+        v = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected a positive integer, got {text!r}") from None
+    if v < 1:
+        raise argparse.ArgumentTypeError(f"expected a positive integer, got {text!r}")
+    return v
+
+
+def _positive_float(text: str) -> float:
+    try:
+        v = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected a positive number, got {text!r}") from None
+    if not (math.isfinite(v) and v > 0):
+        raise argparse.ArgumentTypeError(f"expected a positive finite number, got {text!r}")
+    return v
+
+
+class _Parser(argparse.ArgumentParser):
+    """argparse with one-line errors (exit 2), like every other gaitopt error."""
+
+    def error(self, message: str) -> NoReturn:
+        self.exit(2, f"gaitopt: {self.prog}: {message} (see {self.prog} --help)\n")
+
+
 def _parser() -> argparse.ArgumentParser:
-    p = argparse.ArgumentParser(prog="gaitopt", description="Predictive gait simulation: "
+    p = _Parser(prog="gaitopt", description="Predictive gait simulation: "
                                 "H1922-like model in MuJoCo, reflex controller, CMA-ES.")
     sub = p.add_subparsers(dest="command", required=True)
 
@@ -260,7 +328,7 @@ def _parser() -> argparse.ArgumentParser:
              ".par file's best values and summarise the gait.")
     sp.add_argument("scenario")
     sp.add_argument("--params", help="SCONE .par file (its best values are used)")
-    sp.add_argument("--duration", type=float, help="override simulation.duration [s]")
+    sp.add_argument("--duration", type=_positive_float, help="override simulation.duration [s]")
     sp.add_argument("--out", help="folder for channels.csv, coordinates.sto, trajectory.npz")
     sp.add_argument("--set", action="append", metavar="KEY=VALUE", help="override a scenario key")
 
@@ -279,8 +347,10 @@ def _parser() -> argparse.ArgumentParser:
 
     sp = add("run", cmd_run, "Optimise a scenario with CMA-ES (seeds in lockstep).")
     sp.add_argument("scenario", nargs="?")
-    sp.add_argument("--seeds", type=int, help="number of seeds (optimizer.seeds)")
-    sp.add_argument("--generations", type=int, help="max generations (optimizer.generations)")
+    sp.add_argument("--seeds", type=_positive_int, help="number of seeds (optimizer.seeds)")
+    sp.add_argument("--generations", type=_positive_int,
+                    help="max generations (optimizer.generations); the one setting "
+                    "--resume may change")
     sp.add_argument("--init", help="SCONE .par for the initial means (optimizer.init_file)")
     sp.add_argument("--out", help="results folder (default results/<scenario>/<date.time>)")
     sp.add_argument("--resume", metavar="DIR", help="continue a run folder from its checkpoint")
@@ -289,7 +359,11 @@ def _parser() -> argparse.ArgumentParser:
                     help="dask: seed groups as tasks on a Dask cluster")
     sp.add_argument("--scheduler", help="Dask scheduler address (default: a LocalCluster on "
                     "127.0.0.1)")
-    sp.add_argument("--seed-group", type=int, default=5, help="seeds per Dask task")
+    sp.add_argument("--seed-group", type=_positive_int, default=5, help="seeds per Dask task")
+    sp.add_argument("--security", metavar="YAML", help="Dask TLS settings for --scheduler "
+                    "(a YAML of distributed.Security arguments: tls_ca_file, "
+                    "tls_client_cert, tls_client_key, require_encryption); see "
+                    "docs/reliability.md")
 
     sp = add("bench", cmd_bench, "Cost of simulating walking worlds: engine vs closed loop, "
              "per world count and thread count (docs/performance.md).")
@@ -313,13 +387,23 @@ def _parser() -> argparse.ArgumentParser:
     sp.add_argument("--dry-run", action="store_true", help="list the runs and stop")
     sp.add_argument("--executor", choices=["local", "dask"], default="local")
     sp.add_argument("--scheduler", help="Dask scheduler address, e.g. tcp://127.0.0.1:8786")
+    sp.add_argument("--security", metavar="YAML", help="Dask TLS settings for --scheduler "
+                    "(see `gaitopt run --help`)")
     sp.add_argument("--set", action="append", metavar="KEY=VALUE", help="override a scenario key")
+
+    sp = add("convert-checkpoint", cmd_convert_checkpoint, "Rewrite the checkpoint.pkl of run "
+             "folders made by gaitopt < 0.2 as checkpoint.json. Reading a pickle can run code: "
+             "only for folders you made yourself or fully trust.")
+    sp.add_argument("folders", nargs="+", metavar="DIR")
+    sp.add_argument("--trusted", action="store_true", required=True,
+                    help="required: you trust these pickles not to run code")
     return p
 
 
 def _interrupt_on_signals() -> None:
     """SIGTERM (and SIGINT where a background shell ignored it) stop a run like Ctrl-C:
-    the checkpoint is written and the exit code is 130."""
+    the checkpoint is written (once the optimisation has started) and the exit code is
+    130."""
     def handler(signum: int, frame: object) -> None:
         raise KeyboardInterrupt
     signal.signal(signal.SIGTERM, handler)
@@ -347,8 +431,12 @@ def main(argv: list[str] | None = None) -> int:
             raise
         _err(f"gaitopt: {e}")
         return 2
-    except KeyboardInterrupt:
-        _err("gaitopt: interrupted; the checkpoint was written (continue with --resume)")
+    except KeyboardInterrupt as e:
+        saved = getattr(e, "saved", None)
+        if saved is None:  # stopped before anything was checkpointed
+            saved = ("no checkpoint was written (nothing to resume; start the run again)"
+                     if args.command == "run" else "nothing was saved")
+        _err(f"gaitopt: interrupted; {saved}")
         return 130
     except BrokenPipeError:  # output piped into e.g. `head`: stop quietly
         os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())

@@ -11,6 +11,7 @@ __all__ = [
     "ModelError",
     "DataError",
     "ResumeError",
+    "Interrupted",
     "did_you_mean",
 ]
 
@@ -33,6 +34,17 @@ class DataError(GaitoptError):
 
 class ResumeError(GaitoptError):
     """A results folder that cannot be resumed."""
+
+
+class Interrupted(KeyboardInterrupt):
+    """Ctrl-C or SIGTERM, saying what was saved, so that the CLI's message is true.
+
+    saved: e.g. "the checkpoint was written (continue with --resume DIR)".
+    """
+
+    def __init__(self, saved: str) -> None:
+        super().__init__(saved)
+        self.saved = saved
 
 
 def did_you_mean(name: str, choices: Iterable[str]) -> str:

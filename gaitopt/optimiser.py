@@ -5,7 +5,8 @@ one (S*lambda x P) array, evaluates it with one call of the `evaluate` callable
 passed in (so the optimiser never imports MuJoCo and can be tested on
 Rosenbrock), splits the costs and tells each seed. Each seed draws from its own
 `np.random.Generator` (pycma's `randn` option), so interleaved seeds give the same
-histories as separate runs, and the whole state pickles into a checkpoint.
+histories as separate runs. The whole state goes into a data-only checkpoint
+(`dumps`/`load`, see gaitopt.checkpoint); pickle is used only in memory.
 """
 
 from __future__ import annotations
@@ -20,13 +21,19 @@ from pathlib import Path
 
 import cma
 import numpy as np
+from cma.logger import CMADataLogger
+from cma.utilities.utils import ElapsedWCTime
 
+from gaitopt import checkpoint as ckpt
 from gaitopt.errors import ResumeError, ScenarioError, did_you_mean
 
 __all__ = ["OptimizerConfig", "StopReason", "GenerationLog", "LockstepCMA", "Evaluate"]
 
 # evaluate(X (K x P)) -> (cost (K,), failed (K,) bool, extras dict of (K,) arrays)
 Evaluate = Callable[[np.ndarray], tuple[np.ndarray, np.ndarray, dict[str, np.ndarray]]]
+
+
+MAX_SEEDS = 100_000
 
 
 @dataclasses.dataclass(frozen=True)
@@ -59,6 +66,8 @@ class OptimizerConfig:
                 else isinstance(v, bool))
             if not ok:
                 raise ScenarioError(f"{where}.{k}: expected {t.__name__}, got {v!r}")
+            if t is float and not math.isfinite(v):
+                raise ScenarioError(f"{where}.{k}: expected a finite number, got {v!r}")
         c = cls(**{k: (float(v) if type(fields[k].default) is float else v) for k, v in d.items()})
         for k in ("seeds", "generations", "checkpoint_every", "stop_window"):
             if getattr(c, k) < 1:
@@ -66,6 +75,13 @@ class OptimizerConfig:
                                     f"got {getattr(c, k)}")
         if c.popsize < 0 or c.sigma <= 0:
             raise ScenarioError(f"{where}: popsize must be >= 0 and sigma > 0")
+        for k, ok, want in (("popsize", c.popsize != 1, "0 (automatic) or >= 2"),
+                            ("first_seed", c.first_seed >= 0, ">= 0"),
+                            ("init_std_factor", c.init_std_factor > 0, "> 0"),
+                            ("min_progress", c.min_progress >= 0, ">= 0"),
+                            ("seeds", c.seeds <= MAX_SEEDS, f"<= {MAX_SEEDS}")):
+            if not ok:
+                raise ScenarioError(f"{where}.{k}: expected {want}, got {getattr(c, k)!r}")
         if c.init_std not in ("scenario", "par"):
             raise ScenarioError(f"{where}.init_std: expected 'scenario' or 'par', "
                                 f"got {c.init_std!r}")
@@ -108,6 +124,66 @@ class _Randn:
 
 def _bounds(v: np.ndarray) -> list[float | None]:
     return [None if not np.isfinite(x) else float(x) for x in v]
+
+
+LEGACY_CHECKPOINT = "checkpoint.pkl"  # the pickle format before gaitopt 0.2: refused
+
+
+# the objects a checkpoint may add (the twin has none there yet): plain records of numbers
+_DATA_CLASSES = {GenerationLog: {f.name for f in dataclasses.fields(GenerationLog)},
+                 ElapsedWCTime: set(vars(ElapsedWCTime()))}
+
+
+def _vector(init: dict, key: str, n: int | None, where: str | Path) -> np.ndarray:
+    v = init.get(key)
+    if not isinstance(v, list) or not all(type(x) in (int, float) for x in v):
+        raise ckpt.CheckpointFormatError(f"init.{key}: expected a list of numbers")
+    if n is not None and len(v) != n:
+        raise ckpt.CheckpointFormatError(f"init.{key}: expected {n} values, got {len(v)}")
+    return np.array(v, float)
+
+
+def _twin(init: dict, where: str | Path) -> LockstepCMA:
+    """A fresh optimiser from a checkpoint's validated `init` record."""
+    if not isinstance(init.get("config"), dict):
+        raise ckpt.CheckpointFormatError("init.config: expected a mapping")
+    try:
+        config = OptimizerConfig.from_mapping(init["config"], where="init.config")
+    except ScenarioError as e:
+        raise ckpt.CheckpointFormatError(str(e)) from None
+    mean = _vector(init, "mean", None, where)
+    n = len(mean)
+    if not 1 <= n <= ckpt.MAX_PARAMS:
+        raise ckpt.CheckpointFormatError(f"init.mean: {n} parameters")
+    std, lower, upper = (_vector(init, k, n, where) for k in ("std", "lower", "upper"))
+    if not (np.isfinite(mean).all() and np.isfinite(std).all() and (std > 0).all()
+            and (lower <= mean).all() and (mean <= upper).all()):
+        raise ckpt.CheckpointFormatError("init: means, stds or bounds out of range")
+    return LockstepCMA(mean, std, lower, upper, config=config)
+
+
+def _check_restored(opt: LockstepCMA, init: dict) -> None:
+    """The restored optimiser is one `init` describes, with consistent tables."""
+    bad = ckpt.CheckpointFormatError
+    if not isinstance(opt.config, OptimizerConfig) or dataclasses.asdict(
+            opt.config) != init["config"]:
+        raise bad("state.config differs from init.config")
+    c = opt.config
+    if opt.seeds != list(range(c.first_seed, c.first_seed + c.seeds)):
+        raise bad("state.seeds do not match the settings")
+    for table in ("es", "history", "best_x", "best_f", "best_extras", "stop_reason"):
+        t = getattr(opt, table)
+        if not isinstance(t, dict) or sorted(t) != opt.seeds:
+            raise bad(f"state.{table}: not one entry per seed")
+    if type(opt.generation) is not int or not 0 <= opt.generation:
+        raise bad("state.generation: expected a non-negative integer")
+    for s in opt.seeds:
+        if (not all(isinstance(h, GenerationLog) for h in opt.history[s])
+                or not isinstance(opt.stop_reason[s], StopReason)
+                or type(opt.best_f[s]) is not float
+                or not isinstance(opt.best_x[s], np.ndarray)
+                or opt.best_x[s].shape != (len(init["mean"]),)):
+            raise bad(f"state: malformed entries of seed {s}")
 
 
 class LockstepCMA:
@@ -184,22 +260,66 @@ class LockstepCMA:
     def best_seed(self) -> int:
         return min(self.seeds, key=lambda s: self.best_f[s])
 
+    def _init_record(self) -> dict:
+        """What __init__ needs, as data: settings, initial means, stds and bounds."""
+        args = self.es[self.seeds[0]].inputargs
+        mean = np.asarray(args["x0"], float)
+        opts = args["inopts"]
+        lower, upper = np.full(len(mean), -np.inf), np.full(len(mean), np.inf)
+        if "bounds" in opts:
+            lower = np.array([-np.inf if b is None else b for b in opts["bounds"][0]], float)
+            upper = np.array([np.inf if b is None else b for b in opts["bounds"][1]], float)
+        return {"config": dataclasses.asdict(self.config), "mean": mean.tolist(),
+                "std": np.asarray(opts["CMA_stds"], float).tolist(),
+                "lower": lower.tolist(), "upper": upper.tolist()}
+
     def dumps(self) -> bytes:
-        """The whole state (CMA states and RNGs) as bytes."""
+        """The whole state (CMA states and RNGs) as a data-only checkpoint (gaitopt.checkpoint)."""
+        return ckpt.encode(self._init_record(), self)
+
+    def snapshot(self) -> bytes:
+        """The state as in-memory bytes for `from_snapshot`; never write them to a file."""
         return pickle.dumps(self, protocol=pickle.HIGHEST_PROTOCOL)
+
+    @staticmethod
+    def from_snapshot(snap: bytes) -> LockstepCMA:
+        """The optimiser a `snapshot()` of this process holds (bytes we made, not a file's)."""
+        return pickle.loads(snap)  # noqa: S301 (our own bytes, in memory)
+
+    def copy(self) -> LockstepCMA:
+        """An independent copy."""
+        return LockstepCMA.from_snapshot(self.snapshot())
+
+    @staticmethod
+    def loads(data: bytes, *, where: str | Path) -> LockstepCMA:
+        """An optimiser from checkpoint bytes; ResumeError naming `where` if they are bad."""
+        try:
+            init, state = ckpt.read(data)
+            opt = _twin(init, where)
+            ckpt.Decoder(data_classes=_DATA_CLASSES, enums=(StopReason,),
+                         keep=(cma.CMAOptions, CMADataLogger))(opt, state)
+            _check_restored(opt, init)
+        except ckpt.CheckpointFormatError as e:
+            raise ResumeError(f"{where}: unusable checkpoint: {e}") from None
+        except RecursionError:
+            raise ResumeError(f"{where}: unusable checkpoint: nested too deeply") from None
+        return opt
 
     @staticmethod
     def load(path: Path) -> LockstepCMA:
         if not path.is_file():
+            old = path.with_name(LEGACY_CHECKPOINT)
+            if old.is_file():
+                raise ResumeError(f"{old}: a pickle checkpoint (gaitopt < 0.2), refused: a "
+                                  "pickle can run code; if you trust its source, convert it "
+                                  f"with `gaitopt convert-checkpoint --trusted {path.parent}`")
             raise ResumeError(f"{path}: no checkpoint to resume from")
         try:
             with open(path, "rb") as f:
-                obj = pickle.load(f)
-        except (pickle.UnpicklingError, EOFError, AttributeError) as e:
-            raise ResumeError(f"{path}: unreadable checkpoint ({e})") from None
-        if not isinstance(obj, LockstepCMA):
-            raise ResumeError(f"{path}: not a gaitopt checkpoint")
-        return obj
+                data = f.read(ckpt.MAX_BYTES + 1)
+        except OSError as e:
+            raise ResumeError(f"{path}: cannot read the checkpoint ({e.strerror})") from None
+        return LockstepCMA.loads(data, where=path)
 
     def run(self, evaluate: Evaluate, *, on_generation: Callable[[list[GenerationLog], float],
                                                                   None] | None = None,
@@ -209,7 +329,7 @@ class LockstepCMA:
         On an interrupt the checkpoint is the state at the start of the unfinished
         generation, so a resumed run repeats that generation exactly.
         """
-        snap = self.dumps() if checkpoint else b""
+        snap = self.snapshot() if checkpoint else b""
         try:
             while self.running:
                 t0 = time.perf_counter()
@@ -217,10 +337,10 @@ class LockstepCMA:
                 if on_generation:
                     on_generation(logs, time.perf_counter() - t0)
                 if checkpoint:
-                    snap = self.dumps()
                     if self.generation % self.config.checkpoint_every == 0 or not self.running:
-                        checkpoint(snap)
+                        checkpoint(self.dumps())
+                    snap = self.snapshot()
         except KeyboardInterrupt:
             if checkpoint:
-                checkpoint(snap)
+                checkpoint(LockstepCMA.from_snapshot(snap).dumps())
             raise

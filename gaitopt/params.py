@@ -74,6 +74,9 @@ def parse_param(value: object, name: str, *, where: str, auto_std_factor: float 
             raise ScenarioError(f"{where}: parameter values must be numbers, got {value}") from None
     else:
         raise ScenarioError(f"{where}: expected a number or a parameter, got {value!r}")
+    if not math.isfinite(mean) or (std is not None and not math.isfinite(std)) or (
+            math.isnan(lo) or math.isnan(hi)):
+        raise ScenarioError(f"{where}: expected finite numbers, got {value!r}")
     if std is None:
         std = max(auto_std_factor * abs(mean), auto_std_minimum)
     if not std > 0:
@@ -156,8 +159,17 @@ def read_par(path: str | Path) -> ParFile:
     path = Path(path)
     if not path.is_file():
         raise ScenarioError(f"{path}: parameter file not found")
+    try:
+        text = path.read_text(encoding="utf-8")
+    except UnicodeDecodeError:
+        raise ScenarioError(f"{path}: not a text .par file (expected lines 'name best mean "
+                            "std')") from None
+    except OSError as e:
+        raise ScenarioError(f"{path}: cannot read ({e.strerror})") from None
+    if "\x00" in text:
+        raise ScenarioError(f"{path}: not a text .par file (it holds NUL bytes)")
     names, best, mean, std = [], {}, {}, {}
-    for i, line in enumerate(path.read_text().splitlines(), 1):
+    for i, line in enumerate(text.splitlines(), 1):
         fields = line.split()
         if not fields or fields[0].startswith("#"):
             continue
@@ -169,6 +181,13 @@ def read_par(path: str | Path) -> ParFile:
         if not vals:
             raise ScenarioError(f"{path}:{i}: parameter '{fields[0]}' has no value")
         n = fields[0]
+        if not all(math.isfinite(v) for v in vals):
+            raise ScenarioError(f"{path}:{i}: {n}: expected finite numbers, got "
+                                f"{' '.join(fields[1:4])}")
+        if len(vals) > 2 and vals[2] < 0:
+            raise ScenarioError(f"{path}:{i}: {n}: std must be >= 0, got {fields[3]}")
+        if n in best:
+            raise ScenarioError(f"{path}:{i}: {n}: given twice")
         names.append(n)
         best[n] = vals[0]
         mean[n] = vals[1] if len(vals) > 1 else vals[0]

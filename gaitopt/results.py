@@ -1,7 +1,7 @@
 """Result folders: atomic writes, per-seed histories, .par, .sto, summary, resume.
 
 A run folder is self-contained: `scenario.yaml` (resolved), `overrides.txt`,
-`versions.json`, `checkpoint.pkl`, `seeds/<seed>/history.csv` and `best.par`,
+`versions.json`, `checkpoint.json`, `seeds/<seed>/history.csv` and `best.par`,
 and, when finished, `best.par`, `summary.json`, `trajectory.npz`, `model.xml`,
 `coordinates.sto` and `run.log`.
 """
@@ -21,24 +21,52 @@ import numpy as np
 import yaml
 
 from gaitopt.errors import ResumeError
-from gaitopt.optimiser import LockstepCMA
+from gaitopt.optimiser import LEGACY_CHECKPOINT, LockstepCMA
 from gaitopt.params import ParamSpec, write_par
 from gaitopt.trajectory import Trajectory
 
-__all__ = ["new_run_dir", "write_text", "write_run_header", "write_seed_files",
-           "write_sto", "write_channels_csv", "versions", "open_resume", "CHECKPOINT"]
+__all__ = ["new_run_dir", "write_text", "write_npz", "write_run_header", "write_seed_files",
+           "write_sto", "write_channels_csv", "versions", "open_resume", "clean_temporaries",
+           "read_saved_scenario", "convert_legacy_checkpoint", "CHECKPOINT"]
 
-CHECKPOINT = "checkpoint.pkl"
+CHECKPOINT = "checkpoint.json"  # data only: gaitopt.checkpoint
+TMP_SUFFIX = ".tmp"
+
+
+def _tmp(path: Path) -> Path:
+    return path.with_name(path.name + TMP_SUFFIX)
+
+
+def _fsync_replace(tmp: Path, path: Path) -> None:
+    with open(tmp, "rb+") as f:
+        os.fsync(f.fileno())
+    os.replace(tmp, path)
 
 
 def write_text(path: Path, text: str | bytes) -> None:
-    """Write a file atomically (temporary file, then rename)."""
-    tmp = path.with_name(path.name + ".tmp")
+    """Write a file atomically: a temporary `<name>.tmp`, flushed to disk, then renamed."""
+    tmp = _tmp(path)
     if isinstance(text, bytes):
         tmp.write_bytes(text)
     else:
         tmp.write_text(text)
-    os.replace(tmp, path)
+    _fsync_replace(tmp, path)
+
+
+def write_npz(path: Path, traj: Trajectory) -> None:
+    """`Trajectory.save`, atomically (np.savez writes to an open file, then rename)."""
+    tmp = _tmp(path)
+    with open(tmp, "wb") as f:
+        traj.save(f)
+    _fsync_replace(tmp, path)
+
+
+def clean_temporaries(folder: Path) -> list[Path]:
+    """Remove the `*.tmp` files a killed run left in its folder; returns them."""
+    left = [p for p in folder.rglob("*" + TMP_SUFFIX) if p.is_file()]
+    for p in left:
+        p.unlink()
+    return left
 
 
 def new_run_dir(root: Path, name: str) -> Path:
@@ -130,6 +158,24 @@ def write_channels_csv(path: Path, traj: Trajectory, *, world: int = 0) -> None:
     write_text(path, buf.getvalue())
 
 
+def read_saved_scenario(path: Path) -> dict:
+    """A run folder's scenario.yaml as a mapping (safe_load; one-line errors)."""
+    try:
+        d = yaml.safe_load(path.read_text())
+    except (yaml.YAMLError, UnicodeDecodeError, RecursionError) as e:
+        mark = getattr(e, "problem_mark", None)
+        at = f" at line {mark.line + 1}" if mark else ""
+        raise ResumeError(f"{path}: malformed YAML{at}: {getattr(e, 'problem', None) or e}"
+                          ) from None
+    except OSError as e:
+        raise ResumeError(f"{path}: cannot read ({e.strerror})") from None
+    if not isinstance(d, dict):
+        raise ResumeError(f"{path}: expected a mapping of sections, got {type(d).__name__}")
+    if "include" in d:
+        raise ResumeError(f"{path}: include: a saved scenario is resolved and has no includes")
+    return d
+
+
 def open_resume(path: Path) -> tuple[dict, Path, LockstepCMA]:
     """The resolved scenario, its source path and the checkpoint of a run folder.
 
@@ -140,7 +186,38 @@ def open_resume(path: Path) -> tuple[dict, Path, LockstepCMA]:
     scn = path / "scenario.yaml"
     if not scn.is_file():
         raise ResumeError(f"{path}: not a gaitopt run folder (no scenario.yaml)")
-    mapping = yaml.safe_load(scn.read_text())
+    mapping = read_saved_scenario(scn)
     src = path / "source.txt"
-    source = Path(src.read_text().strip()) if src.is_file() else scn
+    try:
+        source = Path(src.read_text().strip()) if src.is_file() else scn
+    except (OSError, UnicodeDecodeError):
+        raise ResumeError(f"{src}: unreadable") from None
+    if not source.name:
+        source = scn
     return mapping, source, LockstepCMA.load(path / CHECKPOINT)
+
+
+def convert_legacy_checkpoint(folder: Path) -> Path:
+    """Rewrite a trusted gaitopt < 0.2 `checkpoint.pkl` as `checkpoint.json`; its path.
+
+    Unpickling runs whatever code the file names: the caller vouches for the file
+    (`gaitopt convert-checkpoint --trusted`). The new file is read back and must encode
+    to the same bytes before the pickle is removed.
+    """
+    old, new = folder / LEGACY_CHECKPOINT, folder / CHECKPOINT
+    if not old.is_file():
+        raise ResumeError(f"{old}: no pickle checkpoint to convert")
+    import pickle
+    try:
+        with open(old, "rb") as f:
+            opt = pickle.load(f)  # noqa: S301 (trusted by the caller, see above)
+    except Exception as e:  # noqa: BLE001 (any failure of a foreign pickle is the file's)
+        raise ResumeError(f"{old}: unreadable pickle ({type(e).__name__}: {e})") from None
+    if not isinstance(opt, LockstepCMA):
+        raise ResumeError(f"{old}: not a gaitopt checkpoint")
+    data = opt.dumps()
+    if LockstepCMA.loads(data, where=new).dumps() != data:
+        raise ResumeError(f"{old}: the converted checkpoint does not read back identically")
+    write_text(new, data)
+    old.unlink()
+    return new

@@ -15,16 +15,19 @@ from collections.abc import Callable
 from pathlib import Path
 
 import numpy as np
+import yaml
 
-from gaitopt.errors import ResumeError
+from gaitopt.errors import GaitoptError, Interrupted, ResumeError
 from gaitopt.noise import aggregate
 from gaitopt.optimiser import GenerationLog, LockstepCMA, StopReason
 from gaitopt.params import write_par
 from gaitopt.problem import Problem, build_problem
 from gaitopt.results import (
     CHECKPOINT,
+    clean_temporaries,
     new_run_dir,
     open_resume,
+    write_npz,
     write_run_header,
     write_seed_files,
     write_sto,
@@ -81,7 +84,7 @@ def finish(problem: Problem, opt: LockstepCMA, folder: Path) -> dict:
     write_par(folder / "best.par", spec, x)
     traj = problem.simulate(x[None])
     fit = problem.fitness(traj)
-    traj.save(folder / "trajectory.npz")
+    write_npz(folder / "trajectory.npz", traj)
     write_sto(folder / "coordinates.sto", traj)
     model_xml = folder / "model.xml"
     if problem.model.source == "h1922":
@@ -122,13 +125,33 @@ def finish(problem: Problem, opt: LockstepCMA, folder: Path) -> dict:
 def _optimise(problem: Problem, opt: LockstepCMA, folder: Path, log: Callable[[str], None]
               ) -> dict:
     progress = Progress(opt, folder, log, problem.scenario.simulation.duration)
+    had_checkpoint = (folder / CHECKPOINT).is_file()
+    written: list[int] = []
+
+    def save(data: bytes) -> None:
+        write_text(folder / CHECKPOINT, data)
+        written.append(1)
+
     try:
-        opt.run(problem.evaluate, on_generation=progress,
-                checkpoint=lambda b: write_text(folder / CHECKPOINT, b))
-    finally:
-        write_seed_files(folder, opt, problem.params)
-        progress.close()
-    return finish(problem, opt, folder)
+        try:
+            opt.run(problem.evaluate, on_generation=progress, checkpoint=save)
+        finally:
+            write_seed_files(folder, opt, problem.params)
+            progress.close()
+    except KeyboardInterrupt:
+        if written:
+            raise Interrupted(f"the checkpoint was written (continue with --resume {folder})"
+                              ) from None
+        if had_checkpoint:
+            raise Interrupted(f"the checkpoint is unchanged (continue with --resume {folder})"
+                              ) from None
+        raise Interrupted(f"no checkpoint was written ({folder} cannot be resumed; start "
+                          "the run again)") from None
+    try:
+        return finish(problem, opt, folder)
+    except KeyboardInterrupt:
+        raise Interrupted(f"while writing the results; the checkpoint was written (continue "
+                          f"with --resume {folder} to write them)") from None
 
 
 def run_scenario(path: Path, *, overrides: list[str], out_root: Path | None = None,
@@ -158,18 +181,42 @@ def run_loaded(scenario: Scenario, *, overrides: list[str], out_dir: Path,
     return _optimise(problem, opt, out_dir, log)
 
 
+RESUME_KEYS = ("generations",)  # what `--resume` may change (docs/reliability.md)
+
+
 def resume_run(folder: Path, *, log: Callable[[str], None] = print,
                generations: int | None = None) -> dict:
-    """Continue an interrupted run from its checkpoint; same result as uninterrupted."""
-    from gaitopt.stages import STAGES_FILE, resume_stages
-    if (folder / STAGES_FILE).is_file():
-        if generations is not None:
-            raise ResumeError(f"{folder}: --generations sets one stage's limit; resume the "
-                              "stage's own folder with it, or edit the stage list")
-        return resume_stages(folder, log=log)
+    """Continue an interrupted run from its checkpoint; same result as uninterrupted.
+
+    generations: a new generation limit (the only setting a resume may change).
+    """
+    if generations is not None and (type(generations) is not int or generations < 1):
+        raise ResumeError(f"--generations: expected a positive integer, got {generations!r}")
     mapping, source, opt = open_resume(folder)
+    saved = folder / "scenario.yaml"
+    try:
+        scenario_from_mapping(mapping, path=saved)  # errors name the file they are in
+    except GaitoptError as e:
+        raise ResumeError(str(e)) from None
     scenario = scenario_from_mapping(mapping, path=source)
+    ours = dataclasses.replace(scenario.optimizer, generations=opt.config.generations)
+    if ours != opt.config:
+        key = next(f.name for f in dataclasses.fields(ours)
+                   if getattr(ours, f.name) != getattr(opt.config, f.name))
+        raise ResumeError(f"{saved}: optimizer.{key}: {getattr(ours, key)!r} differs from the "
+                          f"checkpoint's {getattr(opt.config, key)!r}")
+    left = clean_temporaries(folder)
+    if left:
+        log(f"removed {len(left)} half-written files a stopped run left: "
+            + ", ".join(str(p.relative_to(folder)) for p in left))
     if generations is not None:
+        if not isinstance(mapping.get("optimizer"), dict):
+            mapping["optimizer"] = {}
+        mapping["optimizer"]["generations"] = generations
+        write_text(saved, yaml.safe_dump(mapping, sort_keys=False, width=100))
+        ov = folder / "overrides.txt"
+        old = ov.read_text() if ov.is_file() else ""
+        write_text(ov, old + f"optimizer.generations={generations}\n")
         cfg = dataclasses.replace(opt.config, generations=generations)
         opt.config = cfg
         for s in opt.seeds:

@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import copy
 import dataclasses
+import math
 import re
 from pathlib import Path
 
@@ -81,10 +82,19 @@ def load_mapping(path: str | Path, _seen: tuple[Path, ...] = ()) -> dict:
         mark = getattr(e, "problem_mark", None)
         at = f" at line {mark.line + 1}" if mark else ""
         raise ScenarioError(f"{path}: malformed YAML{at}: {getattr(e, 'problem', e)}") from None
+    except UnicodeDecodeError:
+        raise ScenarioError(f"{path}: not a text file (a YAML scenario is UTF-8 text)") from None
+    except RecursionError:
+        raise ScenarioError(f"{path}: malformed YAML: nested too deeply") from None
+    except OSError as e:
+        raise ScenarioError(f"{path}: cannot read ({e.strerror})") from None
     if not isinstance(d, dict):
         raise ScenarioError(f"{path}: expected a mapping of sections, got {type(d).__name__}")
     inc = d.pop("include", [])
     inc = [inc] if isinstance(inc, str) else inc
+    if not isinstance(inc, list) or not all(isinstance(f, str) and f for f in inc):
+        raise ScenarioError(f"{path}: include: expected a file name or a list of file names, "
+                            f"got {inc!r}")
     base: dict = {}
     for f in inc:
         base = _merge(base, load_mapping(path.parent / f, _seen + (path.resolve(),)))
@@ -102,6 +112,14 @@ def apply_overrides(d: dict, overrides: list[str], *, where: str) -> dict:
             raise ScenarioError(f"{where}: override '{o}': expected key=value")
         key, val = o.split("=", 1)
         parts = [m[0] or int(m[1]) for m in _KEY.findall(key)]
+        if not parts or "".join(str(p) for p in parts) != re.sub(r"[.\[\]]", "", key):
+            raise ScenarioError(f"{where}: override '{o}': expected key=value with a dotted "
+                                "key such as optimizer.sigma or controller.reflexes[2].delay")
+        try:
+            value = yaml.safe_load(val)
+        except yaml.YAMLError as e:
+            raise ScenarioError(f"{where}: override '{key}': cannot read the value {val!r} "
+                                f"({getattr(e, 'problem', None) or 'malformed YAML'})") from None
         node = d
         for i, p in enumerate(parts):
             last = i == len(parts) - 1
@@ -112,7 +130,7 @@ def apply_overrides(d: dict, overrides: list[str], *, where: str) -> dict:
             elif not isinstance(node, dict):
                 raise ScenarioError(f"{where}: override '{key}': '{p}' is not a section")
             if last:
-                node[p] = yaml.safe_load(val)
+                node[p] = value
             else:
                 if isinstance(node, dict) and p not in node:
                     node[p] = {}
@@ -127,16 +145,46 @@ def _section(d: dict, key: str, where: str) -> dict:
     return v
 
 
-def _strict(cls: type, d: dict, where: str) -> object:
+def _strict(cls: type, d: dict, where: str, ranges: dict[str, tuple[float, float]]) -> object:
+    """A dataclass of numbers from a mapping: each of the right type (an int field takes
+    only an int) and finite, within its closed range `ranges[key]` = (lo, hi)."""
     fields = {f.name: f for f in dataclasses.fields(cls)}
+    kw = {}
     for k, v in d.items():
         if k not in fields:
-            raise ScenarioError(f"{where}.{k}: unknown key{did_you_mean(k, list(fields))}")
+            raise ScenarioError(f"{where}.{k}: unknown key{did_you_mean(str(k), list(fields))}")
         default = fields[k].default
         if isinstance(default, bool) != isinstance(v, bool) or (
-                isinstance(default, int | float) and not isinstance(v, int | float)):
+                isinstance(default, int | float) and not isinstance(v, int | float)) or (
+                type(default) is int and type(v) is not int):
             raise ScenarioError(f"{where}.{k}: expected {type(default).__name__}, got {v!r}")
-    return cls(**d)
+        lo, hi = ranges.get(k, (-math.inf, math.inf))
+        if not (math.isfinite(v) and lo <= v <= hi):
+            raise ScenarioError(f"{where}.{k}: expected a number in [{lo:g}, {hi:g}], got {v!r}")
+        kw[k] = float(v) if type(default) is float else v
+    return cls(**kw)
+
+
+_TINY = 1e-12  # "above zero" as a closed range
+SIM_RANGES = {"duration": (_TINY, 1e5), "control_rate": (_TINY, 1e6), "record_rate": (_TINY, 1e6),
+              "fall_fraction": (0.0, 1.0), "initial_load": (0.0, 10.0), "nthread": (0, 4096)}
+
+
+def check_finite(d: object, where: str, key: str = "") -> None:
+    """Every number in a scenario mapping is finite: NaN or inf is never a setting.
+
+    >>> check_finite({"optimizer": {"sigma": float("nan")}}, where="s.yaml")
+    Traceback (most recent call last):
+    gaitopt.errors.ScenarioError: s.yaml: optimizer.sigma: expected a finite number, got nan
+    """
+    if isinstance(d, float) and not math.isfinite(d):
+        raise ScenarioError(f"{where}: {key}: expected a finite number, got {d}")
+    if isinstance(d, dict):
+        for k, v in d.items():
+            check_finite(v, where, f"{key}.{k}" if key else str(k))
+    elif isinstance(d, list):
+        for i, v in enumerate(d):
+            check_finite(v, where, f"{key}[{i}]")
 
 
 def _initial_state(d: dict, where: str) -> InitialState:
@@ -196,13 +244,14 @@ def scenario_from_mapping(d: dict, *, path: Path) -> Scenario:
     """Validate a merged scenario mapping; `path` names it in errors and saved results."""
     for k in d:
         if k not in SECTIONS:
-            raise ScenarioError(f"{path}: {k}: unknown section{did_you_mean(k, SECTIONS)}")
+            raise ScenarioError(f"{path}: {k}: unknown section{did_you_mean(str(k), SECTIONS)}")
+    check_finite(d, str(path))
     if d.get("method", "reflex") != "reflex":
         raise ScenarioError(f"{path}: method: '{d['method']}' scenarios run through their own "
                             "loader (expected 'reflex' here)")
     d = _resolve_paths(d, path.parent)
     w = str(path)
-    sim = _strict(SimConfig, _section(d, "simulation", w), f"{w}: simulation")
+    sim = _strict(SimConfig, _section(d, "simulation", w), f"{w}: simulation", SIM_RANGES)
     return Scenario(
         path=path, mapping=d, model=d.get("model", "h1922"), simulation=sim,
         initial_state=_initial_state(_section(d, "initial_state", w), f"{w}: initial_state"),

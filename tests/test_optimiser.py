@@ -122,7 +122,7 @@ def test_tiny_run_end_to_end_reproduces_and_resumes(tmp_path):
     h1 = (tmp_path / "a" / "seeds" / "001" / "history.csv").read_text()
     assert h1 == (tmp_path / "b" / "seeds" / "001" / "history.csv").read_text()
     for f in ("summary.json", "best.par", "trajectory.npz", "coordinates.sto", "model.xml",
-              "scenario.yaml", "checkpoint.pkl", "run.log", "seeds/002/best.par"):
+              "scenario.yaml", "checkpoint.json", "run.log", "seeds/002/best.par"):
         assert (tmp_path / "a" / f).is_file(), f
     # resume the finished run with a higher generation limit: 2 + 1 = 3 generations
     r3 = subprocess.run([sys.executable, "-m", "gaitopt.cli", "run", "--resume", "a",
@@ -153,5 +153,5 @@ def test_sigterm_writes_the_checkpoint_and_exits_130(tmp_path):
     _, err = p.communicate(timeout=60)
     assert p.returncode == 130, err
     assert "checkpoint was written" in err
-    opt = LockstepCMA.load(tmp_path / "r" / "checkpoint.pkl")
+    opt = LockstepCMA.load(tmp_path / "r" / "checkpoint.json")
     assert opt.generation >= 2 and (tmp_path / "r" / "seeds" / "001" / "history.csv").is_file()

@@ -101,8 +101,8 @@ def _write_plan(plan: SweepPlan, out_dir: Path) -> None:
 
 
 def run_sweep(plan: SweepPlan, *, out_dir: Path, executor: str = "local",
-              scheduler: str | None = None, log: Callable[[str], None] = lambda m: None
-              ) -> dict[str, Any]:
+              scheduler: str | None = None, security: str | Path | None = None,
+              log: Callable[[str], None] = lambda m: None) -> dict[str, Any]:
     """Run (or finish) every run of the plan into ``out_dir``; returns table and selection.
 
     Args:
@@ -111,6 +111,7 @@ def run_sweep(plan: SweepPlan, *, out_dir: Path, executor: str = "local",
       executor: "local" (shared batches of ``max_parallel_runs`` runs) or "dask".
       scheduler: Dask scheduler address for "dask"; None starts a LocalCluster on
         127.0.0.1.
+      security: YAML of Dask TLS settings for ``scheduler`` (docs/reliability.md).
       log: progress lines.
     """
     if executor not in EXECUTORS:
@@ -141,8 +142,8 @@ def run_sweep(plan: SweepPlan, *, out_dir: Path, executor: str = "local",
         elif jobs:
             from gaitopt.sweep.distributed import run_on_dask
             groups = [jobs[i:i + n] for i in range(0, len(jobs), n)]
-            run_on_dask(groups, runs_dir=runs_dir, address=scheduler, max_parallel=n, log=log,
-                        on_finished=finished)
+            run_on_dask(groups, runs_dir=runs_dir, address=scheduler, max_parallel=n,
+                        security=security, log=log, on_finished=finished)
     finally:  # also on Ctrl-C: the table shows what is done and what was interrupted
         rows, sel = rebuild_table(plan, out_dir)
     return {"out_dir": str(out_dir), "executor": executor, "wall_s": time.perf_counter() - t0,
@@ -172,12 +173,16 @@ def cli_sweep(args: argparse.Namespace, *, log: Callable[[str], None]
         raise ScenarioError(f"gaitopt sweep: unknown sweep '{args.what}' (valid: weights)")
     if args.scheduler and args.executor != "dask":
         raise ScenarioError("--scheduler: only with --executor dask")
+    security = getattr(args, "security", None)
+    if security and not args.scheduler:
+        raise ScenarioError("--security: only with --scheduler")
     config = load_sweep_config(args.config)
     plan = plan_sweep(config, scenario=args.scenario, overrides=list(args.set or []))
     if args.dry_run:
         return _dry_run(plan)
     name = Path(args.config).stem if args.config else "sweep_weights"
     out = Path(args.out) if args.out else Path("results") / "sweeps" / name
-    res = run_sweep(plan, out_dir=out, executor=args.executor, scheduler=args.scheduler, log=log)
+    res = run_sweep(plan, out_dir=out, executor=args.executor, scheduler=args.scheduler,
+                    security=security, log=log)
     human = format_table(res["table"], res["selection"])
     return res, human + f"\nsweep folder {out} ({res['wall_s']:.0f} s)"

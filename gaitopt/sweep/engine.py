@@ -8,7 +8,7 @@ own objective. The candidates are read from a copy of each optimiser (pycma's as
 deterministic given the pickled state, RNGs included), then the real optimiser steps
 on the precomputed costs, so a run gives bit-identical results alone or in a batch.
 
-Each run keeps a `gaitopt run` folder (scenario.yaml, overrides.txt, checkpoint.pkl,
+Each run keeps a `gaitopt run` folder (scenario.yaml, overrides.txt, checkpoint.json,
 seeds/, run.log and, when finished, summary.json, best.par, trajectory.npz, ...), so
 ``gaitopt run --resume`` works on it as well. Finished = summary.json exists.
 """
@@ -17,7 +17,6 @@ from __future__ import annotations
 
 import collections
 import dataclasses
-import pickle
 import time
 from collections.abc import Callable
 from pathlib import Path
@@ -56,7 +55,7 @@ class _Active:
     problem: Problem
     opt: LockstepCMA
     progress: Progress
-    snap: bytes  # the last complete state, written on an interrupt
+    snap: bytes  # the last complete state (in-memory snapshot), written on an interrupt
 
 
 class _Probed(Exception):
@@ -98,12 +97,12 @@ def _open(base: Problem, job: RunJob, folder: Path, log: Callable[[str], None]) 
         opt = LockstepCMA(spec.mean, spec.std, spec.lower, spec.upper,
                           config=job.scenario.optimizer)
     progress = Progress(opt, folder, lambda m: None, job.scenario.simulation.duration)
-    return _Active(job, folder, problem, opt, progress, opt.dumps())
+    return _Active(job, folder, problem, opt, progress, opt.snapshot())
 
 
 def _candidates(snap: bytes) -> np.ndarray:
-    """The (S*lambda x P) candidates the optimiser pickled in ``snap`` will ask for next."""
-    probe: LockstepCMA = pickle.loads(snap)
+    """The (S*lambda x P) candidates the optimiser in ``snap`` will ask for next."""
+    probe = LockstepCMA.from_snapshot(snap)
     seen: list[np.ndarray] = []
 
     def grab(x: np.ndarray) -> tuple:
@@ -144,9 +143,9 @@ def _generation(base: Problem, active: list[_Active]) -> tuple[int, float]:
         part = slice_worlds(traj, start, start + len(x))
         start += len(x)
         logs = a.opt.step(_replay(x, _score(a.problem, part)))
-        a.snap = a.opt.dumps()
+        a.snap = a.opt.snapshot()
         if a.opt.generation % a.opt.config.checkpoint_every == 0 or not a.opt.running:
-            write_text(a.folder / CHECKPOINT, a.snap)
+            write_text(a.folder / CHECKPOINT, a.opt.dumps())
         a.progress(logs, time.perf_counter() - t0)
     return start, time.perf_counter() - t0
 
@@ -197,7 +196,7 @@ def run_group(base: Problem, jobs: list[RunJob], *, root: Path, max_parallel: in
                 on_finished(a.job, a.folder)
     except KeyboardInterrupt:
         for a in active:
-            write_text(a.folder / CHECKPOINT, a.snap)
+            write_text(a.folder / CHECKPOINT, LockstepCMA.from_snapshot(a.snap).dumps())
         raise
     finally:
         for a in active:

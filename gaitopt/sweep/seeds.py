@@ -5,19 +5,18 @@ of S seeds can be split into groups (``optimizer.first_seed``/``optimizer.seeds`
 group optimised by one worker, and the groups' optimisers merged back into one: the
 merged run has the same per-seed histories, best seed and summary as the run with all
 seeds in lockstep, and its folder is a normal run folder (``gaitopt run --resume`` with
-more ``--generations`` continues it).
+more ``--generations`` continues it). Each group checkpoints like a single run, in
+``<out>/groups/``, so the group of a lost worker resumes from its checkpoint.
 """
 
 from __future__ import annotations
 
-import contextlib
 import dataclasses
-import pickle
 from collections.abc import Callable
 from pathlib import Path
 
 from gaitopt.optimiser import LockstepCMA
-from gaitopt.results import CHECKPOINT, write_run_header, write_text
+from gaitopt.results import CHECKPOINT, clean_temporaries, write_run_header, write_text
 from gaitopt.scenario import load_scenario
 
 __all__ = ["merge_seed_groups", "run_seed_groups"]
@@ -25,7 +24,7 @@ __all__ = ["merge_seed_groups", "run_seed_groups"]
 
 def merge_seed_groups(parts: list[LockstepCMA]) -> LockstepCMA:
     """One optimiser holding the seeds of ``parts`` (disjoint seed sets), in seed order."""
-    merged: LockstepCMA = pickle.loads(parts[0].dumps())
+    merged = parts[0].copy()
     for p in parts[1:]:
         for table in ("es", "history", "best_x", "best_f", "best_extras", "stop_reason"):
             getattr(merged, table).update(getattr(p, table))
@@ -38,51 +37,80 @@ def merge_seed_groups(parts: list[LockstepCMA]) -> LockstepCMA:
     return merged
 
 
-def _seed_group_task(path: str, overrides: list[str]) -> bytes:
-    """Worker side: optimise one seed group; its LockstepCMA, pickled."""
+def group_folder(out_dir: Path, overrides: list[str]) -> Path:
+    """``out_dir/groups/seeds_<first>-<last>``: the run folder of one seed group."""
+    first = next(int(o.split("=")[1]) for o in overrides if o.startswith("optimizer.first_seed="))
+    n = next(int(o.split("=")[1]) for o in overrides if o.startswith("optimizer.seeds="))
+    return out_dir / "groups" / f"seeds_{first:03d}-{first + n - 1:03d}"
+
+
+def _seed_group_task(path: str, overrides: list[str], folder: str) -> bytes:
+    """Worker side: optimise one seed group in its run folder, from its checkpoint if it
+    has one (a lost worker's group resumes there); the final checkpoint's bytes."""
     from gaitopt.problem import build_problem
+    from gaitopt.run import Progress
+    from gaitopt.sweep.engine import RunJob, check_folder
+    d = Path(folder)
     scenario = load_scenario(Path(path), overrides)
+    check_folder(RunJob(d.name, scenario, tuple(overrides)), d)
     problem = build_problem(scenario)
-    spec = problem.params
-    opt = LockstepCMA(spec.mean, spec.std, spec.lower, spec.upper, config=scenario.optimizer)
-    opt.run(problem.evaluate)
+    if (d / CHECKPOINT).is_file():
+        clean_temporaries(d)
+        opt = LockstepCMA.load(d / CHECKPOINT)
+        note = f"resuming {d} at generation {opt.generation}"
+    else:
+        d.mkdir(parents=True, exist_ok=True)
+        write_run_header(d, scenario.mapping, overrides, source=Path(path))
+        spec = problem.params
+        opt = LockstepCMA(spec.mean, spec.std, spec.lower, spec.upper, config=scenario.optimizer)
+        note = f"starting {d}"
+    progress = Progress(opt, d, lambda m: None, scenario.simulation.duration)
+    progress.file.write(note + "\n")
+    try:
+        opt.run(problem.evaluate, on_generation=progress,
+                checkpoint=lambda b: write_text(d / CHECKPOINT, b))
+    finally:
+        progress.close()
     return opt.dumps()
 
 
 def run_seed_groups(path: Path, *, overrides: list[str], out_dir: Path, group_size: int,
-                    address: str | None = None, log: Callable[[str], None] = lambda m: None
-                    ) -> dict:
+                    address: str | None = None, security: str | Path | None = None,
+                    log: Callable[[str], None] = lambda m: None) -> dict:
     """Optimise a scenario with its seeds in groups of ``group_size`` on Dask workers.
 
     Args:
       path: the scenario file (readable by the workers at the same path).
       overrides: dotted overrides, as for `gaitopt run`.
-      out_dir: the run folder (created).
+      out_dir: the run folder (created). Each group checkpoints in its own run folder
+        ``out_dir/groups/seeds_<first>-<last>``, which the workers must reach at the
+        same path (a shared file system; always so on a LocalCluster): a task that
+        Dask reruns after its worker was lost resumes from there, and so does the
+        same command run again.
       group_size: seeds per task.
       address: Dask scheduler; None starts a LocalCluster on 127.0.0.1.
+      security: YAML of Dask TLS settings for ``address`` (see `distributed.connect`).
       log: progress lines.
 
     Returns:
       The run's summary (as `gaitopt.run.finish` writes it).
     """
-    from dask.distributed import Client
-
     from gaitopt.problem import build_problem
     from gaitopt.run import finish
-    from gaitopt.sweep.distributed import local_cluster
+    from gaitopt.sweep.distributed import connect
     scenario = load_scenario(path, overrides)
     opt = scenario.optimizer
     firsts = range(opt.first_seed, opt.first_seed + opt.seeds, group_size)
     groups = [[*overrides, f"optimizer.first_seed={f}",
                f"optimizer.seeds={min(group_size, opt.first_seed + opt.seeds - f)}"]
               for f in firsts]
-    with contextlib.ExitStack() as stack:
-        if address is None:
-            address = stack.enter_context(local_cluster())
-        client = stack.enter_context(Client(address, timeout="20s"))
-        log(f"dask: {opt.seeds} seeds in {len(groups)} groups -> {address}")
-        futures = [client.submit(_seed_group_task, str(path), g, pure=False) for g in groups]
-        parts = [pickle.loads(f.result()) for f in futures]
+    with connect(address, security, log) as client:
+        log(f"dask: {opt.seeds} seeds in {len(groups)} groups -> {address or 'local cluster'}")
+        folders = [group_folder(out_dir, g) for g in groups]
+        futures = [client.submit(_seed_group_task, str(path), g, str(f), pure=False)
+                   for g, f in zip(groups, folders)]
+        parts = [LockstepCMA.loads(fut.result(), where=f / CHECKPOINT)
+                 for fut, f in zip(futures, folders)]
     merged = merge_seed_groups(parts)
     out_dir.mkdir(parents=True, exist_ok=True)
     write_run_header(out_dir, scenario.mapping, list(overrides))
