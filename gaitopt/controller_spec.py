@@ -89,8 +89,15 @@ class ControllerSpec:
                           where=f"{where}.stance_load_threshold", auto_std_factor=factor,
                           auto_std_minimum=minimum)
         return cls(reflexes=tuple(reflexes), stance_load_threshold=thr,
-                   symmetric=bool(d.get("symmetric", True)), auto_std_factor=factor,
+                   symmetric=_flag(d.get("symmetric", True), f"{where}.symmetric"),
+                   auto_std_factor=factor,
                    auto_std_minimum=minimum, **kw)
+
+
+def _flag(v: object, where: str) -> bool:
+    if not isinstance(v, bool):
+        raise ScenarioError(f"{where}: expected true or false, got {v!r}")
+    return v
 
 
 def _number(v: object, where: str) -> float:
@@ -157,7 +164,7 @@ def _reflex(r: object, *, where: str, trunk: bool, factor: float, minimum: float
     if not gains:
         raise ScenarioError(f"{where}: no gain given; expected one of {', '.join(_GAINS[kind])}")
     offsets = {k: par(k, r.get(k, v)) for k, v in _OFFSETS[kind].items()}
-    flags = {k: bool(r.get(k, v)) for k, v in _FLAGS[kind].items()}
+    flags = {k: _flag(r.get(k, v), f"{where}.{k}") for k, v in _FLAGS[kind].items()}
     allow = {c: flags.get(f"allow_neg_{c}", True) for c in "FLV"}
     return ReflexSpec(kind=kind, target=target, source=source, delay=delay, mask=mask,
                       scope=scope, gains=gains, offsets=offsets, allow_neg=allow,
