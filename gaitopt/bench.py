@@ -3,9 +3,11 @@
 Every measurement runs `Problem.simulate` of the shipped scenario on K copies of
 the shipped gait (`results/h1922_gait/stage9_10s/best.par`), each with a small
 jitter of its parameters, so the worlds walk and stay alive, as the good part of
-a CMA-ES population does. While it runs, the time spent inside `Batch.step` (the
-engine) and inside the controller's `step` is summed; the rest is observation,
-recording and the loop. CPU use is (user + sys) / wall of the process.
+a CMA-ES population does, recording what the optimiser records. While it runs,
+the time inside `Batch.step` (engine), `Batch.forward` (setup: placing the worlds
+on the ground) and the controller's `step` is summed; the rest is observation,
+recording and the loop. The engine limit is step + setup. CPU use is
+(user + sys) / wall of the process.
 
 The measurement uses only the public API (`load_scenario`, `build_problem`,
 `Problem.simulate`), so `--baseline DIR` runs the very same code against another
@@ -34,24 +36,30 @@ METHOD = "walking-worlds-v1"
 
 
 class _Timer:
-    """Wall seconds summed over calls of the wrapped functions."""
+    """Wall (and process CPU) seconds summed over calls of the wrapped functions."""
 
     def __init__(self) -> None:
-        self.engine = self.controller = 0.0
+        self.engine = self.controller = self.setup = 0.0
+        self.engine_cpu = self.controller_cpu = self.setup_cpu = 0.0
 
     def wrap(self, fn, field: str):  # noqa: ANN001, ANN202
         def timed(*a, **kw):  # noqa: ANN002, ANN003, ANN202
-            t0 = time.perf_counter()
+            t0, c0 = time.perf_counter(), time.process_time()
             try:
                 return fn(*a, **kw)
             finally:
                 setattr(self, field, getattr(self, field) + time.perf_counter() - t0)
+                cpu = f"{field}_cpu"
+                setattr(self, cpu, getattr(self, cpu) + time.process_time() - c0)
         return timed
 
 
 def measure(K: int, *, seconds: float, nthread: int, jitter: float = 1e-3,
-            root: Path | None = None) -> dict:
-    """Simulate K jittered copies of the shipped gait for `seconds`; the timings."""
+            root: Path | None = None, **physics: object) -> dict:
+    """Simulate K jittered copies of the shipped gait for `seconds`; the timings.
+
+    physics: SimConfig engine settings (solver_tolerance, ...) over the scenario's.
+    """
     import mujoco.batch
     import numpy as np
 
@@ -68,7 +76,8 @@ def measure(K: int, *, seconds: float, nthread: int, jitter: float = 1e-3,
     noise = np.random.default_rng(K).standard_normal((K, len(theta0)))
     noise[0] = 0.0  # world 0 is the shipped gait itself
     theta = theta0 + jitter * np.asarray(spec.std) * noise
-    sim = dataclasses.replace(problem.scenario.simulation, duration=seconds, nthread=nthread)
+    sim = dataclasses.replace(problem.scenario.simulation, duration=seconds, nthread=nthread,
+                              **physics)
     problem = dataclasses.replace(problem, scenario=dataclasses.replace(problem.scenario,
                                                                         simulation=sim))
     timer = _Timer()
@@ -76,29 +85,46 @@ def measure(K: int, *, seconds: float, nthread: int, jitter: float = 1e-3,
 
     class TimedBatch(saved[0]):
         step = timer.wrap(saved[0].step, "engine")
+        forward = timer.wrap(saved[0].forward, "setup")  # placing on the ground, start
 
     mujoco.batch.Batch = TimedBatch
     ctl.ReflexController.step = timer.wrap(saved[1], "controller")
     try:
         problem.simulate(theta[:1], duration=0.05)  # warm-up (compilation, caches)
-        timer.engine = timer.controller = 0.0
+        timer.__init__()
         cpu0, t0 = os.times(), time.perf_counter()
-        traj = problem.simulate(theta)
+        traj = problem.simulate(theta, **_optimiser_recording(problem))
         wall, cpu1 = time.perf_counter() - t0, os.times()
     finally:
         mujoco.batch.Batch, ctl.ReflexController.step = saved
-    world_s, sim_dt = K * seconds, problem.model.mj.opt.timestep
+    engine_model = getattr(sim, "engine_model", lambda mj: mj)  # absent in old checkouts
+    world_s, sim_dt = K * seconds, engine_model(problem.model.mj).opt.timestep
     cores = nthread or os.cpu_count() or 1
     return {"worlds": K, "nthread": nthread, "simulated_s": seconds,
             "alive": int(traj.alive[:, -1].sum()),
             "engine_s": timer.engine, "controller_s": timer.controller,
-            "other_s": wall - timer.engine - timer.controller, "total_s": wall,
+            "engine_cpu_s": timer.engine_cpu, "controller_cpu_s": timer.controller_cpu,
+            "setup_s": timer.setup, "other_s": wall - timer.engine - timer.controller - timer.setup,
+            "total_s": wall,
             "us_per_world_step_engine": 1e6 * timer.engine / world_s * sim_dt,
-            "realtime_per_core_engine": world_s / (timer.engine * cores),
+            "us_per_world_step_engine_cpu": 1e6 * timer.engine_cpu / world_s * sim_dt,
+            "realtime_per_core_engine": world_s / ((timer.engine + timer.setup) * cores),
             "realtime_per_core": world_s / (wall * cores),
-            "ratio_total_engine": wall / timer.engine,
+            "ratio_total_engine": wall / (timer.engine + timer.setup),
             "cpu_use": (cpu1.user + cpu1.system - cpu0.user - cpu0.system) / wall,
             "load": os.getloadavg()[0]}
+
+
+def _optimiser_recording(problem: object) -> dict:
+    """Record what the optimiser records (its objective's channels), where supported."""
+    import inspect
+    try:
+        from gaitopt.objectives import fitness_channels
+    except ImportError:  # an older checkout records everything, as its optimiser did
+        return {}
+    if "channels" not in inspect.signature(problem.simulate).parameters:
+        return {}
+    return {"channels": fitness_channels(problem.scenario.objective)}
 
 
 def _measure_elsewhere(src: Path, K: int, nthreads: list[int], seconds: float) -> list[dict]:
@@ -163,13 +189,14 @@ def run_bench(*, worlds: list[int], seconds: float = 1.0, nthreads: list[int] = 
 
 
 def _table(rows: list[dict]) -> list[str]:
-    out = ["  worlds thr alive  engine  ctrl   other  total [s]  total/eng  x rt/core "
+    out = ["  worlds thr alive  engine  ctrl  setup  other  total [s]  total/eng  x rt/core "
            "(eng, total)  cpu  load  thr-speedup  vs base"]
     for r in rows:
         sp = f"{r['thread_speedup']:6.2f}" if "thread_speedup" in r else "      "
         vb = f"{r['speedup_vs_baseline']:6.2f}x" if "speedup_vs_baseline" in r else ""
         out.append(f"  {r['worlds']:6d} {r['nthread']:3d} {r['alive']:5d} {r['engine_s']:7.3f} "
-                   f"{r['controller_s']:6.3f} {r['other_s']:6.3f} {r['total_s']:7.3f}   "
+                   f"{r['controller_s']:5.3f} {r['setup_s']:6.3f} {r['other_s']:6.3f} "
+                   f"{r['total_s']:7.3f}   "
                    f"{r['ratio_total_engine']:8.2f}  {r['realtime_per_core_engine']:8.1f} "
                    f"{r['realtime_per_core']:8.1f}      {r['cpu_use']:4.2f} {r['load']:5.2f}"
                    f"       {sp}  {vb}")

@@ -226,6 +226,11 @@ def cmd_run(args: argparse.Namespace) -> int:
 # ---------------------------------------------------------------- bench, report
 def cmd_bench(args: argparse.Namespace) -> int:
     from gaitopt.bench import format_bench, run_bench
+    if args.physics:
+        from gaitopt.bench_physics import format_physics, physics_table
+        res = physics_table(worlds=args.worlds[0], seconds=args.seconds)
+        _emit(args, format_physics(res), res)
+        return 0
     res = run_bench(worlds=args.worlds, seconds=args.seconds, nthreads=args.threads,
                     baseline=args.baseline)
     _emit(args, format_bench(res), res)
@@ -372,12 +377,24 @@ def _parser() -> argparse.ArgumentParser:
     sp.add_argument("--threads", type=int, nargs="+", default=[1, 2], help="engine thread counts")
     sp.add_argument("--baseline", help="a gaitopt source checkout to measure beside this one, "
                     "or JSON from an earlier `gaitopt bench --json`")
+    sp.add_argument("--physics", action="store_true", help="engine settings by cost against "
+                    "error instead (the first --worlds value, e.g. --worlds 17)")
 
     sp = add("report", cmd_report, "Evaluate results against experimental data: tables, "
              "figures, index page, video.")
     sp.add_argument("results", nargs="+", help="run or sweep folders")
     sp.add_argument("--out", help="output folder (default <first result>/report)")
     sp.add_argument("--no-video", action="store_true", help="skip the video")
+
+    sp = add("view", lambda a: __import__("gaitopt.view").view.view(
+        Path(a.target), scenario=Path(a.scenario) if a.scenario else None, speed=a.speed,
+        close_after=a.close_after, log=(lambda m: None) if a.quiet else _err),
+        "Play a result folder or a .par back in MuJoCo's viewer (muscles coloured by "
+        "activation, GRF); keys in docs/report-video.md.")
+    sp.add_argument("target", metavar="RESULT_OR_PAR", help="run folder, or a SCONE .par file")
+    sp.add_argument("--scenario", help="scenario for a .par (default: scenario.yaml beside it)")
+    sp.add_argument("--speed", type=float, default=1.0, help="playback speed (1 = real time)")
+    sp.add_argument("--close-after", type=float, help="close after this many wall seconds")
 
     sp = add("sweep", cmd_sweep, "Objective-weight sweep of the study (see README).")
     sp.add_argument("what", choices=["weights"])

@@ -132,7 +132,7 @@ def build_problem(scenario: Scenario, *, init_file: str | None = None,
     model = load_model(scenario.model)
     check_dof_names(scenario, model.dof_names)
     sim: SimConfig = scenario.simulation
-    sim.substeps(model.mj.opt.timestep)
+    sim.substeps(sim.engine_model(model.mj).opt.timestep)
     table = build_table(model, scenario.controller, control_rate=sim.control_rate,
                         initial_offsets=scenario.initial_state.offsets)
     spec, skipped = table.params, []

@@ -10,6 +10,7 @@ recorded samples repeat the last values with `alive` False.
 
 from __future__ import annotations
 
+import copy
 import dataclasses
 from collections.abc import Collection
 from typing import Protocol
@@ -18,7 +19,7 @@ import mujoco
 import mujoco.batch
 import numpy as np
 
-from gaitopt.errors import GaitoptError
+from gaitopt.errors import GaitoptError, ScenarioError
 from gaitopt.model import Model
 from gaitopt.recorder import Recorder
 from gaitopt.trajectory import Observation, Trajectory
@@ -26,6 +27,10 @@ from gaitopt.trajectory import Observation, Trajectory
 __all__ = ["SimConfig", "Observation", "Controller", "ConstantController", "simulate",
            "initial_state", "BatchViews", "place_on_ground"]
 
+_INTEGRATORS = {"euler": mujoco.mjtIntegrator.mjINT_EULER,
+                "implicit": mujoco.mjtIntegrator.mjINT_IMPLICIT,
+                "implicitfast": mujoco.mjtIntegrator.mjINT_IMPLICITFAST}
+_CONES = {"pyramidal": mujoco.mjtCone.mjCONE_PYRAMIDAL, "elliptic": mujoco.mjtCone.mjCONE_ELLIPTIC}
 _VEL = mujoco.mjtStage.mjSTAGE_VEL.value
 _ACC = mujoco.mjtStage.mjSTAGE_ACC.value
 
@@ -40,6 +45,52 @@ class SimConfig:
     fall_fraction: float = 0.85  # fallen when COM height < this x initial COM height
     initial_load: float = 1.0  # ground reaction at the start, in body weights
     nthread: int = 0  # engine threads; 0: all cores
+    # Engine settings over the model's own (None keeps them; docs/performance.md has the
+    # cost/error table behind the choices): Newton solver tolerance and iterations,
+    # integrator (euler | implicit | implicitfast), friction cone (pyramidal | elliptic)
+    # and timestep [s], which must divide the control step.
+    solver_tolerance: float | None = None
+    solver_iterations: int | None = None
+    integrator: str | None = None
+    cone: str | None = None
+    timestep: float | None = None
+
+    def __post_init__(self) -> None:
+        for key, ok, want in (
+                ("solver_tolerance", self.solver_tolerance is None or (
+                    isinstance(self.solver_tolerance, int | float) and self.solver_tolerance > 0),
+                 "a number > 0"),
+                ("solver_iterations", self.solver_iterations is None or (
+                    isinstance(self.solver_iterations, int)
+                    and not isinstance(self.solver_iterations, bool)
+                    and self.solver_iterations >= 1), "an integer >= 1"),
+                ("integrator", self.integrator in (None, *_INTEGRATORS), ", ".join(_INTEGRATORS)),
+                ("cone", self.cone in (None, *_CONES), ", ".join(_CONES)),
+                ("timestep", self.timestep is None or (
+                    isinstance(self.timestep, int | float) and self.timestep > 0),
+                 "a number > 0 [s]")):
+            if not ok:
+                raise ScenarioError(f"simulation.{key}: expected {want}, "
+                                    f"got {getattr(self, key)!r}")
+
+    def engine_model(self, mj: mujoco.MjModel) -> mujoco.MjModel:
+        """`mj` with these engine settings (a copy), or `mj` itself if none is set."""
+        if (self.solver_tolerance, self.solver_iterations, self.integrator, self.cone,
+                self.timestep) == (None,) * 5:
+            return mj
+        mj = copy.copy(mj)
+        o = mj.opt
+        if self.solver_tolerance is not None:
+            o.tolerance = self.solver_tolerance
+        if self.solver_iterations is not None:
+            o.iterations = self.solver_iterations
+        if self.integrator is not None:
+            o.integrator = _INTEGRATORS[self.integrator]
+        if self.cone is not None:
+            o.cone = _CONES[self.cone]
+        if self.timestep is not None:
+            o.timestep = self.timestep
+        return mj
 
     def substeps(self, timestep: float) -> int:
         n = round(1.0 / (self.control_rate * timestep))
@@ -201,7 +252,7 @@ def simulate(model: Model, controller: Controller, qpos: np.ndarray, qvel: np.nd
     Returns:
       The recorded `Trajectory` (K x T x ...), T = duration x record_rate + 1.
     """
-    m = model.mj
+    m = config.engine_model(model.mj)
     qpos, qvel = np.ascontiguousarray(qpos, float), np.ascontiguousarray(qvel, float)
     if qpos.ndim != 2 or qpos.shape[1] != m.nq or qvel.shape != (qpos.shape[0], m.nv):
         raise GaitoptError(f"simulate(): qpos and qvel must be (K x {m.nq}), got "

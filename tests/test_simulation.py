@@ -123,3 +123,26 @@ def test_selected_channels_match_a_full_recording(model):
             assert (x[last + 1:] == x[last]).all() and not (x[last] == 0).all()
     with pytest.raises(GaitoptError, match="unknown channel 'qpoz'"):
         simulate(model, ctrl[0], q, v, config=SimConfig(duration=0.01), channels=("qpoz",))
+
+
+def test_engine_settings_apply_to_a_copy_and_are_checked(model):
+    from gaitopt.errors import ScenarioError
+    from gaitopt.scenario import load_scenario
+    from tests.conftest import SCENARIO
+    cfg = SimConfig(solver_tolerance=1e-5, solver_iterations=10, integrator="euler",
+                    cone="elliptic", timestep=0.005)
+    mj = cfg.engine_model(model.mj)
+    assert (mj.opt.tolerance, mj.opt.iterations, mj.opt.timestep) == (1e-5, 10, 0.005)
+    assert mj.opt.integrator == 0 and mj.opt.cone == 1  # mjINT_EULER, mjCONE_ELLIPTIC
+    assert model.mj.opt.tolerance == 1e-8 and model.mj.opt.timestep == 0.0025  # untouched
+    assert SimConfig().engine_model(model.mj) is model.mj
+    assert cfg.substeps(mj.opt.timestep) == 1  # 5 ms: one step per 200 Hz control step
+    q, v = initial_state(model, *default_init_state(), 1)
+    coarse = simulate(model, ConstantController(1, 22, 0.05), q, v,
+                      config=dataclasses.replace(cfg, duration=0.1))
+    fine = simulate(model, ConstantController(1, 22, 0.05), q, v, config=SimConfig(duration=0.1))
+    assert np.isfinite(coarse.qpos).all() and not np.array_equal(coarse.qpos, fine.qpos)
+    with pytest.raises(ScenarioError, match="simulation.integrator: expected euler"):
+        load_scenario(SCENARIO, ["simulation.integrator=rk4"])
+    with pytest.raises(ScenarioError, match="simulation.solver_iterations"):
+        SimConfig(solver_iterations=0)
