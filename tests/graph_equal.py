@@ -25,6 +25,8 @@ def graph_diff(a, b, path="", pairs=None):
         return f"{path}: {type(a).__name__} vs {type(b).__name__}"
     if isinstance(a, enum.Enum):
         return None if a is b else f"{path}: {a} vs {b}"
+    if isinstance(a, range | set | frozenset):
+        return None if a == b else f"{path}: {a} vs {b}"
     if a is None or isinstance(a, bool | int | str | bytes) or _code(a):
         return None if (a == b if not _code(a) else a is b) else f"{path}: {a!r} vs {b!r}"
     if isinstance(a, float):
