@@ -31,9 +31,12 @@ HC_CONTACT = {"solref": "0.08 0.25", "solimp": "0 0.95 0.02", "solreffriction": 
               "friction": "0.9 0.9 0.005 0.0001 0.0001"}  # needs cone="elliptic"
 # Named model options (scenario `model: {name: h1922, muscles: ..., contact: ...}`); the
 # first value of each is the default, today's model bit for bit.
-OPTIONS = {"muscles": ("rigid", "compliant"), "contact": ("mujoco", "hunt_crossley")}
+OPTIONS = {"muscles": ("rigid", "compliant"), "contact": ("mujoco", "hunt_crossley"),
+           "activation": ("opensim", "hyfydy")}
 # Compliant muscle (gaitopt/muscle.py): activation time constants and minimum excitation
-ACTIVATION = (0.01, 0.04)
+# (option `activation`): OpenSim's first-order time constants 10/40 ms, as the rigid
+# muscle, or Hyfydy's activation_rate 100 / deactivation_rate 25 per s (facts section 3)
+ACTIVATION = {"opensim": (0.01, 0.04), "hyfydy": (100.0, 25.0)}
 MIN_EXCITATION = 0.01
 
 # body: (mass kg, principal inertia Ixx Iyy Izz about the COM (facts frame),
@@ -189,16 +192,18 @@ def _leg(side: str, ind: str) -> str:
 {ind}</body>""", sites["pelvis"], com
 
 
-def _compliant_muscle(name: str, fmax: float, lopt: float, lslack: float, pen: float) -> str:
+def _compliant_muscle(name: str, fmax: float, lopt: float, lslack: float, pen: float,
+                      activation: str) -> str:
     from gaitopt.muscle import MAGIC
-    prm = (fmax, lopt, lslack, pen, MUSCLE_SHAPE["vmax"], *ACTIVATION, FIBER_DAMPING,
+    prm = (fmax, lopt, lslack, pen, MUSCLE_SHAPE["vmax"], *ACTIVATION[activation], FIBER_DAMPING,
            MIN_EXCITATION, MAGIC)
     return (f'  <general name="{name}" tendon="{name}" dyntype="user" actdim="2" gaintype="fixed" '
             f'gainprm="0" biastype="user" dynprm="{" ".join(f"{x:.10g}" for x in prm)}" '
             f'ctrlrange="{MIN_EXCITATION} 1" user="{fmax} {pen}"/>')
 
 
-def _tendons_and_muscles(compliant: bool = False) -> tuple[str, str]:
+def _tendons_and_muscles(compliant: bool = False, activation: str = "opensim"
+                         ) -> tuple[str, str]:
     tendons, muscles = [], []
     sh = MUSCLE_SHAPE
     r0, r1 = OPERATING_RANGE
@@ -216,7 +221,7 @@ def _tendons_and_muscles(compliant: bool = False) -> tuple[str, str]:
             tendons.append(f'  <spatial name="{m}_{s}"{damp}>\n'
                            + "\n".join(els) + "\n  </spatial>")
             if compliant:
-                muscles.append(_compliant_muscle(f"{m}_{s}", fmax, lopt, lslack, pen))
+                muscles.append(_compliant_muscle(f"{m}_{s}", fmax, lopt, lslack, pen, activation))
                 continue
             lr = (lslack + r0 * lopt, lslack + r1 * lopt)
             muscles.append(
@@ -259,15 +264,19 @@ def check_options(options: dict[str, str], where: str = "model") -> dict[str, st
         if v not in OPTIONS[k]:
             raise ValueError(f"{where}.{k}: unknown value '{v}' (valid: {', '.join(OPTIONS[k])})")
         out[k] = v
+    if out["activation"] != "opensim" and out["muscles"] != "compliant":
+        raise ValueError(f"{where}.activation: '{out['activation']}' needs muscles: compliant "
+                         "(MuJoCo's rigid muscle has OpenSim's activation law)")
     return out
 
 
-def build_xml(muscles: str = "rigid", contact: str = "mujoco") -> str:
+def build_xml(muscles: str = "rigid", contact: str = "mujoco", activation: str = "opensim"
+              ) -> str:
     """The MJCF text of the H1922-like model with the named options (OPTIONS)."""
-    check_options({"muscles": muscles, "contact": contact})
+    check_options({"muscles": muscles, "contact": contact, "activation": activation})
     legs = {s: _leg(s, "      ") for s in ("r", "l")}
     pelvis_sites = "\n      ".join(legs["r"][1] + legs["l"][1])
-    tendons, muscles = _tendons_and_muscles(compliant=muscles == "compliant")
+    tendons, muscles = _tendons_and_muscles(muscles == "compliant", activation)
     hc = contact == "hunt_crossley"
     pairs = f"  <contact>\n{_contact_pairs()}\n  </contact>\n" if hc else ""
     cone = "elliptic" if hc else "pyramidal"  # solreffriction acts on elliptic cones only

@@ -35,8 +35,10 @@ __all__ = ["DYNPRM", "MAGIC", "TENDON_STRAIN_AT_FMAX", "fl", "fp", "fv", "tendon
            "fl_array", "fv_array", "install", "is_compliant", "params", "equilibrium",
            "muscle_signals", "init_fibres"]
 
-# dynprm slots: Fmax N, l_opt m, l_slack m, pennation rad, v_max l_opt/s, tau_act s,
-# tau_deact s, fibre damping xi, minimum excitation, MAGIC
+# dynprm slots: Fmax N, l_opt m, l_slack m, pennation rad, v_max l_opt/s, activation
+# (slots 5, 6: time constants tau_act, tau_deact [s] of OpenSim's first-order law when
+# below 1, else Hyfydy's activation_rate, deactivation_rate [1/s]), fibre damping xi,
+# minimum excitation, MAGIC
 DYNPRM = ("fmax", "lopt", "lslack", "pennation", "vmax", "tau_act", "tau_deact", "xi",
           "umin", "magic")
 MAGIC = 2012.1922
@@ -277,8 +279,11 @@ def _compile(o: dict[str, int]) -> tuple:
         h = carray(_f64p(_addr(m) + OT), 1)[0]
         u = min(max(u, p[8]), 1.0)
         a = act[0]
-        tau = p[5] * (0.5 + 1.5 * a) if u > a else p[6] / (0.5 + 1.5 * a)
-        adot[0] = (u - a) / tau
+        if p[5] >= 1.0:  # Hyfydy: rates c1 + c2 = activation_rate, c2 = deactivation_rate
+            adot[0] = (u - a) * ((p[5] - p[6]) * u + p[6])
+        else:  # OpenSim first order, time constants (as MuJoCo's muscle)
+            tau = p[5] * (0.5 + 1.5 * a) if u > a else p[6] / (0.5 + 1.5 * a)
+            adot[0] = (u - a) / tau
         x0 = act[1]
         a = min(max(a, 0.0), 1.0)
         if x0 == 0.0:  # not initialised: step onto the static equilibrium

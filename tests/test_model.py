@@ -149,7 +149,7 @@ def test_unknown_model_option_is_a_one_line_error(tmp_path):
     for opt, text in (("muscles: elastic", "model.muscles: unknown value 'elastic' (valid: "
                        "rigid, compliant)"),
                       ("tendons: compliant", "model.tendons: unknown model option (valid: "
-                       "muscles, contact)")):
+                       "muscles, contact, activation)")):
         r = subprocess.run([sys.executable, "-m", "gaitopt.cli", "simulate",
                             str(ROOT / "scenarios" / "h1922_gait.yaml"), "--duration", "0.01",
                             "--set", f"model={{name: h1922, {opt}}}"],
