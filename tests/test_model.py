@@ -1,6 +1,7 @@
 """The H1922-like model: structure, moment-arm signs, fibre lengths, muscle force."""
 
 import math
+import re
 import subprocess
 import sys
 
@@ -9,6 +10,7 @@ import numpy as np
 import pytest
 
 from gaitopt import h1922
+from gaitopt.errors import ModelError
 from gaitopt.model import MUSCLE_BASE_NAMES, default_init_state, load_model, model_facts
 from tests.conftest import ROOT
 
@@ -145,14 +147,17 @@ def test_compliant_option_keeps_the_muscle_table(model):
     assert m.npair == 6 and not m.tendon_damping.any()  # damping lives in the fibre
 
 
-def test_unknown_model_option_is_a_one_line_error(tmp_path):
-    for opt, text in (("muscles: elastic", "model.muscles: unknown value 'elastic' (valid: "
-                       "rigid, compliant)"),
-                      ("tendons: compliant", "model.tendons: unknown model option (valid: "
-                       "muscles, contact, activation)")):
-        r = subprocess.run([sys.executable, "-m", "gaitopt.cli", "simulate",
-                            str(ROOT / "scenarios" / "h1922_gait.yaml"), "--duration", "0.01",
-                            "--set", f"model={{name: h1922, {opt}}}"],
-                           capture_output=True, text=True)
-        assert r.returncode == 2
-        assert r.stderr.count("\n") == 1 and text in r.stderr
+def test_unknown_model_option_is_a_one_line_error():
+    r = subprocess.run([sys.executable, "-m", "gaitopt.cli", "simulate",
+                        str(ROOT / "scenarios" / "h1922_gait.yaml"), "--duration", "0.01",
+                        "--set", "model={name: h1922, muscles: elastic}"],
+                       capture_output=True, text=True)
+    assert r.returncode == 2 and r.stderr.count("\n") == 1
+    assert "model.muscles: unknown value 'elastic' (valid: rigid, compliant)" in r.stderr
+    for spec, text in (({"tendons": "compliant"}, "model.tendons: unknown model option (valid: "
+                        "muscles, contact, activation)"),
+                       ({"activation": "hyfydy"}, "model.activation: 'hyfydy' needs muscles: "
+                        "compliant"),
+                       ({"name": "other.xml", "muscles": "compliant"}, "options apply only to")):
+        with pytest.raises(ModelError, match=re.escape(text)):
+            load_model({"name": "h1922", **spec})
