@@ -32,33 +32,35 @@ __all__ = ["measure", "run_bench", "format_bench"]
 ROOT = Path(__file__).resolve().parents[1]
 SCENARIO = "scenarios/h1922_gait.yaml"
 GAIT = "results/h1922_gait/stage9_10s/best.par"
-METHOD = "walking-worlds-v1"
+METHOD = "walking-worlds-v2"
 
 
 class _Timer:
     """Wall (and process CPU) seconds summed over calls of the wrapped functions."""
 
-    def __init__(self) -> None:
+    def __init__(self, cpu_clock=time.thread_time) -> None:  # noqa: ANN001
         self.engine = self.controller = self.setup = 0.0
         self.engine_cpu = self.controller_cpu = self.setup_cpu = 0.0
+        self.clock = cpu_clock  # thread_time, unless a thread pool steps the batch
 
     def wrap(self, fn, field: str):  # noqa: ANN001, ANN202
         def timed(*a, **kw):  # noqa: ANN002, ANN003, ANN202
-            t0, c0 = time.perf_counter(), time.process_time()
+            t0, c0 = time.perf_counter(), self.clock()
             try:
                 return fn(*a, **kw)
-            finally:
+            finally:  # summed over the group threads, if several
                 setattr(self, field, getattr(self, field) + time.perf_counter() - t0)
                 cpu = f"{field}_cpu"
-                setattr(self, cpu, getattr(self, cpu) + time.process_time() - c0)
+                setattr(self, cpu, getattr(self, cpu) + self.clock() - c0)
         return timed
 
 
-def measure(K: int, *, seconds: float, nthread: int, jitter: float = 1e-3,
-            root: Path | None = None, **physics: object) -> dict:
+def measure(K: int, *, seconds: float, nthread: int, overlap: bool = True,
+            jitter: float = 1e-3, root: Path | None = None, **physics: object) -> dict:
     """Simulate K jittered copies of the shipped gait for `seconds`; the timings.
 
-    physics: SimConfig engine settings (solver_tolerance, ...) over the scenario's.
+    overlap: world groups side by side (SimConfig.overlap; older checkouts have only a
+    thread pool). physics: SimConfig engine settings (solver_tolerance, ...).
     """
     import mujoco.batch
     import numpy as np
@@ -76,11 +78,15 @@ def measure(K: int, *, seconds: float, nthread: int, jitter: float = 1e-3,
     noise = np.random.default_rng(K).standard_normal((K, len(theta0)))
     noise[0] = 0.0  # world 0 is the shipped gait itself
     theta = theta0 + jitter * np.asarray(spec.std) * noise
-    sim = dataclasses.replace(problem.scenario.simulation, duration=seconds, nthread=nthread,
-                              **physics)
+    sim = problem.scenario.simulation
+    if hasattr(sim, "overlap"):
+        physics["overlap"] = overlap
+    sim = dataclasses.replace(sim, duration=seconds, nthread=nthread, **physics)
     problem = dataclasses.replace(problem, scenario=dataclasses.replace(problem.scenario,
                                                                         simulation=sim))
-    timer = _Timer()
+    cores = nthread or os.cpu_count() or 1
+    groups = getattr(sim, "overlap", False) and min(cores, K // 2) > 1
+    timer = _Timer(time.thread_time if groups or cores == 1 else time.process_time)
     saved = mujoco.batch.Batch, ctl.ReflexController.step
 
     class TimedBatch(saved[0]):
@@ -99,18 +105,17 @@ def measure(K: int, *, seconds: float, nthread: int, jitter: float = 1e-3,
         mujoco.batch.Batch, ctl.ReflexController.step = saved
     engine_model = getattr(sim, "engine_model", lambda mj: mj)  # absent in old checkouts
     world_s, sim_dt = K * seconds, engine_model(problem.model.mj).opt.timestep
-    cores = nthread or os.cpu_count() or 1
-    return {"worlds": K, "nthread": nthread, "simulated_s": seconds,
-            "alive": int(traj.alive[:, -1].sum()),
-            "engine_s": timer.engine, "controller_s": timer.controller,
+    # core-seconds of the engine: summed over group threads, or wall x the pool's threads
+    engine_core = (timer.engine + timer.setup) * (1 if groups else cores)
+    return {"worlds": K, "nthread": nthread, "mode": "groups" if groups else "pool",
+            "simulated_s": seconds, "alive": int(traj.alive[:, -1].sum()),
+            "engine_s": timer.engine, "controller_s": timer.controller, "setup_s": timer.setup,
             "engine_cpu_s": timer.engine_cpu, "controller_cpu_s": timer.controller_cpu,
-            "setup_s": timer.setup, "other_s": wall - timer.engine - timer.controller - timer.setup,
             "total_s": wall,
-            "us_per_world_step_engine": 1e6 * timer.engine / world_s * sim_dt,
             "us_per_world_step_engine_cpu": 1e6 * timer.engine_cpu / world_s * sim_dt,
-            "realtime_per_core_engine": world_s / ((timer.engine + timer.setup) * cores),
+            "realtime_per_core_engine": world_s / engine_core,
             "realtime_per_core": world_s / (wall * cores),
-            "ratio_total_engine": wall / (timer.engine + timer.setup),
+            "ratio_total_engine": wall * cores / engine_core,
             "cpu_use": (cpu1.user + cpu1.system - cpu0.user - cpu0.system) / wall,
             "load": os.getloadavg()[0]}
 
@@ -163,15 +168,23 @@ def _read_baseline(path: Path) -> dict[tuple[int, int], dict] | Path:
 
 def run_bench(*, worlds: list[int], seconds: float = 1.0, nthreads: list[int] = (1, 2),
               baseline: str | None = None) -> dict:
-    """Measure each (world count, thread count); optionally a baseline beside it."""
+    """Measure each (world count, thread count); optionally a baseline beside it.
+
+    With more than one thread this checkout is measured twice: world groups side by
+    side (its default) and one batch on a thread pool (the baseline's only way).
+    """
     base = _read_baseline(Path(baseline)) if baseline else {}  # fail before measuring
     rows, base_rows = [], []
     for K in worlds:  # interleaved, so both see about the same machine load
         if isinstance(base, Path):
             base_rows += _measure_elsewhere(base, K, nthreads, seconds)
-        rows += [measure(K, seconds=seconds, nthread=n) for n in nthreads]
+        for n in nthreads:
+            rows.append(measure(K, seconds=seconds, nthread=n, overlap=True))
+            if n != 1:
+                rows.append(measure(K, seconds=seconds, nthread=n, overlap=False))
     if isinstance(base, dict):
         base_rows = [base[(r["worlds"], r["nthread"])] for r in rows
+                     if r["mode"] != "pool" or r["nthread"] == 1
                      if (r["worlds"], r["nthread"]) in base]
     by = {(r["worlds"], r["nthread"]): r for r in base_rows}
     for r in rows:
@@ -189,17 +202,16 @@ def run_bench(*, worlds: list[int], seconds: float = 1.0, nthreads: list[int] = 
 
 
 def _table(rows: list[dict]) -> list[str]:
-    out = ["  worlds thr alive  engine  ctrl  setup  other  total [s]  total/eng  x rt/core "
-           "(eng, total)  cpu  load  thr-speedup  vs base"]
+    out = ["  worlds thr mode   alive  engine  setup   ctrl   total [s]  total/engine  "
+           "x real time/core (engine, total)  cpu  load  thread-speedup  vs baseline"]
     for r in rows:
         sp = f"{r['thread_speedup']:6.2f}" if "thread_speedup" in r else "      "
         vb = f"{r['speedup_vs_baseline']:6.2f}x" if "speedup_vs_baseline" in r else ""
-        out.append(f"  {r['worlds']:6d} {r['nthread']:3d} {r['alive']:5d} {r['engine_s']:7.3f} "
-                   f"{r['controller_s']:5.3f} {r['setup_s']:6.3f} {r['other_s']:6.3f} "
-                   f"{r['total_s']:7.3f}   "
-                   f"{r['ratio_total_engine']:8.2f}  {r['realtime_per_core_engine']:8.1f} "
-                   f"{r['realtime_per_core']:8.1f}      {r['cpu_use']:4.2f} {r['load']:5.2f}"
-                   f"       {sp}  {vb}")
+        out.append(f"  {r['worlds']:6d} {r['nthread']:3d} {r.get('mode', 'pool'):6s} "
+                   f"{r['alive']:5d} {r['engine_s']:7.3f} {r['setup_s']:6.3f} "
+                   f"{r['controller_s']:6.3f} {r['total_s']:9.3f}  {r['ratio_total_engine']:10.2f}"
+                   f"  {r['realtime_per_core_engine']:14.1f} {r['realtime_per_core']:8.1f}"
+                   f"          {r['cpu_use']:4.2f} {r['load']:5.2f}  {sp}          {vb}")
     return out
 
 

@@ -21,7 +21,7 @@ from gaitopt.noise import NoisyController, aggregate, initial_perturbation
 from gaitopt.objectives import Fitness, fitness, fitness_channels
 from gaitopt.params import ParamSpec, read_par
 from gaitopt.scenario import Scenario, check_dof_names
-from gaitopt.simulation import SimConfig, initial_state, simulate
+from gaitopt.simulation import SimConfig, initial_state, run_groups, simulate, world_groups
 from gaitopt.trajectory import Trajectory
 
 __all__ = ["Problem", "build_problem"]
@@ -74,14 +74,23 @@ class Problem:
         changes = {k: v for k, v in (("duration", duration), ("record_rate", record_rate))
                    if v is not None}
         sim = dataclasses.replace(sim, **changes) if changes else sim
-        ctrl = ReflexController(self.model, self.table, theta, control_rate=sim.control_rate)
+        groups = world_groups(len(theta), sim)
+        if len(groups) > 1:  # one engine thread per group
+            sim = dataclasses.replace(sim, nthread=1)
+        draws = _draws(draw, len(theta))
         noise = self.scenario.objective.noise
-        if noise.motor > 0 or noise.motor_base > 0:
-            ctrl = NoisyController(ctrl, noise, _draws(draw, len(theta)),
-                                   nstep=round(sim.duration * sim.control_rate),
-                                   nmuscle=self.model.nmuscle)
-        qpos, qvel = self.initial_qpos(theta, draw)
-        return simulate(self.model, ctrl, qpos, qvel, config=sim, channels=channels)
+
+        def group(rows: np.ndarray) -> Trajectory:
+            ctrl = ReflexController(self.model, self.table, theta[rows],
+                                    control_rate=sim.control_rate)
+            if noise.motor > 0 or noise.motor_base > 0:
+                ctrl = NoisyController(ctrl, noise, draws[rows],
+                                       nstep=round(sim.duration * sim.control_rate),
+                                       nmuscle=self.model.nmuscle)
+            qpos, qvel = self.initial_qpos(theta[rows], draws[rows])
+            return simulate(self.model, ctrl, qpos, qvel, config=sim, channels=channels)
+
+        return Trajectory.concat(run_groups(group, groups))
 
     def fitness(self, traj: Trajectory) -> Fitness:
         scn = self.scenario

@@ -12,8 +12,10 @@ from __future__ import annotations
 
 import copy
 import dataclasses
-from collections.abc import Collection
-from typing import Protocol
+import os
+import threading
+from collections.abc import Callable, Collection
+from typing import Protocol, TypeVar
 
 import mujoco
 import mujoco.batch
@@ -25,8 +27,9 @@ from gaitopt.recorder import Recorder
 from gaitopt.trajectory import Observation, Trajectory
 
 __all__ = ["SimConfig", "Observation", "Controller", "ConstantController", "simulate",
-           "initial_state", "BatchViews", "place_on_ground"]
+           "initial_state", "BatchViews", "place_on_ground", "world_groups", "run_groups"]
 
+T = TypeVar("T")
 _INTEGRATORS = {"euler": mujoco.mjtIntegrator.mjINT_EULER,
                 "implicit": mujoco.mjtIntegrator.mjINT_IMPLICIT,
                 "implicitfast": mujoco.mjtIntegrator.mjINT_IMPLICITFAST}
@@ -45,6 +48,9 @@ class SimConfig:
     fall_fraction: float = 0.85  # fallen when COM height < this x initial COM height
     initial_load: float = 1.0  # ground reaction at the start, in body weights
     nthread: int = 0  # engine threads; 0: all cores
+    # split the worlds into one lockstep group per thread, each its own batch and
+    # controller, run side by side (world_groups); False: one batch on a thread pool
+    overlap: bool = True
     # Engine settings over the model's own (None keeps them; docs/performance.md has the
     # cost/error table behind the choices): Newton solver tolerance and iterations,
     # integrator (euler | implicit | implicitfast), friction cone (pyramidal | elliptic)
@@ -140,6 +146,44 @@ class ConstantController:
     @property
     def gait_state(self) -> None:
         return None
+
+
+def world_groups(nworld: int, config: SimConfig) -> list[np.ndarray]:
+    """The world indices of each lockstep group that `run_groups` runs side by side.
+
+    With `config.overlap`, one contiguous group per thread (nthread 0: every core), so
+    the Python part of one group's control step overlaps the physics of the others and
+    both cores stay busy. Each group has at least 2 worlds: numpy sums the reflexes of
+    one world (gemv) in another order than those of several (gemm), and a group of one
+    would change the last bits of its numbers.
+    """
+    threads = config.nthread or os.cpu_count() or 1
+    n = min(threads, nworld // 2) if config.overlap else 1
+    return np.array_split(np.arange(nworld), max(n, 1))
+
+
+def run_groups(fn: Callable[[np.ndarray], T], groups: list[np.ndarray]) -> list[T]:
+    """fn(rows) for every group: the first in this thread, the others in daemon threads
+    (so that Ctrl-C or SIGTERM, raised in this thread, stops at once)."""
+    out: list = [None] * len(groups)
+    errors: list[BaseException] = []
+
+    def work(i: int) -> None:
+        try:
+            out[i] = fn(groups[i])
+        except BaseException as e:  # re-raised in the calling thread
+            errors.append(e)
+
+    threads = [threading.Thread(target=work, args=(i,), daemon=True)
+               for i in range(1, len(groups))]
+    for t in threads:
+        t.start()
+    out[0] = fn(groups[0])
+    for t in threads:
+        t.join()
+    if errors:
+        raise errors[0]
+    return out
 
 
 def initial_state(model: Model, positions: dict[str, float], velocities: dict[str, float],

@@ -101,6 +101,15 @@ class Trajectory:
         per_world = {f: getattr(self, f)[k:k + 1] for f in ARRAY_FIELDS if f != "time"}
         return dataclasses.replace(self, **per_world)
 
+    @classmethod
+    def concat(cls, parts: list[Trajectory]) -> Trajectory:
+        """The worlds of several trajectories of the same times, in order."""
+        if len(parts) == 1:
+            return parts[0]
+        per_world = {f: np.concatenate([getattr(p, f) for p in parts])
+                     for f in ARRAY_FIELDS if f != "time"}
+        return dataclasses.replace(parts[0], **per_world)
+
     def save(self, path: str | Path) -> None:
         """Write to a compressed ``.npz`` file."""
         arrays = {f: getattr(self, f) for f in ARRAY_FIELDS}

@@ -10,17 +10,18 @@ from gaitopt.errors import DataError
 
 
 def test_bench_times_walking_worlds_and_compares_a_checkout(tmp_path):
-    res = run_bench(worlds=[2], seconds=0.05, nthreads=[1, 2], baseline=str(ROOT))
-    assert [(r["worlds"], r["nthread"]) for r in res["rows"]] == [(2, 1), (2, 2)]
+    res = run_bench(worlds=[4], seconds=0.05, nthreads=[1, 2], baseline=str(ROOT))
+    assert [(r["worlds"], r["nthread"], r["mode"]) for r in res["rows"]] == [
+        (4, 1, "pool"), (4, 2, "groups"), (4, 2, "pool")]
     for r in res["rows"] + res["baseline"]:
-        assert r["alive"] == 2  # the shipped gait's worlds walk, none fell
+        assert r["alive"] == 4  # the shipped gait's worlds walk, none fell
         assert r["engine_s"] > 0 and r["controller_s"] > 0
         assert r["total_s"] > r["engine_s"] + r["controller_s"]  # plus observation, recording
         assert 0 < r["cpu_use"] <= 2.5
     assert "thread_speedup" in res["rows"][1] and "speedup_vs_baseline" in res["rows"][0]
     base = tmp_path / "base.json"
     base.write_text(json.dumps(res) + "\n")
-    again = run_bench(worlds=[2], seconds=0.05, nthreads=[1], baseline=str(base))
+    again = run_bench(worlds=[4], seconds=0.05, nthreads=[1], baseline=str(base))
     assert again["baseline"][0]["total_s"] == res["rows"][0]["total_s"]
 
 

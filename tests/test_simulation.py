@@ -146,3 +146,25 @@ def test_engine_settings_apply_to_a_copy_and_are_checked(model):
         load_scenario(SCENARIO, ["simulation.integrator=rk4"])
     with pytest.raises(ScenarioError, match="simulation.solver_iterations"):
         SimConfig(solver_iterations=0)
+
+
+def test_world_groups_side_by_side_change_no_number():
+    """Problem.simulate's groups (one per thread, run side by side) give the numbers of
+    one batch bit for bit; groups never hold a single world."""
+    from gaitopt.problem import build_problem
+    from gaitopt.scenario import load_scenario
+    from gaitopt.simulation import world_groups
+    from tests.conftest import SCENARIO
+    assert [len(g) for g in world_groups(5, SimConfig(nthread=2))] == [3, 2]
+    assert len(world_groups(3, SimConfig(nthread=2))) == 1  # 2 + 1 would leave one alone
+    assert len(world_groups(8, SimConfig(nthread=2, overlap=False))) == 1
+    p = build_problem(load_scenario(SCENARIO, ["simulation.duration=0.3"]))
+    theta = p.params.mean + 0.3 * p.params.std * np.random.default_rng(3).standard_normal(
+        (5, len(p.params)))
+    runs = []
+    for overlap in (True, False):
+        sim = dataclasses.replace(p.scenario.simulation, nthread=2, overlap=overlap)
+        q = dataclasses.replace(p, scenario=dataclasses.replace(p.scenario, simulation=sim))
+        runs.append(q.simulate(theta))
+    for f in ("qpos", "excitation", "grf", "gait_state", "alive", "end_time"):
+        np.testing.assert_array_equal(getattr(runs[0], f), getattr(runs[1], f))
