@@ -279,6 +279,12 @@ class ReflexController:
         nm = self.model.nmuscle
         return np.clip(out[:, :nm], 0.01, 1.0), np.clip(out[:, nm:], -1000.0, 1000.0)
 
+    def select(self, keep: np.ndarray) -> None:
+        """Go on with the worlds `keep` (indices into the current ones) only."""
+        self.gain, self.off = self.gain[keep], self.off[keep]
+        self.stance_thr, self.swing_thr = self.stance_thr[keep], self.swing_thr[keep]
+        self.buf, self.state = np.ascontiguousarray(self.buf[:, keep]), self.state[keep]
+
     def reset(self, obs: Observation) -> tuple[np.ndarray, np.ndarray]:
         self.read_sensors(obs, self.buf[0])
         self.buf[1:] = self.buf[0]

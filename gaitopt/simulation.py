@@ -129,6 +129,9 @@ class Controller(Protocol):
         """Current gait state per leg (K x 2), or None if the controller has none."""
         ...
 
+    # Optional: `select(keep)` goes on with the worlds `keep` (indices into the current
+    # ones) only; `simulate` then stops computing the controller of fallen worlds.
+
 
 class ConstantController:
     """Fixed excitations and no lumbar torque (benchmarks, tests)."""
@@ -142,6 +145,9 @@ class ConstantController:
 
     def step(self, obs: Observation) -> tuple[np.ndarray, np.ndarray]:
         return self._u, self._tau
+
+    def select(self, keep: np.ndarray) -> None:
+        self._u, self._tau = self._u[keep], self._tau[keep]
 
     @property
     def gait_state(self) -> None:
@@ -213,7 +219,7 @@ class BatchViews:
             setattr(self, f, b.bind(f))
 
 
-def _grf(model: Model, bound: BatchViews) -> np.ndarray:
+def _grf(model: Model, bound: BatchViews) -> np.ndarray:  # (place_on_ground)
     """Ground reaction force on each foot (K x 2 x 3) [N]."""
     s = model.sensor
     return np.stack([bound.sensordata[:, s["grf_r"]], bound.sensordata[:, s["grf_l"]]], axis=1)
@@ -255,14 +261,51 @@ def place_on_ground(b: mujoco.batch.Batch, bound: BatchViews, model: Model, qpos
     return 0.5 * (lo + hi)
 
 
-def _observe(model: Model, bound: BatchViews, t: float) -> Observation:
+def _observe(model: Model, bound: BatchViews, t: float,
+             rows: np.ndarray | None = None) -> Observation:
+    """What the controller sees, of all worlds or of `rows`."""
     mi = model.muscle_ids
+    at = (lambda x: x) if rows is None else (lambda x: x[rows])  # noqa: E731
+    sd = at(bound.sensordata)
+    s = model.sensor
     return Observation(
-        time=t, qpos=bound.qpos, qvel=bound.qvel,
-        force=-bound.actuator_force[:, mi] / model.fmax,
-        fiber_length=(bound.actuator_length[:, mi] - model.lslack) / model.lopt,
-        fiber_velocity=bound.actuator_velocity[:, mi] / model.lopt,
-        grf=_grf(model, bound), sensordata=bound.sensordata)
+        time=t, qpos=at(bound.qpos), qvel=at(bound.qvel),
+        force=-at(bound.actuator_force)[:, mi] / model.fmax,
+        fiber_length=(at(bound.actuator_length)[:, mi] - model.lslack) / model.lopt,
+        fiber_velocity=at(bound.actuator_velocity)[:, mi] / model.lopt,
+        grf=np.stack([sd[:, s["grf_r"]], sd[:, s["grf_l"]]], axis=1), sensordata=sd)
+
+
+class _Active:
+    """The worlds whose controller still runs: all of them until at most half are
+    alive, then the alive ones, if the controller can `select`. At least two are
+    kept (a dead one joins a lone survivor): numpy sums the reflexes of one world in
+    another order than those of several, and the survivor's numbers must not change.
+    Outputs are scattered into (K x ...) arrays, which is what the batch reads.
+    """
+
+    def __init__(self, controller: Controller, u: np.ndarray, tau: np.ndarray) -> None:
+        self.rows: np.ndarray | None = None  # None: all worlds
+        self.can = hasattr(controller, "select")
+        self.u, self.tau = np.array(u), np.array(tau)
+        state = controller.gait_state
+        self.state = None if state is None else np.array(state)
+
+    def update(self, alive: np.ndarray, controller: Controller) -> None:
+        rows = np.arange(len(alive)) if self.rows is None else self.rows
+        if not self.can or len(rows) <= 2 or 2 * alive.sum() > len(rows):
+            return
+        keep = np.flatnonzero(alive)
+        if len(keep) < 2:
+            keep = np.union1d(keep, rows[~alive[rows]][:2 - len(keep)])
+        controller.select(np.searchsorted(rows, keep))
+        self.rows = keep
+
+    def outputs(self, u: np.ndarray, tau: np.ndarray, controller: Controller) -> None:
+        r = slice(None) if self.rows is None else self.rows
+        self.u[r], self.tau[r] = u, tau
+        if self.state is not None:
+            self.state[r] = controller.gait_state
 
 
 QVEL_LIMIT = 1e3  # |qvel| [rad/s or m/s] above which a world counts as diverged
@@ -324,9 +367,10 @@ def simulate(model: Model, controller: Controller, qpos: np.ndarray, qvel: np.nd
     fell, diverged = np.zeros(K, bool), np.zeros(K, bool)
     end_time = np.full(K, nctrl * dt_ctrl)
     rec.record(0, alive, u, controller.gait_state, grf=obs.grf)
+    act = _Active(controller, u, tau)
     for n in range(1, nctrl + 1):
-        bound.ctrl[:, model.muscle_ids] = u
-        bound.ctrl[:, model.lumbar_ids] = tau
+        bound.ctrl[:, model.muscle_ids] = act.u
+        bound.ctrl[:, model.lumbar_ids] = act.tau
         ids = np.flatnonzero(alive)
         try:
             b.step(ids=ids, nstep=nsub, stage=_VEL)
@@ -344,10 +388,11 @@ def simulate(model: Model, controller: Controller, qpos: np.ndarray, qvel: np.nd
         stopped = alive & (fell | diverged)
         end_time[stopped] = t
         alive &= ~stopped
-        obs = _observe(model, bound, t)
-        u, tau = controller.step(obs)
+        act.update(alive, controller)
+        u, tau = controller.step(_observe(model, bound, t, act.rows))
+        act.outputs(u, tau, controller)
         if n % every == 0 and alive.any():
-            rec.record(n // every, alive, u, controller.gait_state)
+            rec.record(n // every, alive, act.u, act.state)
         if not alive.any():
             break
     time = np.arange(nctrl // every + 1) * every * dt_ctrl
