@@ -168,3 +168,27 @@ def test_world_groups_side_by_side_change_no_number():
         runs.append(q.simulate(theta))
     for f in ("qpos", "excitation", "grf", "gait_state", "alive", "end_time"):
         np.testing.assert_array_equal(getattr(runs[0], f), getattr(runs[1], f))
+
+
+def test_dropping_fallen_worlds_from_the_controller_changes_no_number(monkeypatch):
+    from gaitopt.controller import ReflexController
+    from gaitopt.params import read_par
+    from gaitopt.problem import build_problem
+    from gaitopt.scenario import load_scenario
+    from tests.conftest import SCENARIO, SHIPPED
+    p = build_problem(load_scenario(SCENARIO, ["simulation.duration=1.2",
+                                               "simulation.overlap=false"]))
+    par = read_par(SHIPPED / "best.par")
+    theta = np.tile([par.best[n] for n in p.params.names], (6, 1))
+    theta[1:] += 3.0 * p.params.std * np.random.default_rng(2).standard_normal((5, theta.shape[1]))
+    selected = []
+    select = ReflexController.select
+    monkeypatch.setattr(ReflexController, "select",
+                        lambda self, keep: selected.append(len(keep)) or select(self, keep))
+    fast = p.simulate(theta)
+    monkeypatch.delattr(ReflexController, "select")
+    full = p.simulate(theta)
+    assert selected and selected[-1] >= 2  # it did drop worlds, never below two
+    assert full.fell.sum() >= 3 and not full.fell[0]
+    for f in ("qpos", "excitation", "activation", "gait_state", "alive", "end_time"):
+        np.testing.assert_array_equal(getattr(fast, f), getattr(full, f))
