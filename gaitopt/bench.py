@@ -116,7 +116,11 @@ def measure(K: int, *, seconds: float, nthread: int, overlap: bool = True,
             "realtime_per_core_engine": world_s / engine_core,
             "realtime_per_core": world_s / (wall * cores),
             "ratio_total_engine": wall * cores / engine_core,
-            "cpu_use": (cpu1.user + cpu1.system - cpu0.user - cpu0.system) / wall,
+            "cpu_s": (cpu := cpu1.user + cpu1.system - cpu0.user - cpu0.system),
+            "realtime_per_cpu_s_engine": world_s / (timer.engine_cpu + timer.setup_cpu),
+            "realtime_per_cpu_s": world_s / cpu,
+            "ratio_cpu_engine": cpu / (timer.engine_cpu + timer.setup_cpu),
+            "cpu_use": cpu / wall,
             "load": os.getloadavg()[0]}
 
 
@@ -191,6 +195,7 @@ def run_bench(*, worlds: list[int], seconds: float = 1.0, nthreads: list[int] = 
         b = by.get((r["worlds"], r["nthread"]))
         if b:
             r["speedup_vs_baseline"] = r["realtime_per_core"] / b["realtime_per_core"]
+            r["speedup_vs_baseline_cpu"] = r["realtime_per_cpu_s"] / b["realtime_per_cpu_s"]
     for table in (rows, base_rows):
         one = {r["worlds"]: r for r in table if r["nthread"] == 1}
         for r in table:
@@ -202,16 +207,23 @@ def run_bench(*, worlds: list[int], seconds: float = 1.0, nthreads: list[int] = 
 
 
 def _table(rows: list[dict]) -> list[str]:
-    out = ["  worlds thr mode   alive  engine  setup   ctrl   total [s]  total/engine  "
-           "x real time/core (engine, total)  cpu  load  thread-speedup  vs baseline"]
+    out = ["                        --- wall [s] ----------------  --- CPU [s] ----------------"
+           "  x real time per core  x real time per CPU-s",
+           "  worlds thr mode   alive engine  setup  ctrl  total  engine  ctrl  total  total/eng"
+           "  engine  total       engine  total   cpu use  load  thread-speedup  vs baseline"]
     for r in rows:
         sp = f"{r['thread_speedup']:6.2f}" if "thread_speedup" in r else "      "
-        vb = f"{r['speedup_vs_baseline']:6.2f}x" if "speedup_vs_baseline" in r else ""
-        out.append(f"  {r['worlds']:6d} {r['nthread']:3d} {r.get('mode', 'pool'):6s} "
-                   f"{r['alive']:5d} {r['engine_s']:7.3f} {r['setup_s']:6.3f} "
-                   f"{r['controller_s']:6.3f} {r['total_s']:9.3f}  {r['ratio_total_engine']:10.2f}"
-                   f"  {r['realtime_per_core_engine']:14.1f} {r['realtime_per_core']:8.1f}"
-                   f"          {r['cpu_use']:4.2f} {r['load']:5.2f}  {sp}          {vb}")
+        vb = (f"{r['speedup_vs_baseline']:.2f}x wall, {r['speedup_vs_baseline_cpu']:.2f}x CPU"
+              if "speedup_vs_baseline" in r else "")
+        out.append(
+            f"  {r['worlds']:6d} {r['nthread']:3d} {r.get('mode', 'pool'):6s} {r['alive']:5d}"
+            f" {r['engine_s']:6.2f} {r['setup_s']:6.2f} {r['controller_s']:5.2f}"
+            f" {r['total_s']:6.2f}  {r['engine_cpu_s']:6.2f} {r['controller_cpu_s']:5.2f}"
+            f" {r['cpu_s']:6.2f}  {r['ratio_cpu_engine']:8.2f}"
+            f"  {r['realtime_per_core_engine']:6.1f}"
+            f" {r['realtime_per_core']:6.1f}       {r['realtime_per_cpu_s_engine']:6.1f}"
+            f" {r['realtime_per_cpu_s']:6.1f}   {r['cpu_use']:7.2f} {r['load']:5.2f}  {sp}"
+            f"          {vb}")
     return out
 
 
