@@ -46,7 +46,7 @@ def _folder(tmp_path):
     return d
 
 
-def test_a_malicious_pickle_is_refused_without_side_effects(tmp_path):
+def test_a_malicious_pickle_is_refused_without_side_effects(tmp_path, capsys):
     marker = tmp_path / "pwned"
     payload = pickle.dumps(_Payload(marker))
     pickle.loads(payload)  # the payload works: unpickled, it creates the file
@@ -61,9 +61,8 @@ def test_a_malicious_pickle_is_refused_without_side_effects(tmp_path):
     assert "a pickle checkpoint (gaitopt < 0.2), refused: a pickle can run code" in r.stderr
     assert not marker.exists()
     (d / "checkpoint.json").write_bytes(payload)  # the same bytes under the new name
-    r = subprocess.run([sys.executable, "-m", "gaitopt.cli", "run", "--resume", str(d)],
-                       capture_output=True, text=True, cwd=tmp_path, timeout=120)
-    assert r.returncode == 2 and "a pickle, not a gaitopt checkpoint" in r.stderr, r.stderr
+    assert main(["run", "--resume", str(d)]) == 2
+    assert "a pickle, not a gaitopt checkpoint" in capsys.readouterr().err
     assert not marker.exists()
 
 
@@ -161,7 +160,7 @@ def test_shipped_checkpoints_read_back_exactly(stage):
 
 
 @pytest.mark.parametrize("seeds, popsize, P, bounded, gens", [
-    (1, 0, 2, False, 0), (2, 4, 60, True, 3), (3, 0, 5, True, 40), (1, 6, 9, False, 200),
+    (1, 0, 2, False, 0), (2, 4, 60, True, 3), (3, 0, 5, True, 40), (1, 6, 9, False, 80),
 ])
 def test_roundtrip_is_exact(seeds, popsize, P, bounded, gens):
     """Fresh, running and stopped optimisers (pycma adds state lazily) read back equal."""

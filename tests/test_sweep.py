@@ -210,10 +210,9 @@ def test_changed_settings_are_refused(tiny_sweep, tmp_path):
 
 @pytest.fixture(scope="module")
 def cluster_address():
-    from dask.distributed import LocalCluster
-    with LocalCluster(n_workers=1, threads_per_worker=1, processes=True, host="127.0.0.1",
-                      dashboard_address=None) as cluster:
-        yield cluster.scheduler_address
+    from gaitopt.sweep.distributed import local_cluster
+    with local_cluster() as address:
+        yield address
 
 
 def test_tiny_sweep_on_a_dask_local_cluster(tiny_sweep, cluster_address, tmp_path):

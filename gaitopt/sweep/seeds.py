@@ -39,8 +39,8 @@ def merge_seed_groups(parts: list[LockstepCMA]) -> LockstepCMA:
 
 def group_folder(out_dir: Path, overrides: list[str]) -> Path:
     """``out_dir/groups/seeds_<first>-<last>``: the run folder of one seed group."""
-    first = next(int(o.split("=")[1]) for o in overrides if o.startswith("optimizer.first_seed="))
-    n = next(int(o.split("=")[1]) for o in overrides if o.startswith("optimizer.seeds="))
+    last = {o.split("=", 1)[0]: o.split("=", 1)[1] for o in overrides if "=" in o}  # last wins
+    first, n = int(last["optimizer.first_seed"]), int(last["optimizer.seeds"])
     return out_dir / "groups" / f"seeds_{first:03d}-{first + n - 1:03d}"
 
 
