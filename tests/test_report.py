@@ -132,7 +132,7 @@ def test_report_scenario_errors_name_the_file(tmp_path):
 
 
 def test_report_on_the_shipped_result(tmp_path):
-    out = report([SHIPPED], out_dir=tmp_path / "rep")
+    out = report([SHIPPED], out_dir=tmp_path / "rep", video=False)  # video: test_video.py
     names = {Path(f).name for f in out["files"]}
     if out["results"][0]["ok"]:
         assert EXPECTED <= names

@@ -28,7 +28,7 @@ from gaitopt.report.tables import (
     write_metrics_md,
     write_rows,
 )
-from gaitopt.report.video import render_video
+from gaitopt.report.video import FPS, Media, media_figures, render_gait
 
 __all__ = ["MAX_OVERLAID", "headline", "report"]
 
@@ -72,17 +72,19 @@ def _figures(shown: list[RunResult], out: Path) -> list[tuple[str, Path]]:
     return made
 
 
-def _video(best: RunResult, out: Path, *, fps: int) -> tuple[Path | None, str]:
+def _video(best: RunResult, out: Path, *, fps: int) -> Media:
     ev = best.evaluation
     side = ev.legs[0]
     strikes = ev.heel_strikes[side]
     cfg = ev.config
+    cycle = None
     if ev.ok:
         start, end = strikes[cfg.skip_cycles], strikes[cfg.needed_cycles]
+        cycle = (strikes[cfg.skip_cycles], strikes[cfg.skip_cycles + 1])  # the filmstrip's
     else:
         start, end = float(best.trajectory.time[0]), float(best.trajectory.time[-1])
-    return render_video(best.model_path, best.path / "trajectory.npz", out / "gait",
-                        start=start, end=end, fps=fps)
+    return render_gait(best.model_path, best.path / "trajectory.npz", out, start=start,
+                       end=end, cycle=cycle, fps=fps)
 
 
 def _sweep_tables(sweeps: list[Sweep], out: Path) -> list[Path]:
@@ -95,7 +97,7 @@ def _sweep_tables(sweeps: list[Sweep], out: Path) -> list[Path]:
 
 
 def report(results: list[Path], *, out_dir: Path, log: Callable[[str], None] = lambda s: None,
-           config: EvaluationConfig | None = None, video: bool = True, fps: int = 20
+           config: EvaluationConfig | None = None, video: bool = True, fps: int = FPS
            ) -> dict[str, Any]:
     """Score result folders and write the report.
 
@@ -141,14 +143,13 @@ def report(results: list[Path], *, out_dir: Path, log: Callable[[str], None] = l
         figs = _figures(shown, out)
     else:
         notes.append("no result has enough gait cycles: waveform, bar and EMG figures skipped")
-    sweep_figs, sweep_notes = sweep_figures(sweeps, out)  # the study's Figs. 1-4, B2-B6
+    sweep_figs, sweep_notes = sweep_figures(sweeps, out, stills=video)  # Figs. 1-4, B2-B6
     figs += sweep_figs
     notes += sweep_notes
     if video:
-        path, note = _video(ranked[0], out, fps=fps)
-        notes.append(note)
-        if path is not None:
-            figs.append((f"Gait of {ranked[0].label}", path))
+        media = _video(ranked[0], out, fps=fps)
+        notes.append(media.note)
+        figs = media_figures(media, ranked[0].label, figs)
     else:
         notes.append("video skipped: disabled")
     for n in notes:

@@ -1,4 +1,7 @@
-"""The report's index page (Markdown and HTML): headline numbers and every figure."""
+"""The report's index page (Markdown and HTML): headline numbers and every figure.
+
+With a filmstrip (one gait cycle), the page opens with it beside the joint-angle figure.
+"""
 
 from __future__ import annotations
 
@@ -42,6 +45,13 @@ def _headline_rows(runs: list[RunResult]) -> tuple[list[str], list[list[str]]]:
     return head, rows
 
 
+def _hero(figures: list[tuple[str, Path]]) -> list[tuple[str, Path]]:
+    """The filmstrip and the joint-angle figure, shown first, side by side."""
+    strip = [f for f in figures if f[1].name == "filmstrip.png"]
+    angles = [f for f in figures if f[1].name == "waveforms_kinematics.png"]
+    return strip + angles if strip else []
+
+
 def write_index(runs: list[RunResult], *, figures: list[tuple[str, Path]],
                 tables: list[Path], notes: list[str], out_dir: Path) -> list[Path]:
     """Write index.md and index.html; figures are (caption, path) pairs inside out_dir."""
@@ -54,7 +64,9 @@ def write_index(runs: list[RunResult], *, figures: list[tuple[str, Path]],
               "averaged over the cycle. Overall = mean of the category means.")
     problems = [f"{r.label}: {r.evaluation.message}" for r in runs if not r.evaluation.ok]
     problems += [f"{r.label}: {v}: {why}" for r in runs for v, why in r.evaluation.missing.items()]
-    md = ["# gaitopt report", "", method, "",
+    hero = _hero(figures)
+    figures = [f for f in figures if f not in hero]
+    md = ["# gaitopt report", ""] + [f"![{c}]({p.name})" for c, p in hero] + ["", method, "",
           "| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
     md += ["| " + " | ".join(row) + " |" for row in rows]
     md += ["", "Tables: " + ", ".join(f"[{t.name}]({t.name})" for t in tables), ""]
@@ -68,7 +80,14 @@ def write_index(runs: list[RunResult], *, figures: list[tuple[str, Path]],
     md_path.write_text("\n".join(md), encoding="utf-8")
 
     e = html.escape
-    body = [f"<h1>gaitopt report</h1><p>{e(method)}</p><table border='1' cellpadding='4' "
+    body = ["<h1>gaitopt report</h1>"]
+    if hero:
+        body += ["<div style='display:flex;flex-wrap:wrap;gap:12px;align-items:flex-start'>"]
+        body += [f"<figure style='margin:0;flex:{3 if i == 0 else 2} 1 480px'><img src="
+                 f"'{e(p.name)}' alt='{e(c)}' style='width:100%'><figcaption>{e(c)}"
+                 "</figcaption></figure>" for i, (c, p) in enumerate(hero)]
+        body += ["</div>"]
+    body += [f"<p>{e(method)}</p><table border='1' cellpadding='4' "
             "style='border-collapse:collapse'><tr>" + "".join(f"<th>{e(h)}</th>" for h in head)
             + "</tr>"]
     body += ["<tr>" + "".join(f"<td>{e(c)}</td>" for c in row) + "</tr>" for row in rows]

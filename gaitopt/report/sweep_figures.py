@@ -8,7 +8,8 @@ selection.json: the best weighting per form, the overall best and ExpTrack):
 - Fig. 2, B5, B6: the same for the best weighting of each objective form (the base
   criterion alone first).
 - Fig. 3, 4: waveforms of the overall best objective (the selection's best, ExpTrack
-  apart) against ExpTrack, and their r and RMSE/SD per category and overall.
+  apart) against ExpTrack, and their r and RMSE/SD per category and overall; above them,
+  one gait cycle of each as a filmstrip (side view, muscles coloured by activation).
 
 Runs without a score (too few gait cycles) are left out, with a note.
 """
@@ -21,6 +22,7 @@ from pathlib import Path
 
 from gaitopt.report import figures
 from gaitopt.report.results import RunResult, Sweep
+from gaitopt.report.stills import stacked_filmstrips
 
 __all__ = ["sweep_figures", "is_weight_sweep"]
 
@@ -56,7 +58,8 @@ def _comparison(runs: list[RunResult], stem: Path, fig: tuple[str, str, str], wh
              figures.variable_bars(runs, "rmse_sd", stem.with_name(stem.name + "_rmse_sd.png")))]
 
 
-def _one(sweep: Sweep, out: Path, notes: list[str]) -> list[tuple[str, Path]]:
+def _one(sweep: Sweep, out: Path, notes: list[str], stills: bool
+         ) -> list[tuple[str, Path]]:
     by_id = {r.path.name: _named(r) for r in sweep.runs}
     rows = [r for r in sweep.table if r["run_id"] in by_id]
     sel_file = sweep.path / "selection.json"
@@ -88,14 +91,28 @@ def _one(sweep: Sweep, out: Path, notes: list[str]) -> list[tuple[str, Path]]:
             made.append(("Fig. 4: best objective vs ExpTrack, r and RMSE/SD",
                          figures.category_bars(shown, stem.with_name(
                              stem.name + "_best_vs_exptrack_overall.png"))))
+            if stills:
+                path, why = stacked_filmstrips(
+                    [(f"best objective: {shown[0].label}", shown[0]),
+                     (f"ExpTrack: {shown[1].label}", shown[1])],
+                    stem.with_name(stem.name + "_best_vs_exptrack_stills.png"))
+                if path is not None:
+                    made.append(("One gait cycle: best objective (top) vs ExpTrack "
+                                    "(bottom), muscles coloured by activation", path))
+                else:
+                    notes.append(f"{sweep.label}: {why}")
     return made
 
 
-def sweep_figures(sweeps: list[Sweep], out: Path) -> tuple[list[tuple[str, Path]], list[str]]:
-    """Figures of every weight sweep among ``sweeps``: ([(title, path)], notes)."""
+def sweep_figures(sweeps: list[Sweep], out: Path, *, stills: bool = True
+                  ) -> tuple[list[tuple[str, Path]], list[str]]:
+    """Figures of every weight sweep among ``sweeps``: ([(title, path)], notes).
+
+    ``stills``: also render one gait cycle of the best run and of ExpTrack (needs OpenGL).
+    """
     made: list[tuple[str, Path]] = []
     notes: list[str] = []
     for sw in sweeps:
         if is_weight_sweep(sw):
-            made += _one(sw, out, notes)
+            made += _one(sw, out, notes, stills)
     return made, notes

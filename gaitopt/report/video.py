@@ -1,147 +1,253 @@
-"""Video of a gait, rendered with MuJoCo's offscreen renderer in a child process.
+"""The report's pictures of a gait, rendered by MuJoCo offscreen in a child process.
 
 The child (``python -m gaitopt.report.video``) sets no GL state in the parent, so a GL
 backend that fails or crashes cannot take the report down. Backends tried: the user's
-``MUJOCO_GL`` if set, else EGL then OSMesa. Written as MP4 when imageio-ffmpeg is
-installed, else as GIF with Pillow; when neither or no GL backend works, the caller
-gets a one-line note saying why the video was skipped.
+``MUJOCO_GL`` if set, else EGL then OSMesa. It writes, from one render:
+
+- ``gait.mp4``: H.264 (libx264 in imageio-ffmpeg's own ffmpeg), WIDTH x HEIGHT at FPS
+  frames per second of gait time (real time), side and front view; see `frames`;
+- ``gait.gif``: a PREVIEW-sized, PREVIEW_FPS copy for the index page (Pillow);
+- ``filmstrip.png``: one gait cycle, 8 side views;
+- ``gait_frame_1.png``, ``gait_frame_2.png``: the video's first frame and the frame a
+  quarter of the way through, full size, for documents.
+
+A missing or failing H.264 encoder costs only the MP4 (the note names what is missing);
+without a GL backend nothing is drawn and the note says why in one line.
 """
 
 from __future__ import annotations
 
 import argparse
-import importlib.util
+import dataclasses
+import json
 import os
 import subprocess
 import sys
+import time
 from pathlib import Path
 
 import numpy as np
 
-__all__ = ["render_video", "video_format"]
+__all__ = ["FPS", "HEIGHT", "WIDTH", "Media", "media_figures", "render_filmstrip", "render_gait",
+           "render_video"]
 
+WIDTH, HEIGHT, FPS = 1280, 720, 30
+PREVIEW, PREVIEW_FPS = (640, 360), 15
 _ROOT = str(Path(__file__).resolve().parents[2])  # the folder holding the gaitopt package
-MSG_NO_WRITER = "video skipped: neither Pillow (GIF) nor imageio-ffmpeg (MP4) is installed"
 MSG_NO_MODEL = "video skipped: {path} has no model.xml"
 MSG_NO_GL = "video skipped: no OpenGL backend for offscreen rendering ({why}); try MUJOCO_GL=egl"
+MSG_NO_MP4 = ("MP4 skipped: H.264 encoding through imageio-ffmpeg failed ({why}); install "
+              "imageio-ffmpeg (`pip install imageio-ffmpeg`, it ships ffmpeg with libx264)")
 
 
-def video_format() -> str | None:
-    """"mp4", "gif" or None, by the writers installed."""
-    if importlib.util.find_spec("imageio_ffmpeg") is not None:
-        return "mp4"
-    if importlib.util.find_spec("PIL") is not None:
-        return "gif"
-    return None
+@dataclasses.dataclass(frozen=True)
+class Media:
+    """What `render_gait` wrote (None where skipped) and one note line."""
+
+    video: Path | None
+    preview: Path | None
+    filmstrip: Path | None
+    frames: tuple[Path, ...]
+    note: str
 
 
-def render_video(model_path: Path | None, traj_path: Path, out_stem: Path, *, start: float,
-                 end: float, fps: int = 20, width: int = 400, height: int = 300,
-                 timeout: float = 300.0) -> tuple[Path | None, str]:
-    """Render world 0 of a trajectory file between ``start`` and ``end`` [s].
-
-    Returns:
-      (file written or None, a one-line note).
-    """
-    fmt = video_format()
-    if fmt is None:
-        return None, MSG_NO_WRITER
-    if model_path is None:
-        return None, MSG_NO_MODEL.format(path=traj_path.parent)
-    out = out_stem.with_suffix(f".{fmt}")
+def _child(args: list[str], *, timeout: float) -> tuple[dict | None, str]:
+    """Run the renderer child with each GL backend in turn: (its JSON answer, backend) or
+    (None, why every backend failed)."""
     user = os.environ.get("MUJOCO_GL")
     failures = []
     for backend in ([user] if user else ["egl", "osmesa"]):
-        cmd = [sys.executable, "-m", "gaitopt.report.video", str(model_path), str(traj_path),
-               str(out), f"--start={start}", f"--end={end}", f"--fps={fps}",
-               f"--width={width}", f"--height={height}"]
         env = {**os.environ, "MUJOCO_GL": backend,
                "PYTHONPATH": os.pathsep.join(filter(None, (_ROOT, os.environ.get("PYTHONPATH"))))}
         if backend in ("egl", "osmesa"):
             env["PYOPENGL_PLATFORM"] = backend
         try:
-            proc = subprocess.run(cmd, env=env, capture_output=True, text=True, timeout=timeout,
-                                  check=False)
+            proc = subprocess.run([sys.executable, "-m", "gaitopt.report.video", *args], env=env,
+                                  capture_output=True, text=True, timeout=timeout, check=False)
         except subprocess.TimeoutExpired:
             failures.append(f"{backend}: timed out after {timeout:g} s")
             continue
-        if proc.returncode == 0 and out.is_file():
-            return out, f"video: {out.name} ({backend}, {fps} fps, {start:.1f}-{end:.1f} s)"
+        if proc.returncode == 0 and proc.stdout.strip():
+            return json.loads(proc.stdout.strip().splitlines()[-1]), backend
         last = (proc.stderr.strip().splitlines() or [f"exit code {proc.returncode}"])[-1]
         failures.append(f"{backend}: {last[:160]}")
-    return None, MSG_NO_GL.format(why="; ".join(failures))
+    return None, "; ".join(failures)
 
 
-def _frames(model_path: str, traj_path: str, *, start: float, end: float, fps: int,
-            width: int, height: int) -> list[np.ndarray]:
-    import mujoco
+def render_gait(model_path: Path | None, traj_path: Path, out_dir: Path, *, start: float,
+                end: float, cycle: tuple[float, float] | None = None, fps: int = FPS,
+                width: int = WIDTH, height: int = HEIGHT, timeout: float = 900.0) -> Media:
+    """Render world 0 of a trajectory between ``start`` and ``end`` [s] into ``out_dir``.
 
-    from gaitopt.trajectory import Trajectory
-
-    model = mujoco.MjModel.from_xml_path(model_path)
-    traj = Trajectory.load(traj_path)
-    if traj.qpos.shape[-1] != model.nq:
-        raise SystemExit(f"{model_path}: nq = {model.nq}, trajectory has "
-                         f"{traj.qpos.shape[-1]} coordinates")
-    data = mujoco.MjData(model)
-    model.vis.global_.offwidth = max(model.vis.global_.offwidth, width)
-    model.vis.global_.offheight = max(model.vis.global_.offheight, height)
-    renderer = mujoco.Renderer(model, height=height, width=width)
-    cam = mujoco.MjvCamera()
-    cam.type = mujoco.mjtCamera.mjCAMERA_TRACKING
-    pelvis = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_BODY, "pelvis")
-    cam.trackbodyid = pelvis if pelvis >= 0 else min(1, model.nbody - 1)
-    cam.distance, cam.azimuth, cam.elevation = 3.2, 120.0, -12.0
-    alive_end = traj.time[np.asarray(traj.alive[0], bool)][-1]
-    times = np.arange(start, min(end, alive_end), 1.0 / fps)
-    frames = []
-    for t in times:
-        i = min(int(np.searchsorted(traj.time, t)), len(traj.time) - 1)
-        data.qpos[:] = traj.qpos[0, i]
-        mujoco.mj_kinematics(model, data)
-        mujoco.mj_comPos(model, data)  # the tracking camera looks at the subtree COM
-        mujoco.mj_camlight(model, data)
-        renderer.update_scene(data, camera=cam)
-        frames.append(renderer.render().copy())
-    renderer.close()
-    return frames
+    Args:
+      cycle: (heel strike, next heel strike) [s] for the filmstrip; None: no filmstrip.
+    """
+    if model_path is None:
+        return Media(None, None, None, (), MSG_NO_MODEL.format(path=traj_path.parent))
+    args = [str(model_path), str(traj_path), str(out_dir), f"--start={start}", f"--end={end}",
+            f"--fps={fps}", f"--width={width}", f"--height={height}"]
+    if cycle is not None:
+        args.append(f"--cycle={cycle[0]},{cycle[1]}")
+    got, how = _child(args, timeout=timeout)
+    if got is None:
+        return Media(None, None, None, (), MSG_NO_GL.format(why=how))
+    path = {k: Path(v) if v else None for k, v in got["files"].items()}
+    return Media(path["video"], path["preview"], path["filmstrip"],
+                 tuple(Path(p) for p in got["frames"]),
+                 f"video: {got['summary']} ({how})" + "".join(f"; {n}" for n in got["notes"]))
 
 
-def _write(frames: list[np.ndarray], out: Path, fps: int) -> None:
-    if out.suffix == ".mp4":
-        import imageio_ffmpeg
+def render_filmstrip(model_path: Path | None, traj_path: Path, out: Path, *,
+                     cycle: tuple[float, float], timeout: float = 300.0
+                     ) -> tuple[Path | None, str]:
+    """Only the filmstrip of one gait cycle, written to ``out``: (path or None, why not)."""
+    if model_path is None:
+        return None, f"{traj_path.parent} has no model.xml"
+    got, how = _child([str(model_path), str(traj_path), str(out.parent), f"--start={cycle[0]}",
+                       f"--end={cycle[1]}", "--fps=1", "--width=64", "--height=64",
+                       f"--cycle={cycle[0]},{cycle[1]}", f"--filmstrip-only={out.name}"],
+                      timeout=timeout)
+    return (Path(got["files"]["filmstrip"]), "") if got else (None, f"no OpenGL backend ({how})")
 
-        h, w = frames[0].shape[:2]
-        writer = imageio_ffmpeg.write_frames(str(out), (w, h), fps=fps)
-        writer.send(None)
-        for f in frames:
-            writer.send(np.ascontiguousarray(f))
-        writer.close()
-        return
-    from PIL import Image
 
-    images = [Image.fromarray(f).quantize(colors=128) for f in frames]
-    images[0].save(out, save_all=True, append_images=images[1:], duration=round(1000 / fps),
-                   loop=0, optimize=False)
+def render_video(model_path: Path | None, traj_path: Path, out_stem: Path, *, start: float,
+                 end: float, fps: int = FPS, width: int = WIDTH, height: int = HEIGHT,
+                 timeout: float = 900.0) -> tuple[Path | None, str]:
+    """The video (MP4, else the GIF) of `render_gait` in ``out_stem``'s folder, and its note."""
+    m = render_gait(model_path, traj_path, out_stem.parent, start=start, end=end, fps=fps,
+                    width=width, height=height, timeout=timeout)
+    return m.video or m.preview, m.note
+
+
+def media_figures(media: Media, label: str, figs: list[tuple[str, Path]]
+                  ) -> list[tuple[str, Path]]:
+    """``figs`` with the filmstrip first and the preview, video and frames last."""
+    head = [(f"One gait cycle of {label} (side view, muscles coloured by activation)",
+             media.filmstrip)] if media.filmstrip else []
+    tail = [(f"Gait of {label} (preview)", media.preview)] if media.preview else []
+    tail += [(f"Gait of {label}: side and front view, real time", media.video)] \
+        if media.video else []
+    tail += [(f"Video frame {i}", p) for i, p in enumerate(media.frames, start=1)]
+    return head + figs + tail
+
+
+# ---------------------------------------------------------------- child process
+class _Mp4:
+    """Frames streamed to ffmpeg; after a failure, `error` says why and frames are dropped."""
+
+    def __init__(self, out: Path, size: tuple[int, int], fps: int) -> None:
+        self.out, self.error, self.writer = out, "", None
+        try:
+            import imageio_ffmpeg
+
+            self.writer = imageio_ffmpeg.write_frames(
+                str(out), size, fps=fps, codec="libx264", pix_fmt_out="yuv420p", quality=6,
+                macro_block_size=2, ffmpeg_log_level="error")
+            self.writer.send(None)
+        except (ImportError, OSError, RuntimeError) as e:
+            self._fail(e)
+
+    def _fail(self, e: BaseException) -> None:
+        self.error = f"{type(e).__name__}: {(str(e).strip().splitlines() or [''])[0][:160]}"
+        self.writer = None
+
+    def send(self, frame: np.ndarray) -> None:
+        if self.writer is not None:
+            try:
+                self.writer.send(np.ascontiguousarray(frame))
+            except (OSError, RuntimeError) as e:
+                self._fail(e)
+
+    def close(self) -> Path | None:
+        if self.writer is not None:
+            try:
+                self.writer.close()
+            except (OSError, RuntimeError) as e:
+                self._fail(e)
+        if not self.error and not (self.out.is_file() and self.out.stat().st_size > 0):
+            self.error = "ffmpeg wrote no video: its libx264 (H.264) encoder is missing"
+        return None if self.error else self.out
+
+
+def _write_gif(images: list, out: Path, duration_ms: int) -> None:  # noqa: ANN001 (PIL images)
+    images[0].save(out, save_all=True, append_images=images[1:], duration=duration_ms, loop=0,
+                   optimize=False)
 
 
 def main(argv: list[str] | None = None) -> int:
+    import mujoco  # noqa: F401 (fails here, in the child, when MUJOCO_GL is unusable)
+    from PIL import Image
+
+    from gaitopt.report.frames import TILE, filmstrip, video_frames
+    from gaitopt.report.render import GaitPlayback, render_model
+    from gaitopt.trajectory import Trajectory
+
     p = argparse.ArgumentParser(description="render a gaitopt trajectory (internal helper)")
     p.add_argument("model")
     p.add_argument("trajectory")
-    p.add_argument("out", type=Path)
+    p.add_argument("out_dir", type=Path)
     for name, kind in (("start", float), ("end", float), ("fps", int), ("width", int),
                        ("height", int)):
         p.add_argument(f"--{name}", type=kind, required=True)
+    p.add_argument("--cycle", help="T0,T1: the filmstrip's gait cycle [s]")
+    p.add_argument("--filmstrip-only", metavar="NAME", help="write only the filmstrip, as NAME")
     a = p.parse_args(argv)
-    frames = _frames(a.model, a.trajectory, start=a.start, end=a.end, fps=a.fps, width=a.width,
-                     height=a.height)
-    if not frames:
+    traj = Trajectory.load(a.trajectory)
+    play = GaitPlayback(render_model(a.model, width=max(a.width, TILE[0]),
+                                     height=max(a.height, TILE[1])), traj)
+    if a.filmstrip_only:
+        t0, t1 = (float(s) for s in a.cycle.split(","))
+        strip = filmstrip(play, t0, t1)
+        name = _atomic(a.out_dir / a.filmstrip_only,
+                       lambda f: Image.fromarray(strip).save(f, "PNG"))
+        print(json.dumps({"files": {"filmstrip": str(name)}}))
+        return 0
+    times = np.arange(a.start, min(a.end, play.t_end), 1.0 / a.fps)
+    if len(times) == 0:
         raise SystemExit("no frames in the requested time span")
-    tmp = a.out.with_name(a.out.stem + ".partial" + a.out.suffix)
-    _write(frames, tmp, a.fps)
-    tmp.replace(a.out)
+    out: Path = a.out_dir
+    out.mkdir(parents=True, exist_ok=True)
+    mp4 = _Mp4(out / "gait.partial.mp4", (a.width, a.height), a.fps)
+    step = max(1, round(a.fps / PREVIEW_FPS))
+    shots = {len(times) // 4: out / "gait_frame_2.png", 0: out / "gait_frame_1.png"}
+    preview = []
+    clock = time.perf_counter()
+    for i, frame in enumerate(video_frames(play, times, width=a.width, height=a.height)):
+        mp4.send(frame)
+        if i % step == 0:
+            preview.append(Image.fromarray(frame).resize(PREVIEW, Image.Resampling.BILINEAR)
+                           .quantize(colors=96))
+        if i in shots:
+            _atomic(shots[i], lambda f, frame=frame: Image.fromarray(frame).save(f, "PNG"))
+    video = mp4.close()
+    seconds = time.perf_counter() - clock
+    files: dict[str, str | None] = {"video": None, "preview": None, "filmstrip": None}
+    notes = [] if video else [MSG_NO_MP4.format(why=mp4.error)]
+    if video:
+        files["video"] = str(video.replace(out / "gait.mp4"))
+    files["preview"] = str(_atomic(out / "gait.gif", lambda f: _write_gif(
+        preview, f, round(1000 * step / a.fps))))
+    if a.cycle:
+        t0, t1 = (float(s) for s in a.cycle.split(","))
+        strip = filmstrip(play, t0, t1)
+        files["filmstrip"] = str(_atomic(out / "filmstrip.png",
+                                         lambda f: Image.fromarray(strip).save(f, "PNG")))
+    gait = len(times) / a.fps
+    what = (f"gait.mp4, {a.width}x{a.height}" if video else
+            f"gait.gif only, {PREVIEW[0]}x{PREVIEW[1]}")
+    summary = (f"{what}, {a.fps} fps, {times[0]:.2f}-{times[0] + gait:.2f} s; rendered in "
+               f"{seconds / gait:.1f} s per second of gait")
+    print(json.dumps({"files": files, "frames": sorted(str(s) for s in shots.values()),
+                      "notes": notes, "summary": summary, "render_s": seconds, "gait_s": gait,
+                      "nframes": len(times)}))
     return 0
+
+
+def _atomic(out: Path, write) -> Path:  # noqa: ANN001 (a callable taking the temporary path)
+    tmp = out.with_name(out.stem + ".partial" + out.suffix)
+    write(tmp)
+    tmp.replace(out)
+    return out
 
 
 if __name__ == "__main__":

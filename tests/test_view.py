@@ -1,0 +1,91 @@
+"""`gaitopt view`: bad inputs and no display give one line and exit 2; under Xvfb it plays."""
+
+from __future__ import annotations
+
+import os
+import shutil
+import subprocess
+import sys
+import time
+
+import numpy as np
+import pytest
+from conftest import ROOT, SHIPPED
+from PIL import Image, ImageGrab
+
+from gaitopt.cli import main
+
+
+def _run(capsys, *argv: str) -> tuple[int, list[str]]:
+    rc = main(["view", *argv])
+    return rc, capsys.readouterr().err.strip().splitlines()
+
+
+def test_no_display_names_the_problem_and_the_report(capsys, monkeypatch):
+    monkeypatch.delenv("DISPLAY", raising=False)
+    monkeypatch.delenv("WAYLAND_DISPLAY", raising=False)
+    rc, err = _run(capsys, str(SHIPPED))
+    assert rc == 2 and len(err) == 1
+    assert "no display (neither DISPLAY nor WAYLAND_DISPLAY is set)" in err[0]
+    assert f"`gaitopt report {SHIPPED}`" in err[0]
+
+
+def test_folder_without_trajectory(capsys, tmp_path):
+    (tmp_path / "summary.json").write_text("{}")
+    rc, err = _run(capsys, str(tmp_path))
+    assert rc == 2 and err == [f"gaitopt: {tmp_path}: no trajectory.npz in this folder; give a "
+                               "folder written by `gaitopt run` or `gaitopt simulate --out`, or "
+                               "a .par with --scenario"]
+
+
+def test_par_that_does_not_fit_the_scenario(capsys, tmp_path):
+    lines = (SHIPPED / "best.par").read_text().splitlines()
+    par = tmp_path / "half.par"
+    par.write_text("\n".join(lines[:40] + ["no_such.param 1 1 0.1"]) + "\n")
+    rc, err = _run(capsys, str(par), "--scenario", str(SHIPPED / "scenario.yaml"))
+    assert rc == 2 and len(err) == 1
+    assert f"{par}: does not fit scenario {SHIPPED / 'scenario.yaml'}: 1 parameters unknown " \
+           "to the scenario (no_such.param)" in err[0]
+    assert f"{93 - 40} parameters missing from the file" in err[0]
+
+
+def test_par_without_a_scenario(capsys, tmp_path):
+    par = tmp_path / "best.par"
+    shutil.copy(SHIPPED / "best.par", par)
+    rc, err = _run(capsys, str(par))
+    assert rc == 2 and err == [f"gaitopt: {par}: give --scenario SCENARIO (no scenario.yaml "
+                               "beside the file)"]
+
+
+@pytest.mark.skipif(shutil.which("Xvfb") is None, reason="Xvfb not installed: apt-get install "
+                    "xvfb (.ci/run installs it)")
+def test_viewer_plays_under_xvfb(tmp_path):
+    """Opens the viewer on a virtual X display, takes a screenshot, closes by itself."""
+    read, write = os.pipe()
+    xvfb = subprocess.Popen(["Xvfb", "-displayfd", str(write), "-screen", "0", "1280x800x24",
+                             "-nolisten", "tcp"], pass_fds=[write], stderr=subprocess.DEVNULL)
+    os.close(write)
+    try:
+        display = ":" + os.read(read, 16).decode().strip()
+        env = {k: v for k, v in os.environ.items() if k not in ("MUJOCO_GL",
+                                                                 "PYOPENGL_PLATFORM")}
+        env["DISPLAY"] = display
+        log = tmp_path / "view.log"
+        with open(log, "w") as f:
+            view = subprocess.Popen([sys.executable, "-m", "gaitopt.cli", "view", str(SHIPPED),
+                                     "--close-after", "8"], env=env, cwd=ROOT, stderr=f)
+        deadline = time.monotonic() + 60
+        while "viewer open" not in log.read_text() and time.monotonic() < deadline:
+            time.sleep(0.2)
+        time.sleep(1.5)
+        shot = ImageGrab.grab(xdisplay=display)
+        shot.save(tmp_path / "viewer.png")
+        assert view.wait(timeout=60) == 0, log.read_text()
+    finally:
+        xvfb.kill()
+        xvfb.wait()
+    r, g, b = np.moveaxis(np.asarray(Image.open(tmp_path / "viewer.png").convert("RGB"))
+                          .astype(int), -1, 0)
+    muscles = ((b > 2 * r) & (b > 60)).sum()  # resting muscles (the sky is greyer)
+    grf = ((g > 2 * r) & (g > 2 * b) & (g > 80)).sum()  # the stance foot's force vector
+    assert muscles > 300 and grf > 50, f"muscle paths {muscles} px, GRF {grf} px"
