@@ -69,8 +69,10 @@ class ControllerSpec:
         for k in d:
             if k not in known:
                 raise ScenarioError(f"{where}.{k}: unknown key{did_you_mean(k, sorted(known))}")
-        factor = float(d.get("auto_std_factor", 0.1))
-        minimum = float(d.get("auto_std_minimum", 0.01))
+        factor = _number(d.get("auto_std_factor", 0.1), f"{where}.auto_std_factor")
+        minimum = _number(d.get("auto_std_minimum", 0.01), f"{where}.auto_std_minimum")
+        if factor < 0 or minimum <= 0:
+            raise ScenarioError(f"{where}: auto_std_factor must be >= 0 and auto_std_minimum > 0")
         reflexes = []
         for section in ("reflexes", "trunk"):
             items = d.get(section, [])

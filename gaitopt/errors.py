@@ -13,6 +13,7 @@ __all__ = [
     "ResumeError",
     "Interrupted",
     "did_you_mean",
+    "is_file",
 ]
 
 
@@ -45,6 +46,15 @@ class Interrupted(KeyboardInterrupt):
     def __init__(self, saved: str) -> None:
         super().__init__(saved)
         self.saved = saved
+
+
+def is_file(path: object) -> bool:
+    """Path(path).is_file(), False also for a name the OS refuses (too long, NUL, ...)."""
+    from pathlib import Path
+    try:
+        return Path(str(path)).is_file()
+    except (OSError, ValueError):
+        return False
 
 
 def did_you_mean(name: str, choices: Iterable[str]) -> str:

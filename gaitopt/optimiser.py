@@ -184,6 +184,11 @@ def _check_restored(opt: LockstepCMA, init: dict) -> None:
                 or not isinstance(opt.best_x[s], np.ndarray)
                 or opt.best_x[s].shape != (len(init["mean"]),)):
             raise bad(f"state: malformed entries of seed {s}")
+        es = opt.es[s]  # the numbers that steer the search are finite
+        if not (np.isfinite(opt.best_x[s]).all() and np.isfinite(es.mean).all()
+                and math.isfinite(es.sigma) and es.sigma > 0
+                and np.isfinite(getattr(es.sm, "C", 0.0)).all()):
+            raise bad(f"state: non-finite mean, step size or covariance of seed {s}")
 
 
 class LockstepCMA:

@@ -14,7 +14,7 @@ from pathlib import Path
 
 import numpy as np
 
-from gaitopt.errors import ScenarioError
+from gaitopt.errors import ScenarioError, is_file
 
 __all__ = ["Param", "ParamSpec", "parse_param", "read_par", "write_par", "ParFile"]
 
@@ -157,7 +157,7 @@ class ParFile:
 def read_par(path: str | Path) -> ParFile:
     """Read a SCONE .par file (whitespace separated: name best [mean std])."""
     path = Path(path)
-    if not path.is_file():
+    if not is_file(path):
         raise ScenarioError(f"{path}: parameter file not found")
     try:
         text = path.read_text(encoding="utf-8")

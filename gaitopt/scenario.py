@@ -17,7 +17,7 @@ from pathlib import Path
 import yaml
 
 from gaitopt.controller_spec import ControllerSpec
-from gaitopt.errors import ScenarioError, did_you_mean
+from gaitopt.errors import ScenarioError, did_you_mean, is_file
 from gaitopt.evaluation import EvaluationConfig
 from gaitopt.objectives import ObjectiveConfig
 from gaitopt.optimiser import OptimizerConfig
@@ -72,7 +72,7 @@ def _merge(base: dict, top: dict) -> dict:
 def load_mapping(path: str | Path, _seen: tuple[Path, ...] = ()) -> dict:
     """Read a YAML scenario with its includes merged (this file wins)."""
     path = Path(path)
-    if not path.is_file():
+    if not is_file(path):
         raise ScenarioError(f"{path}: scenario file not found")
     if path.resolve() in _seen:
         raise ScenarioError(f"{path}: include cycle")
@@ -159,7 +159,7 @@ def _strict(cls: type, d: dict, where: str, ranges: dict[str, tuple[float, float
                 type(default) is int and type(v) is not int):
             raise ScenarioError(f"{where}.{k}: expected {type(default).__name__}, got {v!r}")
         lo, hi = ranges.get(k, (-math.inf, math.inf))
-        if not (math.isfinite(v) and lo <= v <= hi):
+        if isinstance(v, int | float) and not (math.isfinite(v) and lo <= v <= hi):
             raise ScenarioError(f"{where}.{k}: expected a number in [{lo:g}, {hi:g}], got {v!r}")
         kw[k] = float(v) if type(default) is float else v
     return cls(**kw)

@@ -11,12 +11,13 @@ from __future__ import annotations
 import dataclasses
 import itertools
 import json
+import math
 from pathlib import Path
 from typing import Any
 
 import yaml
 
-from gaitopt.errors import ScenarioError, did_you_mean
+from gaitopt.errors import ScenarioError, did_you_mean, is_file
 from gaitopt.objectives import CRITERIA
 
 __all__ = ["SweepConfig", "RunSpec", "load_sweep_config", "sweep_config_from_mapping",
@@ -119,7 +120,8 @@ def _criterion(name: object, where: str, key: str) -> str:
 
 
 def _number(v: object, where: str, key: str, *, positive: bool = True) -> float:
-    if isinstance(v, bool) or not isinstance(v, int | float) or (positive and v <= 0):
+    if isinstance(v, bool) or not isinstance(v, int | float) or not math.isfinite(v) or (
+            positive and v <= 0):
         raise ScenarioError(MSG_EXPECTED.format(where=where, key=key, value=v,
                                                 what="a number > 0" if positive else "a number"))
     return float(v)
@@ -203,7 +205,7 @@ def load_sweep_config(path: str | Path | None) -> SweepConfig:
         scenarios = Path(__file__).resolve().parents[2] / "scenarios"
         return sweep_config_from_mapping({}, where="<default sweep>", base_dir=scenarios)
     path = Path(path)
-    if not path.is_file():
+    if not is_file(path):
         raise ScenarioError(f"{path}: sweep config not found")
     try:
         d = yaml.safe_load(path.read_text()) or {}
@@ -211,4 +213,6 @@ def load_sweep_config(path: str | Path | None) -> SweepConfig:
         mark = getattr(e, "problem_mark", None)
         at = f" at line {mark.line + 1}" if mark else ""
         raise ScenarioError(f"{path}: malformed YAML{at}: {getattr(e, 'problem', e)}") from None
+    except (UnicodeDecodeError, RecursionError):
+        raise ScenarioError(f"{path}: not a readable YAML text file") from None
     return sweep_config_from_mapping(d, where=str(path), base_dir=path.parent)
