@@ -21,6 +21,7 @@ from __future__ import annotations
 
 import dataclasses
 import json
+import math
 import os
 import subprocess
 import sys
@@ -86,7 +87,7 @@ def measure(K: int, *, seconds: float, nthread: int, overlap: bool = True,
                                                                         simulation=sim))
     cores = nthread or os.cpu_count() or 1
     groups = getattr(sim, "overlap", False) and min(cores, K // 2) > 1
-    timer = _Timer(time.thread_time if groups or cores == 1 else time.process_time)
+    timer = _Timer()  # thread CPU time: the engine's, unless a thread pool steps it
     saved = mujoco.batch.Batch, ctl.ReflexController.step
 
     class TimedBatch(saved[0]):
@@ -107,19 +108,21 @@ def measure(K: int, *, seconds: float, nthread: int, overlap: bool = True,
     world_s, sim_dt = K * seconds, engine_model(problem.model.mj).opt.timestep
     # core-seconds of the engine: summed over group threads, or wall x the pool's threads
     engine_core = (timer.engine + timer.setup) * (1 if groups else cores)
+    # the engine's CPU time is measurable in the threads that step it: not in a pool's
+    engine_cpu = timer.engine_cpu + timer.setup_cpu if groups or cores == 1 else 0.0
     return {"worlds": K, "nthread": nthread, "mode": "groups" if groups else "pool",
             "simulated_s": seconds, "alive": int(traj.alive[:, -1].sum()),
             "engine_s": timer.engine, "controller_s": timer.controller, "setup_s": timer.setup,
-            "engine_cpu_s": timer.engine_cpu, "controller_cpu_s": timer.controller_cpu,
+            "engine_cpu_s": engine_cpu or math.nan, "controller_cpu_s": timer.controller_cpu,
             "total_s": wall,
             "us_per_world_step_engine_cpu": 1e6 * timer.engine_cpu / world_s * sim_dt,
             "realtime_per_core_engine": world_s / engine_core,
             "realtime_per_core": world_s / (wall * cores),
             "ratio_total_engine": wall * cores / engine_core,
             "cpu_s": (cpu := cpu1.user + cpu1.system - cpu0.user - cpu0.system),
-            "realtime_per_cpu_s_engine": world_s / (timer.engine_cpu + timer.setup_cpu),
+            "realtime_per_cpu_s_engine": world_s / engine_cpu if engine_cpu else math.nan,
             "realtime_per_cpu_s": world_s / cpu,
-            "ratio_cpu_engine": cpu / (timer.engine_cpu + timer.setup_cpu),
+            "ratio_cpu_engine": cpu / engine_cpu if engine_cpu else math.nan,
             "cpu_use": cpu / wall,
             "load": os.getloadavg()[0]}
 
@@ -184,7 +187,7 @@ def run_bench(*, worlds: list[int], seconds: float = 1.0, nthreads: list[int] = 
             base_rows += _measure_elsewhere(base, K, nthreads, seconds)
         for n in nthreads:
             rows.append(measure(K, seconds=seconds, nthread=n, overlap=True))
-            if n != 1:
+            if rows[-1]["mode"] == "groups":
                 rows.append(measure(K, seconds=seconds, nthread=n, overlap=False))
     if isinstance(base, dict):
         base_rows = [base[(r["worlds"], r["nthread"])] for r in rows
