@@ -409,8 +409,8 @@ def _parser() -> argparse.ArgumentParser:
     sp.add_argument("--set", action="append", metavar="KEY=VALUE", help="override a scenario key")
 
     sp = add("convert-checkpoint", cmd_convert_checkpoint, "Rewrite the checkpoint.pkl of run "
-             "folders made by gaitopt < 0.2 as checkpoint.json. Reading a pickle can run code: "
-             "only for folders you made yourself or fully trust.")
+             "folders made by earlier gaitopt versions as checkpoint.json. Reading a pickle "
+             "can run code: only for folders you made yourself or fully trust.")
     sp.add_argument("folders", nargs="+", metavar="DIR")
     sp.add_argument("--trusted", action="store_true", required=True,
                     help="required: you trust these pickles not to run code")
@@ -446,7 +446,7 @@ def main(argv: list[str] | None = None) -> int:
     except GaitoptError as e:
         if debug:
             raise
-        _err(f"gaitopt: {e}")
+        _err("gaitopt: " + " ".join(ln.strip() for ln in str(e).splitlines()))  # one line
         return 2
     except KeyboardInterrupt as e:
         saved = getattr(e, "saved", None)

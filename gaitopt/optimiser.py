@@ -126,7 +126,7 @@ def _bounds(v: np.ndarray) -> list[float | None]:
     return [None if not np.isfinite(x) else float(x) for x in v]
 
 
-LEGACY_CHECKPOINT = "checkpoint.pkl"  # the pickle format before gaitopt 0.2: refused
+LEGACY_CHECKPOINT = "checkpoint.pkl"  # the pickle format of earlier gaitopt versions: refused
 
 
 # the objects a checkpoint may add (the twin has none there yet): plain records of numbers
@@ -315,7 +315,7 @@ class LockstepCMA:
         if not path.is_file():
             old = path.with_name(LEGACY_CHECKPOINT)
             if old.is_file():
-                raise ResumeError(f"{old}: a pickle checkpoint (gaitopt < 0.2), refused: a "
+                raise ResumeError(f"{old}: a pickle checkpoint of an earlier gaitopt, refused: a "
                                   "pickle can run code; if you trust its source, convert it "
                                   f"with `gaitopt convert-checkpoint --trusted {path.parent}`")
             raise ResumeError(f"{path}: no checkpoint to resume from")

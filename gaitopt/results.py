@@ -198,7 +198,7 @@ def open_resume(path: Path) -> tuple[dict, Path, LockstepCMA]:
 
 
 def convert_legacy_checkpoint(folder: Path) -> Path:
-    """Rewrite a trusted gaitopt < 0.2 `checkpoint.pkl` as `checkpoint.json`; its path.
+    """Rewrite a trusted `checkpoint.pkl` of an earlier gaitopt as `checkpoint.json`; its path.
 
     Unpickling runs whatever code the file names: the caller vouches for the file
     (`gaitopt convert-checkpoint --trusted`). The new file is read back and must encode

@@ -58,7 +58,7 @@ def test_a_malicious_pickle_is_refused_without_side_effects(tmp_path, capsys):
                        capture_output=True, text=True, cwd=tmp_path, timeout=120)
     assert r.returncode == 2, r.stderr
     assert r.stderr.count("\n") == 1 and "Traceback" not in r.stderr
-    assert "a pickle checkpoint (gaitopt < 0.2), refused: a pickle can run code" in r.stderr
+    assert "a pickle checkpoint of an earlier gaitopt, refused: a pickle can run code" in r.stderr
     assert not marker.exists()
     (d / "checkpoint.json").write_bytes(payload)  # the same bytes under the new name
     assert main(["run", "--resume", str(d)]) == 2
