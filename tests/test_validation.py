@@ -148,3 +148,56 @@ def test_existing_checks_still_hold(capsys, tmp_path):
     _fails(capsys, ["simulate", SCENARIO, "--set", "optimizer.sigma=-1"],
            "popsize must be >= 0 and sigma > 0")
     _fails(capsys, ["run", "--resume", tmp_path / "none"], "no such results folder")
+
+
+# ---------------------------------------------------------------- files and interrupts
+@pytest.fixture(scope="module")
+def tiny_run(tmp_path_factory):
+    d = tmp_path_factory.mktemp("tiny") / "run"
+    assert main(["run", str(SCENARIO), "--seeds", "1", "--generations", "2", "--set",
+                 "simulation.duration=0.05", "--set", "optimizer.popsize=4", "--out", str(d),
+                 "--quiet"]) == 0
+    return d
+
+
+def test_resume_removes_half_written_files(capsys, tiny_run, tmp_path):
+    from gaitopt.optimiser import LockstepCMA
+    d = tmp_path / "run"
+    shutil.copytree(tiny_run, d)
+    (d / "checkpoint.json.tmp").write_bytes(b'{"format": "gaitopt-chec')  # a killed write
+    (d / "seeds" / "001" / "history.csv.tmp").write_text("generation,be")
+    assert main(["run", "--resume", str(d), "--generations", "3"]) == 0
+    assert "removed 2 half-written files" in capsys.readouterr().err
+    assert not list(d.rglob("*.tmp"))
+    assert LockstepCMA.load(d / "checkpoint.json").generation == 3
+    assert "generations: 3" in (d / "scenario.yaml").read_text()
+
+
+def test_trajectory_npz_is_replaced_whole(tiny_run, tmp_path, monkeypatch):
+    from gaitopt.results import write_npz
+    from gaitopt.trajectory import Trajectory
+    path = tmp_path / "trajectory.npz"
+    shutil.copy(tiny_run / "trajectory.npz", path)
+    before = path.read_bytes()
+    traj = Trajectory.load(path)
+
+    def dies_half_way(self, f):
+        f.write(before[: len(before) // 2])
+        raise OSError("disk full")
+    monkeypatch.setattr(Trajectory, "save", dies_half_way)
+    with pytest.raises(OSError, match="disk full"):
+        write_npz(path, traj)
+    assert path.read_bytes() == before  # a reader never sees the half-written file
+
+
+def test_an_interrupt_during_start_up_says_nothing_was_written(capsys, tmp_path, monkeypatch):
+    import gaitopt.run
+
+    def interrupted(*a, **k):
+        raise KeyboardInterrupt
+    monkeypatch.setattr(gaitopt.run, "build_problem", interrupted)
+    assert main(["run", str(SCENARIO), "--out", str(tmp_path / "r")]) == 130
+    err = capsys.readouterr().err.strip()
+    assert err == ("gaitopt: interrupted; no checkpoint was written (nothing to resume; start "
+                   "the run again)")
+    assert not (tmp_path / "r" / "checkpoint.json").exists()

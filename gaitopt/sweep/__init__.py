@@ -28,7 +28,7 @@ from typing import Any
 
 import yaml
 
-from gaitopt.errors import ScenarioError
+from gaitopt.errors import Interrupted, ScenarioError
 from gaitopt.results import write_text
 from gaitopt.scenario import Scenario, apply_overrides, load_mapping, scenario_from_mapping
 from gaitopt.sweep.config import (
@@ -144,6 +144,9 @@ def run_sweep(plan: SweepPlan, *, out_dir: Path, executor: str = "local",
             groups = [jobs[i:i + n] for i in range(0, len(jobs), n)]
             run_on_dask(groups, runs_dir=runs_dir, address=scheduler, max_parallel=n,
                         security=security, log=log, on_finished=finished)
+    except KeyboardInterrupt:
+        raise Interrupted(f"finished runs are kept and interrupted ones resume from their "
+                          f"checkpoints: run the same command again ({out_dir})") from None
     finally:  # also on Ctrl-C: the table shows what is done and what was interrupted
         rows, sel = rebuild_table(plan, out_dir)
     return {"out_dir": str(out_dir), "executor": executor, "wall_s": time.perf_counter() - t0,

@@ -11,10 +11,12 @@ more ``--generations`` continues it). Each group checkpoints like a single run, 
 
 from __future__ import annotations
 
+import contextlib
 import dataclasses
-from collections.abc import Callable
+from collections.abc import Callable, Iterator
 from pathlib import Path
 
+from gaitopt.errors import Interrupted
 from gaitopt.optimiser import LockstepCMA
 from gaitopt.results import CHECKPOINT, clean_temporaries, write_run_header, write_text
 from gaitopt.scenario import load_scenario
@@ -74,6 +76,15 @@ def _seed_group_task(path: str, overrides: list[str], folder: str) -> bytes:
     return opt.dumps()
 
 
+@contextlib.contextmanager
+def _interrupt_note(out_dir: Path) -> Iterator[None]:
+    try:
+        yield
+    except KeyboardInterrupt:
+        raise Interrupted(f"the seed groups keep their checkpoints in {out_dir / 'groups'}: "
+                          "run the same command again to continue") from None
+
+
 def run_seed_groups(path: Path, *, overrides: list[str], out_dir: Path, group_size: int,
                     address: str | None = None, security: str | Path | None = None,
                     log: Callable[[str], None] = lambda m: None) -> dict:
@@ -104,7 +115,7 @@ def run_seed_groups(path: Path, *, overrides: list[str], out_dir: Path, group_si
     groups = [[*overrides, f"optimizer.first_seed={f}",
                f"optimizer.seeds={min(group_size, opt.first_seed + opt.seeds - f)}"]
               for f in firsts]
-    with connect(address, security, log) as client:
+    with connect(address, security, log) as client, _interrupt_note(out_dir):
         log(f"dask: {opt.seeds} seeds in {len(groups)} groups -> {address or 'local cluster'}")
         folders = [group_folder(out_dir, g) for g in groups]
         futures = [client.submit(_seed_group_task, str(path), g, str(f), pure=False)
