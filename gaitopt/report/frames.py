@@ -18,7 +18,7 @@ __all__ = ["FILMSTRIP_FRAMES", "Views", "filmstrip", "video_frames"]
 
 FILMSTRIP_FRAMES = 8
 TILE = (300, 420)  # filmstrip tile width, height [px]
-STRIP_VIEW = {**SIDE, "distance": 2.1}  # closer than the video's side view
+STRIP_VIEW = {**SIDE, "distance": 2.5, "height": 0.88}  # head to feet in a portrait tile
 LEGEND = (f"muscles: activation 0 (blue) to 1 (red); green bars: ground reaction force "
           f"({GRF_SCALE:g} m per body weight)")
 

@@ -162,7 +162,7 @@ class GaitPlayback:
         cam = cam or mujoco.MjvCamera()
         cam.type = mujoco.mjtCamera.mjCAMERA_FREE
         x, y = self.data.xpos[self.pelvis][:2]
-        cam.lookat[:] = (x, y, LOOK_HEIGHT)
+        cam.lookat[:] = (x, y, view.get("height", LOOK_HEIGHT))
         cam.azimuth, cam.elevation, cam.distance = view["azimuth"], view["elevation"], \
             view["distance"]
         return cam

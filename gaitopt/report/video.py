@@ -6,7 +6,8 @@ backend that fails or crashes cannot take the report down. Backends tried: the u
 
 - ``gait.mp4``: H.264 (libx264 in imageio-ffmpeg's own ffmpeg), WIDTH x HEIGHT at FPS
   frames per second of gait time (real time), side and front view; see `frames`;
-- ``gait.gif``: a PREVIEW-sized, PREVIEW_FPS copy for the index page (Pillow);
+- ``gait.gif``: a PREVIEW-sized, PREVIEW_FPS loop of the filmstrip's gait cycle (or of the
+  first PREVIEW_S seconds) for the index page (Pillow);
 - ``filmstrip.png``: one gait cycle, 8 side views;
 - ``gait_frame_1.png``, ``gait_frame_2.png``: the video's first frame and the frame a
   quarter of the way through, full size, for documents.
@@ -32,7 +33,7 @@ __all__ = ["FPS", "HEIGHT", "WIDTH", "Media", "media_figures", "render_filmstrip
            "render_video"]
 
 WIDTH, HEIGHT, FPS = 1280, 720, 30
-PREVIEW, PREVIEW_FPS = (640, 360), 15
+PREVIEW, PREVIEW_FPS, PREVIEW_S = (640, 360), 15, 3.0
 _ROOT = str(Path(__file__).resolve().parents[2])  # the folder holding the gaitopt package
 MSG_NO_MODEL = "video skipped: {path} has no model.xml"
 MSG_NO_GL = "video skipped: no OpenGL backend for offscreen rendering ({why}); try MUJOCO_GL=egl"
@@ -210,11 +211,13 @@ def main(argv: list[str] | None = None) -> int:
     mp4 = _Mp4(out / "gait.partial.mp4", (a.width, a.height), a.fps)
     step = max(1, round(a.fps / PREVIEW_FPS))
     shots = {len(times) // 4: out / "gait_frame_2.png", 0: out / "gait_frame_1.png"}
+    cycle = [float(s) for s in a.cycle.split(",")] if a.cycle else None
+    preview_end = cycle[1] if cycle else a.start + PREVIEW_S  # one cycle keeps the GIF small
     preview = []
     clock = time.perf_counter()
     for i, frame in enumerate(video_frames(play, times, width=a.width, height=a.height)):
         mp4.send(frame)
-        if i % step == 0:
+        if i % step == 0 and times[i] < preview_end:
             preview.append(Image.fromarray(frame).resize(PREVIEW, Image.Resampling.BILINEAR)
                            .quantize(colors=96))
         if i in shots:
@@ -227,9 +230,8 @@ def main(argv: list[str] | None = None) -> int:
         files["video"] = str(video.replace(out / "gait.mp4"))
     files["preview"] = str(_atomic(out / "gait.gif", lambda f: _write_gif(
         preview, f, round(1000 * step / a.fps))))
-    if a.cycle:
-        t0, t1 = (float(s) for s in a.cycle.split(","))
-        strip = filmstrip(play, t0, t1)
+    if cycle:
+        strip = filmstrip(play, *cycle)
         files["filmstrip"] = str(_atomic(out / "filmstrip.png",
                                          lambda f: Image.fromarray(strip).save(f, "PNG")))
     gait = len(times) / a.fps
