@@ -89,3 +89,29 @@ def test_viewer_plays_under_xvfb(tmp_path):
     muscles = ((b > 2 * r) & (b > 60)).sum()  # resting muscles (the sky is greyer)
     grf = ((g > 2 * r) & (g > 2 * b) & (g > 80)).sum()  # the stance foot's force vector
     assert muscles > 300 and grf > 50, f"muscle paths {muscles} px, GRF {grf} px"
+
+
+def test_keys_play_pause_step_speed_and_home():
+    from gaitopt.view import FRAME, KEYS, _Clock
+    code = {action: key for key, action in KEYS.items()}
+    c = _Clock(1.0, 3.0, 1.0)
+    c.advance(0.5)
+    assert c.t == 1.5 and c.playing
+    c.key(code["pause"])
+    c.advance(0.5)
+    assert c.t == 1.5 and not c.playing
+    c.key(code["pause"])
+    c.key(code["step+"])
+    assert c.t == 1.5 + FRAME and not c.playing  # a step pauses
+    c.key(code["jump-"])
+    c.key(code["jump-"])
+    assert c.t == 1.0  # clamped at the start
+    for _ in range(5):
+        c.key(code["faster"])
+    assert c.speed == 4.0
+    c.key(code["pause"])
+    c.advance(1.0)
+    assert c.t == 1.0  # 1 + 4 s is past the end: playback loops to the start
+    c.advance(0.25)
+    c.key(code["home"])
+    assert c.t == 1.0
