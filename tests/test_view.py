@@ -115,3 +115,14 @@ def test_keys_play_pause_step_speed_and_home():
     c.advance(0.25)
     c.key(code["home"])
     assert c.t == 1.0
+
+
+def test_folder_without_model_takes_the_scenarios(capsys, tmp_path):
+    from gaitopt.view import load_target
+    shutil.copy(SHIPPED / "trajectory.npz", tmp_path / "trajectory.npz")
+    rc, err = _run(capsys, str(tmp_path))
+    assert rc == 2 and err == [f"gaitopt: {tmp_path}: no model.xml in this folder; give "
+                               "--scenario to take its model"]
+    play = load_target(tmp_path, scenario=SHIPPED / "scenario.yaml")()
+    play.pose(5.0)
+    assert play.model.nq == 19 and play.data.xpos[play.pelvis][0] > 3.0  # walked forward
