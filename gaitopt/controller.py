@@ -15,7 +15,12 @@ import enum
 
 import numpy as np
 
-from gaitopt.controller_kernels import gait_transition_kernel, reflex_terms, rotation_terms
+from gaitopt.controller_kernels import (
+    gait_transition_kernel,
+    reflex_terms,
+    rotation_terms,
+    sum_into_targets,
+)
 from gaitopt.controller_spec import ControllerSpec, ReflexSpec
 from gaitopt.model import SIDES, Model
 from gaitopt.params import Param, ParamSpec
@@ -275,7 +280,11 @@ class ReflexController:
         y = np.empty(self.gain.shape)
         reflex_terms(self.buf, self.n, self.state, t.source, t.delay, t.mirror, t.sign,
                      t.clamp, t.mask, self.leg, self.always, self.gain, self.off, y)
-        out = y @ self.route
+        if len(y) == 1:
+            out = y @ self.route  # gemv: its own order, in which the shipped results were made
+        else:
+            out = np.empty((len(y), self.route.shape[1]))
+            sum_into_targets(y, t.target, out)
         nm = self.model.nmuscle
         return np.clip(out[:, :nm], 0.01, 1.0), np.clip(out[:, nm:], -1000.0, 1000.0)
 

@@ -12,7 +12,7 @@ from __future__ import annotations
 import numba
 import numpy as np
 
-__all__ = ["rotation_terms", "gait_transition_kernel", "reflex_terms"]
+__all__ = ["rotation_terms", "gait_transition_kernel", "reflex_terms", "sum_into_targets"]
 
 _JIT = {"nogil": True, "cache": True, "error_model": "numpy"}
 
@@ -84,8 +84,6 @@ def reflex_terms(buf: np.ndarray, n: int, state: np.ndarray, source: np.ndarray,
     Term i reads signal source[i] delay[i] control steps ago from the ring buffer
     buf (depth x K x nsignal) at step n: gain x clamp(sign x (mirror x s - offset)),
     if its gait-state mask holds the state of its leg (or it is always active), else 0.
-    The sum into targets stays a numpy matmul: BLAS sums in an order of its own
-    (gemv for K = 1 differs from a plain loop).
     """
     depth = buf.shape[0]
     K, T = gain.shape
@@ -98,3 +96,18 @@ def reflex_terms(buf: np.ndarray, n: int, state: np.ndarray, source: np.ndarray,
             s = state[k, leg[i]]
             on = always[i] or (s >= 0 and ((mask[i] >> s) & 1) == 1)
             out[k, i] = gain[k, i] * x * (1.0 if on else 0.0)
+
+
+@numba.njit(**_JIT)
+def sum_into_targets(y: np.ndarray, target: np.ndarray, out: np.ndarray) -> None:
+    """out (K x targets) = the terms y (K x terms) summed into their targets, in term order.
+
+    This is the order of numpy's `y @ route` for K >= 2 (OpenBLAS gemm; checked in
+    tests/test_controller.py), without BLAS's threads spinning beside the engine. For
+    K = 1 numpy calls gemv, which adds in another order: the caller keeps numpy there.
+    """
+    for k in range(y.shape[0]):
+        for j in range(out.shape[1]):
+            out[k, j] = 0.0
+        for i in range(y.shape[1]):
+            out[k, target[i]] += y[k, i]

@@ -157,3 +157,47 @@ def test_symmetric_parameters_are_shared(model):
     _, table2 = _controller(model, [{"target": "soleus", "delay": 0.035, "KL": "~0.5<0,10>"}],
                             symmetric=False)
     assert set(table2.params.names) == {"S11111.soleus_r.KL", "S11111.soleus_l.KL"}
+
+
+def test_compiled_loops_match_the_numpy_forms_bit_for_bit(model):
+    """The numba kernels against the numpy expressions they replaced (same numbers)."""
+    from gaitopt.controller_kernels import reflex_terms, sum_into_targets
+    rng = np.random.default_rng(0)
+    # body Euler angles: R from the quaternion, Rf = C^T R C, then numpy's trig
+    q = rng.standard_normal((50, 3, 4))
+    q /= np.linalg.norm(q, axis=2, keepdims=True)
+    w, x, y, z = np.moveaxis(q, -1, 0)
+    R = np.stack([
+        np.stack([1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w)], -1),
+        np.stack([2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w)], -1),
+        np.stack([2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y)], -1)], -2)
+    C = np.array([[1.0, 0, 0], [0, 0, -1.0], [0, 1.0, 0]])
+    Rf = C.T @ R @ C
+    expected = np.stack([np.arctan2(-Rf[..., 1, 2], Rf[..., 1, 1]),
+                         np.arctan2(-Rf[..., 2, 0], Rf[..., 0, 0]),
+                         np.arcsin(np.clip(Rf[..., 1, 0], -1, 1))], -1)
+    np.testing.assert_array_equal(body_euler(q, np.zeros((50, 3, 3)))[0], expected)
+    # reflex terms and their sum into targets, against the numpy form and `y @ route`
+    from gaitopt.problem import build_problem
+    from gaitopt.scenario import load_scenario
+    from tests.conftest import SCENARIO
+    t = build_problem(load_scenario(SCENARIO)).table
+    K, T = 17, len(t.target)
+    buf = rng.standard_normal((int(t.delay.max()) + 1, K, t.nsignal))
+    state = rng.integers(0, 5, (K, 2)).astype(np.int8)
+    gain, off = rng.standard_normal((K, T)), rng.standard_normal((K, T))
+    always, leg = t.leg < 0, np.where(t.leg < 0, 0, t.leg)
+    yk = np.empty((K, T))
+    reflex_terms(buf, 3, state, t.source, t.delay, t.mirror, t.sign, t.clamp, t.mask, leg,
+                 always, gain, off, yk)
+    xs = t.sign * (t.mirror * buf[(3 - t.delay) % len(buf), :, t.source].T - off)
+    xs = np.where(t.clamp, np.maximum(xs, 0.0), xs)
+    yn = gain * xs * (always | (((t.mask >> state[:, leg]) & 1) == 1))
+    np.testing.assert_array_equal(yk, yn)
+    route = np.zeros((T, 25))
+    route[np.arange(T), t.target] = 1.0
+    for k in (2, 3, 17, 102):  # numpy's gemm adds in term order for K >= 2
+        y = rng.standard_normal((k, T)) * np.exp(rng.uniform(-20, 20, (k, T)))
+        out = np.empty((k, 25))
+        sum_into_targets(y, t.target, out)
+        np.testing.assert_array_equal(out, y @ route)
