@@ -65,8 +65,12 @@ def _angles(physics: dict, theta: np.ndarray, seconds: float) -> np.ndarray:
 
 
 def physics_table(*, worlds: int = 17, seconds: float = 1.0,
-                  settings: dict[str, dict] | None = None) -> dict:
-    """Cost and error of each setting (see the module docstring)."""
+                  settings: dict[str, dict] | None = None,
+                  gait_duration: float | None = None) -> dict:
+    """Cost and error of each setting (see the module docstring).
+
+    gait_duration: how long the shipped gait is simulated (default: the scenario's 10 s).
+    """
     settings = SETTINGS if settings is None else settings
     theta = _theta(_problem(), worlds)
     ref, base = _angles(REFERENCE, theta, seconds), _angles(SHIPPED, theta, seconds)
@@ -77,7 +81,7 @@ def physics_table(*, worlds: int = 17, seconds: float = 1.0,
         cost = measure(worlds, seconds=seconds, nthread=1, **phys)
         q = _angles(phys, theta, seconds)
         p = _problem(**phys)
-        fit = p.fitness(p.simulate(gait))
+        fit = p.fitness(p.simulate(gait, duration=gait_duration))
         rows.append({
             "setting": name, **{k: phys.get(k) for k in (
                 "solver_tolerance", "solver_iterations", "integrator", "cone", "timestep")},
@@ -89,7 +93,7 @@ def physics_table(*, worlds: int = 17, seconds: float = 1.0,
             "max_dev_shipped_deg": float(np.degrees(np.abs(q - base).max())),
             "gait_fitness": float(fit.total[0]), "gait_end_time": float(fit.end_time[0]),
             "gait_distance": float(fit.distance[0]), "load": cost["load"]})
-    f0 = shipped.fitness(shipped.simulate(gait)).total[0]
+    f0 = shipped.fitness(shipped.simulate(gait, duration=gait_duration)).total[0]
     for r in rows:
         r["gait_fitness_change"] = r["gait_fitness"] - float(f0)
     return {"method": "physics-v1", "worlds": worlds, "seconds": seconds,

@@ -34,3 +34,13 @@ def test_bench_rejects_bad_baselines_before_measuring(tmp_path):
         run_bench(worlds=[1], baseline=str(old))
     with pytest.raises(DataError, match="not a gaitopt source checkout"):
         run_bench(worlds=[1], baseline=str(tmp_path))
+
+
+def test_physics_table_measures_cost_and_deviation():
+    from gaitopt.bench_physics import physics_table
+    res = physics_table(worlds=2, seconds=0.1, gait_duration=0.5,
+                        settings={"shipped": {}, "5 ms": {"timestep": 0.005}})
+    same, coarse = res["rows"]
+    assert same["max_dev_shipped_deg"] == 0.0 and same["gait_fitness_change"] == 0.0
+    assert coarse["max_dev_shipped_deg"] > 0.0 and coarse["max_dev_ref_deg"] > 0.0
+    assert same["us_per_world_step_cpu"] > 0 and coarse["timestep"] == 0.005
