@@ -11,8 +11,11 @@ contact point, GRF_SCALE long per body weight (MuJoCo 4.0.1 draws an ``mjGEOM_AR
 connector at about half its length, measured against a box of known size, so the exact
 capsule connector is used).
 
-MuJoCo 4.0.1's ``mjVIS_ACTIVATION`` flag left these tendons grey when tried on this
-model, so the colours are set per frame from the trajectory's own activation channel.
+MuJoCo 4.0.1's own option (flags ``mjVIS_ACTUATOR`` and ``mjVIS_ACTIVATION``) leaves the
+tendons grey and draws extra actuator geoms along them, blended from ``vis.rgba.actuator``
+to ``actuatorpositive`` by ``data.act``. Setting ``tendon_rgba`` instead colours the paths
+themselves straight from the trajectory's recorded activation, with nothing to keep in
+sync in ``data.act`` or in each scene's option flags (video, filmstrip and viewer alike).
 """
 
 from __future__ import annotations
