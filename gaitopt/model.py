@@ -228,11 +228,17 @@ def model_facts(model: Model, positions: dict[str, float]) -> dict:
         dofs.append({"name": name, "type": "slide" if m.jnt_type[j] == 2 else "hinge",
                      "limit_spring_range": [float(x) for x in rng] if rng else None})
     muscles = []
+    lmt = d.actuator_length[model.muscle_ids]
+    if model.compliant:  # static equilibrium along the fibre at the minimum activation
+        from gaitopt.muscle import equilibrium, params
+        lce = equilibrium(params(m, model.muscle_ids), lmt[None], np.full((1, len(lmt)), 0.01))[0]
+    else:
+        lce = lmt - model.lslack
     for i, a in enumerate(model.muscle_ids):
         arms = -moment[a]
         crossed = {model.dof_names[j]: float(arms[j]) for j in range(m.nv)
                    if abs(arms[j]) > 1e-9 and j >= 6}
-        lnorm = (d.actuator_length[a] - model.lslack[i]) / model.lopt[i]
+        lnorm = lce[i] / model.lopt[i]
         muscles.append({"name": model.muscle_names[i], "fmax": float(model.fmax[i]),
                         "lopt": float(model.lopt[i]), "lslack": float(model.lslack[i]),
                         "pennation": float(model.pennation[i]),
