@@ -24,17 +24,18 @@ contact:
 constraints:
   posture_tol_deg: 5.0
   clearance: 0.01
+  min_dependent_force: 0.001   # F_d >= 0.1 % Fmax (facts 1.4: F_d >= eps)
 cost:
   kind: fatigue
   exponent: 3.0
 optimizer:
-  method: slsqp
-  max_iter: 200
+  method: ipopt           # IPOPT via CasADi, exact derivatives; slsqp | trust-constr | cma
+  max_iter: 500           # per IPOPT phase (feasibility, then optimality)
+  tol: 1.0e-6
   continuation: true      # speed ladder: each speed starts from the previous, time-scaled
   ladder_depth: 2
   feasibility_tol: 1.0e-3
-  fallback: trust-constr
-  fallback_iter: 30
+  fallback: none
 validation:
   ssp_start_percent: 12.0
   ssp_end_percent: 50.0

@@ -226,11 +226,16 @@ class PlanarModel:
     mtp: np.ndarray
 
 
-def load_model(path: Path | None = None, *, fmax_source: str = "gait2dc") -> PlanarModel:
+def load_model(path: Path | None = None, *, fmax_source: str = "gait2dc",
+               dependent: tuple = DEPENDENT_GROUPS) -> PlanarModel:
     """Compile ``path`` (default ``models/planar7.xml``) and build the index tables.
 
+    ``dependent`` names the three muscle groups (one per joint: hip, knee, ankle) whose forces
+    are solved from the torque balance on both legs.
+
     Raises:
-        ModelError: missing file, or a model without the expected names.
+        ModelError: missing file, a model without the expected names, or a dependent set whose
+            6 x 6 moment-arm block is singular.
     """
     path = MODEL_PATH if path is None else Path(path)
     try:
@@ -261,7 +266,11 @@ def load_model(path: Path | None = None, *, fmax_source: str = "gait2dc") -> Pla
     col = {"gait2dc": 0, "gerritsen": 1}[fmax_source]
     sites = {m.site(i).name: i for i in range(m.nsite)}
     shank, thigh = m.body("foot_r").pos, m.body("shank_r").pos
-    dep = [MUSCLE_NAMES.index(f"{g}_{s}") for s in ("r", "l") for g in DEPENDENT_GROUPS]
+    dep = [MUSCLE_NAMES.index(f"{g}_{s}") for s in ("r", "l") for g in dependent]
+    if abs(np.linalg.det(arm[dep])) < 1e-12:
+        raise ModelError(f"{path}: dependent muscles {list(dependent)}: their moment arms "
+                         "cannot balance every joint torque; choose one hip, one knee and one "
+                         "ankle muscle, e.g. ['glutei', 'vasti', 'soleus']")
     return PlanarModel(
         model=m, qadr=qadr, joint_adr=joint_adr, moment_arm=arm, l0=hill[:, 6].copy(),
         fmax=hill[:, col].copy(), lopt=hill[:, 2].copy(), lslack=hill[:, 3].copy(),

@@ -19,6 +19,7 @@ __all__ = [
     "invert_activation",
     "contraction_force",
     "se_elongation",
+    "smooth_floor",
 ]
 
 
@@ -33,9 +34,11 @@ class HillConstants:
     damping: float = 0.001  # CE damping [Fmax s / Lce_opt]
     k_lin: float = 0.01  # small linear stiffness of SE [Fmax/m] and PE [Fmax/Lce_opt]
     k_pee: float = 1.0  # PE quadratic stiffness [Fmax / Lce_opt^2]
-    # inversion regularisation: SE tangent stiffness is floored at its value at this force
-    # [Fmax], so a near-slack tendon does not turn a small force rate into a huge CE velocity
+    # inversion regularisation: SE tangent stiffness is floored (smoothly, over a band of
+    # se_floor_width of the floor) at its value at this force [Fmax], so a near-slack tendon
+    # does not turn a small force rate into a huge CE velocity
     se_floor_force: float = 0.02
+    se_floor_width: float = 0.1
 
 
 def mt_length(pm: PlanarModel, q: np.ndarray, dq: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -61,6 +64,16 @@ def se_elongation(pm: PlanarModel, fnorm: np.ndarray, c: HillConstants) -> tuple
     f = np.maximum(fnorm, 0.0)
     x = (-c.k_lin + np.sqrt(c.k_lin**2 + 4.0 * k * f)) / (2.0 * k)
     return x, c.k_lin + 2.0 * k * x
+
+
+def smooth_floor(k: np.ndarray, floor: np.ndarray, width: float) -> np.ndarray:
+    """``max(k, floor)`` smoothed over ``width * floor`` (C-infinity, never below the floor).
+
+    >>> round(float(smooth_floor(np.array(1.0), np.array(1.0), 0.1)), 3)
+    1.05
+    """
+    d = width * floor
+    return 0.5 * (k + floor + np.sqrt((k - floor) ** 2 + d * d))
 
 
 def _fl(lt: np.ndarray, width: np.ndarray) -> np.ndarray:
@@ -111,7 +124,8 @@ def invert_activation(pm: PlanarModel, force: np.ndarray, dforce: np.ndarray, lm
     """
     fn, dfn = force / pm.fmax, dforce / pm.fmax
     x, kx = se_elongation(pm, fn, c)
-    kx = np.maximum(kx, 2.0 * np.sqrt(c.se_floor_force) / (c.umax * pm.lslack))
+    kx = smooth_floor(kx, 2.0 * np.sqrt(c.se_floor_force) / (c.umax * pm.lslack),
+                      c.se_floor_width)
     lt = (lmt - pm.lslack - x) / pm.lopt
     v = (dlmt - dfn / kx) / pm.lopt
     active = fn - _fpe(lt, pm, c) - c.damping * v

@@ -81,6 +81,7 @@ def speed_metrics(problem: Problem, res: SolveResult, *, emg_threshold: float) -
         "speed": problem.speed, "ssp_duration_s": problem.duration,
         "node_interval_s": node_interval(problem.sc, problem.speed),
         "stop": res.stop.value, "message": res.message, "iterations": res.iterations,
+        "kkt": res.kkt,
         "evaluations": res.evaluations, "seconds": round(res.seconds, 2),
         "cost": ev.cost, "max_violation": float(max(problem.violations(ev).values())),
         "violations": problem.violations(ev),
@@ -199,7 +200,7 @@ def run(path: Path, *, overrides: list[str], out_dir: Path | None,
     if not model_path.exists():
         raise ScenarioError(f"{path}: model.path: file {sc.model.path!r} not found; "
                             "use models/planar7.xml")
-    pm = load_model(model_path, fmax_source=sc.model.fmax)
+    pm = load_model(model_path, fmax_source=sc.model.fmax, dependent=sc.model.dependent)
     out = _new_folder(REPO_ROOT / "results" / path.stem) if out_dir is None else Path(out_dir)
     if out_dir is not None:
         if out.exists() and any(out.iterdir()):

@@ -12,6 +12,8 @@ from pathlib import Path
 import yaml
 
 from gaitopt.errors import ScenarioError, did_you_mean
+from gaitopt.usdeid.ipopt import installed
+from gaitopt.usdeid.model import MUSCLE_GROUPS
 
 __all__ = [
     "ModelCfg", "TimingCfg", "FourierCfg", "ContactCfg", "ConstraintCfg", "CostCfg",
@@ -22,6 +24,9 @@ __all__ = [
 E_UNKNOWN = "{file}: {key}: unknown key{hint}"
 E_TYPE = "{file}: {key}: expected {what}, got {got!r}"
 E_CHOICE = "{file}: {key}: unknown value {got!r}{hint}"
+E_NOT_INSTALLED = ("{file}: optimizer.method: solver 'ipopt' is not installed (needs casadi "
+                   "with its IPOPT plugin: pip install casadi); valid: ipopt, slsqp, "
+                   "trust-constr, cma")
 E_OVERRIDE = "{file}: override {text!r}: expected dotted key=value, e.g. optimizer.max_iter=50"
 
 
@@ -31,6 +36,7 @@ class ModelCfg:
 
     path: str = "models/planar7.xml"
     fmax: str = "gait2dc"  # gait2dc | gerritsen (facts 4.1)
+    dependent: tuple = ("glutei", "vasti", "soleus")  # solved per node: hip, knee, ankle
 
 
 @dataclasses.dataclass(frozen=True)
@@ -79,7 +85,7 @@ class ConstraintCfg:
     posture_tol_deg: float = 5.0
     clearance: float = 0.01
     swing_contact_at_ends: bool = True
-    min_dependent_force: float = 0.0  # [Fmax]
+    min_dependent_force: float = 0.001  # [Fmax]; > 0 keeps the bound off the SE kink at F = 0
 
 
 @dataclasses.dataclass(frozen=True)
@@ -100,9 +106,12 @@ class OptimizerCfg:
     ``ladder_depth`` times, and finally with the ``fallback`` solver.
     """
 
-    method: str = "slsqp"  # slsqp | trust-constr | cma
+    method: str = "ipopt"  # ipopt (CasADi, exact derivatives) | slsqp | trust-constr | cma
     max_iter: int = 300
     tol: float = 1e-6
+    acceptable_tol: float = 1e-4  # ipopt: "Solved To Acceptable Level" after 15 such iterations
+    hessian: str = "exact"  # ipopt: exact | limited-memory
+    feasibility_phase: bool = True  # ipopt: first find a feasible point (no cost), see ipopt.py
     fd_step: float = 1e-6
     continuation: bool = True
     ladder_depth: int = 2
@@ -147,7 +156,8 @@ class Scenario:
 _CHOICES = {
     "model.fmax": ("gait2dc", "gerritsen"),
     "cost.kind": ("fatigue", "energy"),
-    "optimizer.method": ("slsqp", "trust-constr", "cma"),
+    "optimizer.method": ("ipopt", "slsqp", "trust-constr", "cma"),
+    "optimizer.hessian": ("exact", "limited-memory"),
     "method": ("usdeid",),
     "timing.speed_rule": ("time_scaling", "hip_mean"),
     "validation.mse": ("relative", "range"),
@@ -157,6 +167,7 @@ _POSITIVE = {"speeds", "timing.nodes", "timing.intervals", "timing.reference_spe
              "timing.reference_interval", "timing.ssp_fraction", "fourier.window",
              "fourier.bound", "cost.exponent",
              "optimizer.max_iter", "optimizer.tol", "optimizer.feasibility_tol",
+             "optimizer.acceptable_tol",
              "optimizer.fallback_iter", "optimizer.fd_step", "optimizer.cma_sigma"}
 
 
@@ -183,9 +194,20 @@ def _field(file: str, key: str, value: object, default: object) -> object:
         if not isinstance(value, str):
             raise ScenarioError(E_TYPE.format(file=file, key=key, what="a string", got=value))
         if key in _CHOICES and value not in _CHOICES[key]:
-            raise ScenarioError(E_CHOICE.format(file=file, key=key, got=value,
-                                                hint=did_you_mean(value, _CHOICES[key])))
+            hint = did_you_mean(value, _CHOICES[key])
+            if key == "optimizer.method" and "valid" not in hint:  # always name the solvers
+                hint += "; valid: " + ", ".join(_CHOICES[key])
+            raise ScenarioError(E_CHOICE.format(file=file, key=key, got=value, hint=hint))
         return value
+    if key == "model.dependent":
+        if not isinstance(value, (list, tuple)) or len(value) != 3:
+            raise ScenarioError(E_TYPE.format(file=file, key=key, what="3 muscle groups "
+                                              "(hip, knee, ankle)", got=value))
+        for i, v in enumerate(value):
+            if v not in MUSCLE_GROUPS:
+                raise ScenarioError(E_CHOICE.format(file=file, key=f"{key}[{i}]", got=v,
+                                                    hint=did_you_mean(str(v), MUSCLE_GROUPS)))
+        return tuple(value)
     if isinstance(default, tuple):
         if not isinstance(value, (list, tuple)) or not value:
             raise ScenarioError(E_TYPE.format(file=file, key=key, what="a list of numbers",
@@ -236,6 +258,8 @@ def scenario_from_mapping(mapping: dict, *, file: str) -> Scenario:
         raise ScenarioError(f"{file}: timing.intervals: expected nodes-1 or nodes "
                             f"({sc.timing.nodes - 1} or {sc.timing.nodes}), got "
                             f"{sc.timing.intervals}")
+    if sc.optimizer.method == "ipopt" and not installed():
+        raise ScenarioError(E_NOT_INSTALLED.format(file=file))
     if 2 * sc.fourier.harmonics + 1 > sc.timing.nodes:
         raise ScenarioError(f"{file}: fourier.harmonics: 2K+1 must not exceed timing.nodes "
                             f"({sc.timing.nodes}), got K={sc.fourier.harmonics}")

@@ -1,5 +1,6 @@
-"""Solvers for the USDEID NLP: SciPy SLSQP / trust-constr with finite-difference Jacobians that
-reuse the kinematic part for muscle parameters, and CMA-ES (pycma) on a penalty as an option.
+"""Solvers for the USDEID NLP: IPOPT with exact derivatives (default, ``ipopt.py``), SciPy
+SLSQP / trust-constr with finite-difference Jacobians that reuse the kinematic part for muscle
+parameters, and CMA-ES (pycma) on a penalty.
 """
 
 from __future__ import annotations
@@ -12,6 +13,7 @@ from collections.abc import Callable
 import numpy as np
 from scipy import optimize
 
+from gaitopt.usdeid.ipopt import solve_ipopt
 from gaitopt.usdeid.problem import Evaluation, Problem
 
 __all__ = ["Stop", "IterLog", "SolveResult", "solve", "violation", "jacobian"]
@@ -21,7 +23,9 @@ class Stop(enum.Enum):
     """Why the solver stopped."""
 
     CONVERGED = "converged"
+    ACCEPTABLE = "converged to acceptable level"
     MAX_ITER = "iteration limit"
+    INFEASIBLE = "locally infeasible"
     FAILED = "solver failure"
 
 
@@ -46,6 +50,7 @@ class SolveResult:
     evaluations: int
     seconds: float
     trace: tuple
+    kkt: dict = dataclasses.field(default_factory=dict)
 
 
 def violation(ev: Evaluation) -> float:
@@ -107,16 +112,22 @@ def solve(problem: Problem, x0: np.ndarray, *, log: Callable[[str], None],
     opt = problem.sc.optimizer
     t0 = time.perf_counter()
     trace: list[IterLog] = []
-    if opt.restore_iter and violation(problem.evaluate(x0)) > opt.restore_tol:
-        x0 = restore(problem, x0, log=log, label=label)
-    if opt.method == "cma":
-        x, stop, msg, nit, nev = _solve_cma(problem, x0, trace, log, label)
+    kkt: dict = {}
+    if opt.method == "ipopt":  # IPOPT has its own feasibility restoration phase
+        x, name, msg, nit, nev, kkt = solve_ipopt(problem, x0, trace, log, label)
+        stop = Stop[name]
     else:
-        x, stop, msg, nit, nev = _solve_scipy(problem, x0, trace, log, label)
+        if opt.restore_iter and violation(problem.evaluate(x0)) > opt.restore_tol:
+            x0 = restore(problem, x0, log=log, label=label)
+        if opt.method == "cma":
+            x, stop, msg, nit, nev = _solve_cma(problem, x0, trace, log, label)
+        else:
+            x, stop, msg, nit, nev = _solve_scipy(problem, x0, trace, log, label)
     ev = problem.evaluate(x)
     trace.append(IterLog(nit, ev.cost, violation(ev)))
     return SolveResult(x=x, evaluation=ev, stop=stop, message=msg, iterations=nit,
-                       evaluations=nev, seconds=time.perf_counter() - t0, trace=tuple(trace))
+                       evaluations=nev, seconds=time.perf_counter() - t0, trace=tuple(trace),
+                       kkt=kkt)
 
 
 _SKELETAL = ("unilateral_mtp", "unilateral_heel", "friction", "rom", "clearance", "posture",
