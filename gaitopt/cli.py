@@ -196,6 +196,10 @@ def cmd_run(args: argparse.Namespace) -> int:
     else:
         if not args.scenario:
             raise GaitoptError("gaitopt run: give a SCENARIO or --resume DIR")
+        if (args.scheduler or args.security) and args.executor != "dask":
+            raise GaitoptError("--scheduler and --security: only with --executor dask")
+        if args.security and not args.scheduler:
+            raise GaitoptError("--security: only with --scheduler")
         extra = []
         if args.seeds is not None:
             extra.append(f"optimizer.seeds={args.seeds}")
@@ -454,6 +458,9 @@ def main(argv: list[str] | None = None) -> int:
             saved = ("no checkpoint was written (nothing to resume; start the run again)"
                      if args.command == "run" else "nothing was saved")
         _err(f"gaitopt: interrupted; {saved}")
+        if argv is None:  # the command itself: leave now, with everything on disk, as
+            sys.stdout.flush()  # interpreter shutdown after an interrupted MuJoCo batch
+            os._exit(130)  # can crash (1 in 6 SIGTERMs ended in SIGSEGV instead of 130)
         return 130
     except BrokenPipeError:  # output piped into e.g. `head`: stop quietly
         os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())

@@ -83,3 +83,26 @@ def test_a_killed_workers_seed_group_resumes_from_its_checkpoint(cluster, tmp_pa
         h = Path("seeds", seed, "history.csv")
         assert (out / h).read_text() == (tmp_path / "alone" / h).read_text()
     assert json.loads((out / "summary.json").read_text())["fitness"] == alone["fitness"]
+
+
+def test_security_files_are_checked(tmp_path, capsys):
+    from gaitopt.cli import main
+    from gaitopt.sweep.distributed import load_security
+    pem = tmp_path / "c.pem"
+    pem.write_text("not checked here: Dask reads it when it connects\n")
+    sec = tmp_path / "tls.yaml"
+    sec.write_text(f"tls_ca_file: {pem}\ntls_client_cert: {pem}\ntls_client_key: {pem}\n"
+                   "require_encryption: true\n")
+    s = load_security(sec)
+    assert s.require_encryption and s.tls_ca_file == str(pem)
+    for text, needle in ((f"tls_ca_file: {tmp_path / 'missing.pem'}\n", "file not found"),
+                         ("tls_cert: x\n", "tls_cert: unknown key"),
+                         ("require_encryption: 'yes'\n", "expected true or false")):
+        sec.write_text(text)
+        argv = ["run", str(SCENARIO), "--executor", "dask", "--scheduler",
+                "tls://127.0.0.1:9", "--security", str(sec), "--out", str(tmp_path / "r")]
+        assert main(argv) == 2
+        err = capsys.readouterr().err
+        assert needle in err and err.count("\n") == 1, err
+    assert main(["run", str(SCENARIO), "--security", str(sec)]) == 2  # no --scheduler
+    assert "only with --executor dask" in capsys.readouterr().err
