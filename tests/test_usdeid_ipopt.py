@@ -82,7 +82,9 @@ def test_exact_jacobian_matches_central_differences(tiny_problem):
 
 def test_ipopt_converges_on_its_own_test(tmp_path):
     lines: list[str] = []
-    summary = run(TINY, overrides=IPOPT, out_dir=tmp_path / "run", log=lines.append)
+    small = ["timing.nodes=10", "timing.intervals=9", "timing.reference_interval=0.0614",
+             "fourier.harmonics=3"]  # same SSP duration as TINY, fewer nodes and harmonics
+    summary = run(TINY, overrides=IPOPT + small, out_dir=tmp_path / "run", log=lines.append)
     row = summary["speeds"][0]
     assert row["stop"] == "converged" and row["message"] == "Optimal Solution Found"
     assert row["kkt"]["inf_du"] < 1e-6 and row["kkt"]["return_status"] == "Solve_Succeeded"

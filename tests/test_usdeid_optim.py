@@ -45,7 +45,7 @@ def test_report_writes_figures_and_tables(tiny_run, tmp_path):
     rep = report(out, out_dir=tmp_path / "rep")
     names = {Path(f).name for f in rep["files"]}
     assert {"joint_angles.png", "grf.png", "joint_torques.png", "activations.png",
-            "vertical_positions.png", "index.md", "metrics.csv"} <= names
+            "vertical_positions.png", "trends.png", "index.md", "metrics.csv"} <= names
     assert rep["headline"]["speed"] == 1.55
     assert "joint_angles.png" in (tmp_path / "rep" / "index.md").read_text()
 

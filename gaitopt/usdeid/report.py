@@ -15,6 +15,7 @@ import numpy as np  # noqa: E402
 from gaitopt.errors import DataError  # noqa: E402
 from gaitopt.usdeid.model import JOINT_NAMES, MUSCLE_GROUPS  # noqa: E402
 from gaitopt.usdeid.reference import emg_on_off  # noqa: E402
+from gaitopt.usdeid.trends import speed_trends, trend_table, trends_figure  # noqa: E402
 
 __all__ = ["report", "TABLE_COLUMNS"]
 
@@ -151,6 +152,7 @@ def _figures(summary: dict, runs: list[dict], out: Path) -> list[Path]:
     files.append(out / "activations.png")
     fig.savefig(files[-1], dpi=80)
     plt.close(fig)
+    files.append(trends_figure(runs, out / "trends.png"))
     speeds = [float(r["speed"]) for r in runs]
     for target in (1.55, 4.07):
         k = int(np.argmin(np.abs(np.array(speeds) - target)))
@@ -176,6 +178,18 @@ def _alt_line(row: dict) -> list[str]:
 def _routes(rows: list[dict]) -> list[str]:
     out = [f"- {r['speed']} m/s: {' -> '.join(r['route'])}" for r in rows if r.get("route")]
     return ["Continuation route per speed:", "", *out, ""] if out else []
+
+
+def _trend_lines(runs: list[dict]) -> list[str]:
+    if len(runs) < 2:
+        return []
+    rows = trend_table(speed_trends(runs))
+    v = [float(r["speed"]) for r in runs]
+    out = [f"Speed trends ({v[0]:.2f} -> {v[-1]:.2f} m/s; direction: change beyond 5 %):", "",
+           "| quantity | first | last | direction |", "|---|---|---|---|"]
+    out += [f"| {r['quantity']} | {r['first']:.3g} | {r['last']:.3g} | {r['direction']} |"
+            for r in rows]
+    return [*out, ""]
 
 
 def report(result_dir: Path, *, out_dir: Path) -> dict:
@@ -218,7 +232,7 @@ def report(result_dir: Path, *, out_dir: Path) -> dict:
           f"{_MSE_TEXT[first.get('mse_definition', 'range')]}", "", *_alt_line(first),
           "Per-joint angle MSE [%]: " + ", ".join(
               f"{k} {v:.1f}" for k, v in first["mse_angle_pct"].items()), "",
-          *_routes(rows), table, ""]
+          *_routes(rows), table, "", *_trend_lines(runs)]
     md += [f"![{f.stem}]({f.name})" for f in files]
     (out / "index.md").write_text("\n".join(md) + "\n")
     written = [str(f) for f in files] + [str(out / n) for n in ("metrics.csv", "metrics.md",

@@ -5,6 +5,7 @@ from __future__ import annotations
 import dataclasses
 import datetime
 import json
+import os
 import platform
 import time
 from collections.abc import Callable
@@ -26,12 +27,14 @@ REPO_ROOT = Path(__file__).resolve().parents[2]
 
 
 def _versions() -> dict:
+    import casadi
     import cma
     import mujoco
     import scipy
 
     return {"python": platform.python_version(), "numpy": np.__version__,
-            "scipy": scipy.__version__, "mujoco": mujoco.__version__, "cma": cma.__version__}
+            "scipy": scipy.__version__, "mujoco": mujoco.__version__, "cma": cma.__version__,
+            "casadi": casadi.__version__}
 
 
 def _new_folder(base: Path) -> Path:
@@ -209,7 +212,7 @@ def run(path: Path, *, overrides: list[str], out_dir: Path | None,
         out.mkdir(parents=True, exist_ok=True)
     (out / "scenario.yaml").write_text(yaml.safe_dump(resolved, sort_keys=False))
     (out / "overrides.yaml").write_text(yaml.safe_dump(list(overrides)))
-    t0 = time.perf_counter()
+    t0, cpu0 = time.perf_counter(), time.process_time()
     rows, files, start = [], [], None
     for speed in sc.speeds:
         t_speed = time.perf_counter()
@@ -229,7 +232,9 @@ def run(path: Path, *, overrides: list[str], out_dir: Path | None,
         "method": "usdeid", "scenario": str(path), "name": sc.name, "out_dir": str(out),
         "model": str(sc.model.path), "body_mass_kg": pm.mass, "body_height_m": pm.height,
         "ssp_window_percent": [sc.validation.ssp_start_percent, sc.validation.ssp_end_percent],
-        "run_seconds": round(time.perf_counter() - t0, 1), "versions": _versions(),
+        "run_seconds": round(time.perf_counter() - t0, 1),
+        "run_cpu_seconds": round(time.process_time() - cpu0, 1),
+        "load_average": [round(x, 2) for x in os.getloadavg()], "versions": _versions(),
         "speeds": rows, "files": files,
     }
     (out / "summary.json").write_text(json.dumps(summary, indent=2))
