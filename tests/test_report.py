@@ -68,7 +68,8 @@ def test_report_two_runs_writes_every_file(tmp_path):
     a = make_run(tmp_path / "walk_a")
     b = make_run(tmp_path / "walk_b", knee_error=0.3, model=False)
     lines = []
-    out = report([a, b], out_dir=tmp_path / "rep", log=lines.append, fps=4)
+    out = report([a, b], out_dir=tmp_path / "rep", log=lines.append, fps=4,
+                 video_size=(320, 180))
     names = {Path(f).name for f in out["files"]}
     assert EXPECTED <= names
     video = [n for n in out["notes"] if n.startswith("video")]

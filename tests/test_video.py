@@ -143,3 +143,21 @@ def test_trajectory_that_does_not_fit_the_model_is_refused():
     short = dataclasses.replace(traj, qpos=traj.qpos[..., :5])
     with pytest.raises(ValueError, match="model has nq = 19, the trajectory 5 coordinates"):
         GaitPlayback(render_model(MODEL), short)
+
+
+def test_index_opens_with_the_filmstrip_beside_the_joint_angles(tmp_path):
+    from test_report import make_run
+
+    from gaitopt.report.index import write_index
+    run = load_run(make_run(tmp_path / "walk", model=False))
+    names = ["waveforms_grf.png", "waveforms_kinematics.png", "filmstrip.png", "gait.mp4"]
+    figs = [(n.split(".")[0], tmp_path / n) for n in names]
+    md, html = write_index([run], figures=figs, tables=[], notes=[], out_dir=tmp_path)
+    page = html.read_text()
+    first = [page.index(s) for s in ("filmstrip.png", "waveforms_kinematics.png", "<table",
+                                      "waveforms_grf.png", "gait.mp4")]
+    assert first == sorted(first) and page.count("waveforms_kinematics.png") == 1
+    assert "<video src='gait.mp4' controls loop>" in page
+    lines = md.read_text().splitlines()
+    assert lines[2:4] == ["![filmstrip](filmstrip.png)",
+                          "![waveforms_kinematics](waveforms_kinematics.png)"]

@@ -28,7 +28,7 @@ from gaitopt.report.tables import (
     write_metrics_md,
     write_rows,
 )
-from gaitopt.report.video import FPS, Media, media_figures, render_gait
+from gaitopt.report.video import FPS, HEIGHT, WIDTH, Media, media_figures, render_gait
 
 __all__ = ["MAX_OVERLAID", "headline", "report"]
 
@@ -72,7 +72,7 @@ def _figures(shown: list[RunResult], out: Path) -> list[tuple[str, Path]]:
     return made
 
 
-def _video(best: RunResult, out: Path, *, fps: int) -> Media:
+def _video(best: RunResult, out: Path, *, fps: int, size: tuple[int, int]) -> Media:
     ev = best.evaluation
     side = ev.legs[0]
     strikes = ev.heel_strikes[side]
@@ -84,7 +84,7 @@ def _video(best: RunResult, out: Path, *, fps: int) -> Media:
     else:
         start, end = float(best.trajectory.time[0]), float(best.trajectory.time[-1])
     return render_gait(best.model_path, best.path / "trajectory.npz", out, start=start,
-                       end=end, cycle=cycle, fps=fps)
+                       end=end, cycle=cycle, fps=fps, width=size[0], height=size[1])
 
 
 def _sweep_tables(sweeps: list[Sweep], out: Path) -> list[Path]:
@@ -97,7 +97,8 @@ def _sweep_tables(sweeps: list[Sweep], out: Path) -> list[Path]:
 
 
 def report(results: list[Path], *, out_dir: Path, log: Callable[[str], None] = lambda s: None,
-           config: EvaluationConfig | None = None, video: bool = True, fps: int = FPS
+           config: EvaluationConfig | None = None, video: bool = True, fps: int = FPS,
+           video_size: tuple[int, int] = (WIDTH, HEIGHT)
            ) -> dict[str, Any]:
     """Score result folders and write the report.
 
@@ -109,6 +110,7 @@ def report(results: list[Path], *, out_dir: Path, log: Callable[[str], None] = l
         scenario.yaml ``evaluation:`` section.
       video: render the best gait.
       fps: video frame rate.
+      video_size: video (width, height) [px].
 
     Returns:
       {"results": headline per run, "best": label, "files": [paths], "notes": [lines]}.
@@ -147,7 +149,7 @@ def report(results: list[Path], *, out_dir: Path, log: Callable[[str], None] = l
     figs += sweep_figs
     notes += sweep_notes
     if video:
-        media = _video(ranked[0], out, fps=fps)
+        media = _video(ranked[0], out, fps=fps, size=video_size)
         notes.append(media.note)
         figs = media_figures(media, ranked[0].label, figs)
     else:
