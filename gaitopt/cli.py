@@ -278,6 +278,13 @@ def cmd_sweep(args: argparse.Namespace) -> int:
     return 0
 
 
+def cmd_view(args: argparse.Namespace) -> int:
+    from gaitopt.view import view
+    return view(Path(args.target), scenario=Path(args.scenario) if args.scenario else None,
+                speed=args.speed, close_after=args.close_after,
+                log=(lambda m: None) if args.quiet else _err)
+
+
 # ---------------------------------------------------------------- parser
 def cmd_convert_checkpoint(args: argparse.Namespace) -> int:
     from gaitopt.results import convert_legacy_checkpoint
@@ -390,11 +397,8 @@ def _parser() -> argparse.ArgumentParser:
     sp.add_argument("--out", help="output folder (default <first result>/report)")
     sp.add_argument("--no-video", action="store_true", help="skip the video")
 
-    sp = add("view", lambda a: __import__("gaitopt.view").view.view(
-        Path(a.target), scenario=Path(a.scenario) if a.scenario else None, speed=a.speed,
-        close_after=a.close_after, log=(lambda m: None) if a.quiet else _err),
-        "Play a result folder or a .par back in MuJoCo's viewer (muscles coloured by "
-        "activation, GRF); keys in docs/report-video.md.")
+    sp = add("view", cmd_view, "Play a result folder or a .par back in MuJoCo's viewer "
+             "(muscles coloured by activation, GRF); keys in docs/report-video.md.")
     sp.add_argument("target", metavar="RESULT_OR_PAR", help="run folder, or a SCONE .par file")
     sp.add_argument("--scenario", help="scenario for a .par (default: scenario.yaml beside it)")
     sp.add_argument("--speed", type=float, default=1.0, help="playback speed (1 = real time)")
