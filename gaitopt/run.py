@@ -192,6 +192,12 @@ def resume_run(folder: Path, *, log: Callable[[str], None] = print,
     """
     if generations is not None and (type(generations) is not int or generations < 1):
         raise ResumeError(f"--generations: expected a positive integer, got {generations!r}")
+    from gaitopt.stages import STAGES_FILE, resume_stages
+    if (folder / STAGES_FILE).is_file():
+        if generations is not None:
+            raise ResumeError(f"{folder}: --generations sets one stage's limit; resume the "
+                              "stage's own folder with it, or edit the stage list")
+        return resume_stages(folder, log=log)
     mapping, source, opt = open_resume(folder)
     saved = folder / "scenario.yaml"
     try:
