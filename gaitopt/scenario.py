@@ -162,7 +162,10 @@ def _strict(cls: type, d: dict, where: str, ranges: dict[str, tuple[float, float
         if isinstance(v, int | float) and not (math.isfinite(v) and lo <= v <= hi):
             raise ScenarioError(f"{where}.{k}: expected a number in [{lo:g}, {hi:g}], got {v!r}")
         kw[k] = float(v) if type(default) is float else v
-    return cls(**kw)
+    try:
+        return cls(**kw)
+    except ScenarioError as e:  # the class's own checks: name the file too
+        raise ScenarioError(f"{where.rsplit(': ', 1)[0]}: {e}") from None
 
 
 _TINY = 1e-12  # "above zero" as a closed range
