@@ -175,6 +175,8 @@ def view(target: Path, *, scenario: Path | None = None, speed: float = 1.0,
          close_after: float | None = None, log: Callable[[str], None] = lambda s: None) -> int:
     """Open the viewer on ``target``; returns when the window is closed (or after
     ``close_after`` wall seconds)."""
+    if not speed > 0:
+        raise GaitoptError(f"gaitopt view: --speed must be positive, got {speed:g}")
     load = load_target(target, scenario=scenario, log=log)
     _check_display(target)  # before reading or simulating the gait
     play, title = load(), str(target)

@@ -126,3 +126,8 @@ def test_folder_without_model_takes_the_scenarios(capsys, tmp_path):
     play = load_target(tmp_path, scenario=SHIPPED / "scenario.yaml")()
     play.pose(5.0)
     assert play.model.nq == 19 and play.data.xpos[play.pelvis][0] > 3.0  # walked forward
+
+
+def test_speed_must_be_positive(capsys):
+    rc, err = _run(capsys, str(SHIPPED), "--speed", "0")
+    assert rc == 2 and err == ["gaitopt: gaitopt view: --speed must be positive, got 0"]
