@@ -214,7 +214,7 @@ def main(argv: list[str] | None = None) -> int:
     cycle = [float(s) for s in a.cycle.split(",")] if a.cycle else None
     preview_end = cycle[1] if cycle else a.start + PREVIEW_S  # one cycle keeps the GIF small
     preview = []
-    clock = time.perf_counter()
+    clock, cpu = time.perf_counter(), time.process_time()
     for i, frame in enumerate(video_frames(play, times, width=a.width, height=a.height)):
         mp4.send(frame)
         if i % step == 0 and times[i] < preview_end:
@@ -223,7 +223,7 @@ def main(argv: list[str] | None = None) -> int:
         if i in shots:
             _atomic(shots[i], lambda f, frame=frame: Image.fromarray(frame).save(f, "PNG"))
     video = mp4.close()
-    seconds = time.perf_counter() - clock
+    seconds, cpu = time.perf_counter() - clock, time.process_time() - cpu
     files: dict[str, str | None] = {"video": None, "preview": None, "filmstrip": None}
     notes = [] if video else [MSG_NO_MP4.format(why=mp4.error)]
     if video:
@@ -238,10 +238,10 @@ def main(argv: list[str] | None = None) -> int:
     what = (f"gait.mp4, {a.width}x{a.height}" if video else
             f"gait.gif only, {PREVIEW[0]}x{PREVIEW[1]}")
     summary = (f"{what}, {a.fps} fps, {times[0]:.2f}-{times[0] + gait:.2f} s; rendered in "
-               f"{seconds / gait:.1f} s per second of gait")
+               f"{seconds / gait:.1f} s per second of gait, {cpu / gait:.1f} s CPU")
     print(json.dumps({"files": files, "frames": sorted(str(s) for s in shots.values()),
-                      "notes": notes, "summary": summary, "render_s": seconds, "gait_s": gait,
-                      "nframes": len(times)}))
+                      "notes": notes, "summary": summary, "render_s": seconds, "cpu_s": cpu,
+                      "gait_s": gait, "nframes": len(times)}))
     return 0
 
 
