@@ -27,7 +27,7 @@ import numpy as np
 
 from gaitopt.errors import ScenarioError, did_you_mean
 from gaitopt.evaluation import EvaluationConfig, exptrack_cost
-from gaitopt.model import Model, active_force, force_length
+from gaitopt.model import Model, active_force, fibre_force_length
 from gaitopt.noise import AGGREGATES, NoiseSpec
 from gaitopt.trajectory import Trajectory
 
@@ -168,8 +168,7 @@ def metabolic_power(model: Model, u: np.ndarray, a: np.ndarray, L: np.ndarray, V
     rr = r * s / np.maximum(r * s + (1.0 - r) * c, 1e-12)
     vmax = 10.0
     alpha_s, alpha_f = 100.0 / (vmax / 2.5), 153.0 / vmax
-    g = model.mj.actuator_gainprm[model.muscle_ids]
-    fl = force_length(L, g[:, 4], g[:, 5])
+    fl = fibre_force_length(model, L)  # MuJoCo's curve, or Millard's (compliant)
     long = L > 1.0
     am = S * A ** 0.6 * (128.0 * (1.0 - rr) + 25.0)
     am = np.where(long, am * (0.4 + 0.6 * fl), am)

@@ -62,6 +62,10 @@ class Recorder:
         limit[np.arange(len(model.limit_ids)), model.limit_dofs] = 1.0
         damping, lim = m.dof_damping.copy(), model.limit_ids
 
+        def fibre(r):  # noqa: ANN001, ANN202 (compliant muscles: gaitopt.muscle's state)
+            from gaitopt.muscle import muscle_signals
+            return muscle_signals(model, b.act[r], b.act_dot[r], b.actuator_length[r])
+
         def passive(r, u, st):  # noqa: ANN001, ANN202
             lim_f, joint_damping = b.actuator_force[r][:, lim] @ limit, -damping * b.qvel[r]
             return lim_f + b.qfrc_spring[r] + joint_damping
@@ -75,9 +79,10 @@ class Recorder:
             "excitation": lambda r, u, st: u[r],
             "activation": lambda r, u, st: b.act[r][:, adr],
             "force": lambda r, u, st: -b.actuator_force[r][:, mi],
-            "fiber_length": lambda r, u, st: (b.actuator_length[r][:, mi] - model.lslack)
-            / model.lopt,
-            "fiber_velocity": lambda r, u, st: b.actuator_velocity[r][:, mi] / model.lopt,
+            "fiber_length": lambda r, u, st: fibre(r)[0] if model.compliant else
+            (b.actuator_length[r][:, mi] - model.lslack) / model.lopt,
+            "fiber_velocity": lambda r, u, st: fibre(r)[1] if model.compliant else
+            b.actuator_velocity[r][:, mi] / model.lopt,
             "grf": lambda r, u, st: np.stack([b.sensordata[r][:, s["grf_r"]],
                                               b.sensordata[r][:, s["grf_l"]]], axis=1),
             "head_acc": lambda r, u, st: b.sensordata[r][:, s["head_acc"]] - _G,

@@ -87,11 +87,8 @@ def finish(problem: Problem, opt: LockstepCMA, folder: Path) -> dict:
     write_npz(folder / "trajectory.npz", traj)
     write_sto(folder / "coordinates.sto", traj)
     model_xml = folder / "model.xml"
-    if problem.model.source == "h1922":
-        from gaitopt.h1922 import build_xml
-        write_text(model_xml, build_xml())
-    else:
-        write_text(model_xml, Path(problem.model.source).read_text())
+    from gaitopt.model import model_xml as model_text
+    write_text(model_xml, model_text(problem.model))  # with its options (compliant, ...)
     summary = {
         "scenario": problem.scenario.name, "best_seed": s, "fitness": float(fit.total[0]),
         "terms": {k: float(v[0]) for k, v in fit.terms.items()},

@@ -213,7 +213,7 @@ class BatchViews:
     """Live (K x ...) views of the batch's fields that the loop reads."""
 
     def __init__(self, b: mujoco.batch.Batch) -> None:
-        for f in ("qpos", "qvel", "act", "ctrl", "actuator_length", "actuator_velocity",
+        for f in ("qpos", "qvel", "act", "act_dot", "ctrl", "actuator_length", "actuator_velocity",
                   "actuator_force", "sensordata", "geom_xpos", "qfrc_actuator", "qfrc_spring",
                   "qfrc_damper"):
             setattr(self, f, b.bind(f))
@@ -268,11 +268,17 @@ def _observe(model: Model, bound: BatchViews, t: float,
     at = (lambda x: x) if rows is None else (lambda x: x[rows])  # noqa: E731
     sd = at(bound.sensordata)
     s = model.sensor
+    if model.compliant:  # the fibre state of gaitopt.muscle (docs/physics.md)
+        from gaitopt.muscle import muscle_signals
+        ln, vn, f = muscle_signals(model, at(bound.act), at(bound.act_dot),
+                                   at(bound.actuator_length))
+    else:
+        f = -at(bound.actuator_force)[:, mi] / model.fmax
+        ln = (at(bound.actuator_length)[:, mi] - model.lslack) / model.lopt
+        vn = at(bound.actuator_velocity)[:, mi] / model.lopt
     return Observation(
-        time=t, qpos=at(bound.qpos), qvel=at(bound.qvel),
-        force=-at(bound.actuator_force)[:, mi] / model.fmax,
-        fiber_length=(at(bound.actuator_length)[:, mi] - model.lslack) / model.lopt,
-        fiber_velocity=at(bound.actuator_velocity)[:, mi] / model.lopt,
+        time=t, qpos=at(bound.qpos), qvel=at(bound.qvel), force=f, fiber_length=ln,
+        fiber_velocity=vn,
         grf=np.stack([sd[:, s["grf_r"]], sd[:, s["grf_l"]]], axis=1), sensordata=sd)
 
 

@@ -139,3 +139,22 @@ def test_equilibrium_at_the_initial_pose_balances_every_muscle() -> None:
         w = p[j, 1] * math.sin(p[j, 3])
         strain = (lmt[j] - math.sqrt(lce[j] ** 2 - w * w) - p[j, 2]) / p[j, 2]
         assert p[j, 0] * hill.tendon_force(strain) == pytest.approx(f_ref, rel=1e-5, abs=1e-6)
+
+
+def test_simulated_compliant_gait_reads_and_records_the_fibre_state() -> None:
+    from pathlib import Path
+
+    from gaitopt.checks import _scone_problem
+    root = Path(__file__).resolve().parents[1]
+    problem, theta = _scone_problem(root)
+    traj = problem.simulate(theta[None], duration=0.3)
+    assert traj.alive[0, -1] and not traj.diverged[0]
+    eq = checks.initial_equilibrium(root)
+    np.testing.assert_allclose(traj.fiber_length[0, 0], [r[2] for r in eq], rtol=1e-9)
+    np.testing.assert_allclose(traj.force[0, 0], [r[5] for r in eq], rtol=1e-6, atol=1e-6)
+    # the recorded state is the fibre's, not the rigid (l_mt - l_s) / l_opt
+    assert np.abs(traj.fiber_length[0, 0] - [r[3] for r in eq]).max() > 0.05
+    v = traj.fiber_velocity[0]
+    assert np.isfinite(v).all() and np.abs(v[10:]).max() > 0.1
+    fit = problem.fitness(traj)
+    assert np.isfinite(fit.total).all()
