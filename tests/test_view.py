@@ -77,7 +77,7 @@ def test_viewer_plays_under_xvfb(tmp_path):
         deadline = time.monotonic() + 60
         while "viewer open" not in log.read_text() and time.monotonic() < deadline:
             time.sleep(0.2)
-        time.sleep(1.5)
+        time.sleep(2.5)  # a few frames drawn
         shot = ImageGrab.grab(xdisplay=display)
         shot.save(tmp_path / "viewer.png")
         assert view.wait(timeout=60) == 0, log.read_text()
