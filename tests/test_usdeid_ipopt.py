@@ -80,18 +80,6 @@ def test_exact_jacobian_matches_central_differences(tiny_problem):
         assert np.max(np.abs(j @ d - fd) / scale) < 1e-4
 
 
-def test_ipopt_converges_on_its_own_test(tmp_path):
-    lines: list[str] = []
-    small = ["timing.nodes=10", "timing.intervals=9", "timing.reference_interval=0.0614",
-             "fourier.harmonics=3"]  # same SSP duration as TINY, fewer nodes and harmonics
-    summary = run(TINY, overrides=IPOPT + small, out_dir=tmp_path / "run", log=lines.append)
-    row = summary["speeds"][0]
-    assert row["stop"] == "converged" and row["message"] == "Optimal Solution Found"
-    assert row["kkt"]["inf_du"] < 1e-6 and row["kkt"]["return_status"] == "Solve_Succeeded"
-    assert row["max_violation"] < 1e-6 and row["feasible"]
-    assert any("phase 1 (feasibility)" in s for s in lines)
-
-
 def test_iteration_limit_is_a_reported_result(tmp_path):
     over = ["optimizer.method=ipopt", "optimizer.max_iter=3", "optimizer.fallback=none",
             "optimizer.feasibility_phase=false", "timing.nodes=8", "timing.intervals=7",

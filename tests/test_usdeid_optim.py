@@ -13,20 +13,29 @@ from gaitopt.usdeid.scenario import load_scenario
 from gaitopt.usdeid.solve import jacobian, violation
 
 TINY = Path(__file__).resolve().parent / "data" / "usdeid_tiny.yaml"
+# IPOPT (the default solver) on 10 nodes and 3 harmonics, the same SSP duration as TINY
+SMALL_IPOPT = ["optimizer.method=ipopt", "optimizer.max_iter=300", "optimizer.fallback=none",
+               "timing.nodes=10", "timing.intervals=9", "timing.reference_interval=0.0614",
+               "fourier.harmonics=3"]
 
 
 @pytest.fixture(scope="module")
 def tiny_run(tmp_path_factory):
     out = tmp_path_factory.mktemp("usdeid") / "run"
     lines: list[str] = []
-    summary = run(TINY, overrides=[], out_dir=out, log=lines.append)
+    summary = run(TINY, overrides=SMALL_IPOPT, out_dir=out, log=lines.append)
     return summary, lines, out
 
 
 def test_small_optimisation_converges_to_a_feasible_gait(tiny_run):
     summary, lines, out = tiny_run
     row = summary["speeds"][0]
-    assert row["max_violation"] < 1e-3 and row["feasible"]
+    # IPOPT ends on its own convergence test
+    assert row["stop"] == "converged" and row["message"] == "Optimal Solution Found"
+    assert row["kkt"]["inf_du"] < 1e-6 and row["kkt"]["return_status"] == "Solve_Succeeded"
+    assert row["kkt"]["phase1_status"] == "Solve_Succeeded"
+    assert any("phase 1 (feasibility)" in s for s in lines)
+    assert row["max_violation"] < 1e-6 and row["feasible"]
     assert row["route"] == ["cold"]
     # time scaling: the speed sets T only; the hip travel follows from the end postures
     assert 0.3 < row["mean_speed_m_s"] * row["ssp_duration_s"] < 0.7
@@ -75,3 +84,12 @@ def test_muscle_columns_of_the_jacobian_match_full_evaluation():
             - np.concatenate([[ev0.cost], ev0.ineq, ev0.eq])) / 1e-6
     assert np.allclose(jac[:, i], full)
     assert violation(ev0) > 0.0  # the Winter start is not feasible; the solver must work
+
+
+def test_slsqp_stays_available_and_reports_its_own_stop(tmp_path):
+    over = ["optimizer.method=slsqp", "optimizer.max_iter=2", "optimizer.restore_iter=0",
+            "optimizer.fallback=none", "timing.nodes=8", "timing.intervals=7",
+            "fourier.harmonics=2"]
+    row = run(TINY, overrides=over, out_dir=tmp_path / "run", log=lambda m: None)["speeds"][0]
+    assert row["stop"] == "iteration limit" and row["message"] == "Iteration limit reached"
+    assert row["kkt"] == {}  # KKT measures come from IPOPT only

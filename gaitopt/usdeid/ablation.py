@@ -45,12 +45,22 @@ def _row(choice: str, label: str, over: list, r: dict) -> dict:
                          for k in ("angles", "ap", "vertical")}}
 
 
-def ablate(scenario: Path, out: Path, *, speeds: list[float], log=print) -> list[dict]:
-    """Run every variant at ``speeds``; returns the table rows (one per variant and speed)."""
+def ablate(scenario: Path, out: Path, *, speeds: list[float], default: Path | None = None,
+           common: list[str] = (), log=print) -> list[dict]:
+    """Run every variant at ``speeds``; returns the table rows (one per variant and speed).
+
+    ``default``: a ``summary.json`` of the unchanged scenario whose rows at ``speeds`` stand
+    for the default variant instead of a rerun (the run is deterministic). ``common``:
+    overrides applied to every variant (e.g. a lower ``optimizer.max_iter``).
+    """
     rows = []
-    speed_over = ["speeds=[" + ",".join(str(v) for v in speeds) + "]"]
+    speed_over = ["speeds=[" + ",".join(str(v) for v in speeds) + "]", *common]
     for i, (choice, label, over) in enumerate(VARIANTS):
         log(f"ablation {i + 1}/{len(VARIANTS)}: {choice}: {label}")
+        if not over and default is not None:
+            done = json.loads(Path(default).read_text())["speeds"]
+            rows += [_row(choice, label, over, r) for r in done if r["speed"] in speeds]
+            continue
         summary = run(scenario, overrides=speed_over + over, out_dir=out / f"{i:02d}",
                       log=lambda m: None)
         rows += [_row(choice, label, over, r) for r in summary["speeds"]]
@@ -79,10 +89,14 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("scenario")
     ap.add_argument("--out", required=True)
     ap.add_argument("--speeds", type=float, nargs="+", default=[1.55])
+    ap.add_argument("--default", help="summary.json of the unchanged scenario (reused)")
+    ap.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
+                    help="override applied to every variant")
     args = ap.parse_args(argv)
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
-    rows = ablate(Path(args.scenario), out, speeds=args.speeds,
+    rows = ablate(Path(args.scenario), out, speeds=args.speeds, default=args.default,
+                  common=args.set,
                   log=lambda m: print(m, file=sys.stderr, flush=True))
     (out / "ablation.md").write_text(table(rows))
     print(table(rows))

@@ -8,6 +8,10 @@ speeds:
 model:
   path: models/planar7.xml
   fmax: gait2dc
+  dependent:
+  - glutei
+  - vasti
+  - soleus
 timing:
   nodes: 24
   intervals: 23
@@ -39,20 +43,23 @@ constraints:
   posture_tol_deg: 5.0
   clearance: 0.01
   swing_contact_at_ends: true
-  min_dependent_force: 0.0
+  min_dependent_force: 0.001
 cost:
   kind: fatigue
   exponent: 3.0
 optimizer:
-  method: slsqp
-  max_iter: 200
+  method: ipopt
+  max_iter: 500
   tol: 1.0e-06
+  acceptable_tol: 0.0001
+  hessian: exact
+  feasibility_phase: true
   fd_step: 1.0e-06
   continuation: true
   ladder_depth: 2
   feasibility_tol: 0.001
-  fallback: trust-constr
-  fallback_iter: 30
+  fallback: none
+  fallback_iter: 100
   cma_sigma: 0.02
   cma_popsize: 0
   penalty: 1000.0
