@@ -23,6 +23,7 @@ at equilibrium, as SCONE does, with no extra call (`init_fibres` does it explici
 from __future__ import annotations
 
 import ctypes
+import functools
 import math
 
 import mujoco
@@ -351,21 +352,28 @@ def equilibrium(p: np.ndarray, lmt: np.ndarray, a: np.ndarray) -> np.ndarray:
 
 
 @njit(cache=True, nogil=True)
-def _signals(lmt: np.ndarray, a: np.ndarray, lce: np.ndarray, vce: np.ndarray,
-             p: np.ndarray) -> tuple:
-    K, n = lmt.shape
+def _signals(length: np.ndarray, act: np.ndarray, act_dot: np.ndarray, mi: np.ndarray,
+             adr: np.ndarray, p: np.ndarray) -> tuple:
+    K, n = length.shape[0], len(mi)
     f, ln, vn = np.empty((K, n)), np.empty((K, n)), np.empty((K, n))
     for k in range(K):
         for j in range(n):
-            x, v = lce[k, j], vce[k, j]
+            lmt, x, v = length[k, mi[j]], act[k, adr[j] + 1], act_dot[k, adr[j] + 1]
             if x == 0.0:  # not initialised (see the module docstring)
-                x, v = _solve(lmt[k, j], min(max(a[k, j], 0.0), 1.0), 0.0, p[j, 1], 0.0, p[j]), 0.0
+                a = min(max(act[k, adr[j]], 0.0), 1.0)
+                x, v = _solve(lmt, a, 0.0, p[j, 1], 0.0, p[j]), 0.0
             ln[k, j], vn[k, j] = x / p[j, 1], v / p[j, 1]
-            f[k, j] = _tendon(lmt[k, j], x, p[j]) / p[j, 0]
+            f[k, j] = _tendon(lmt, x, p[j]) / p[j, 0]
     return ln, vn, f
 
 
-def muscle_signals(model, act: np.ndarray, act_dot: np.ndarray,
+@functools.lru_cache(maxsize=16)
+def _tables(model) -> tuple[np.ndarray, np.ndarray, np.ndarray]:  # noqa: ANN001
+    mi = np.ascontiguousarray(model.muscle_ids, np.int64)
+    return mi, np.ascontiguousarray(model.mj.actuator_actadr[mi], np.int64), params(model.mj, mi)
+
+
+def muscle_signals(model, act: np.ndarray, act_dot: np.ndarray,  # noqa: ANN001
                    actuator_length: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """(fibre length / l_opt, fibre velocity / l_opt [1/s], tendon force / Fmax), K x 22.
 
@@ -373,11 +381,7 @@ def muscle_signals(model, act: np.ndarray, act_dot: np.ndarray,
     fibre velocity is the last substep's implicit-Euler rate, the one that produced
     the current fibre length.
     """
-    adr = model.mj.actuator_actadr[model.muscle_ids]
-    p = params(model.mj, model.muscle_ids)
-    c = np.ascontiguousarray
-    return _signals(c(actuator_length[:, model.muscle_ids]), c(act[:, adr]), c(act[:, adr + 1]),
-                    c(act_dot[:, adr + 1]), p)
+    return _signals(actuator_length, act, act_dot, *_tables(model))
 
 
 def init_fibres(model, act: np.ndarray, actuator_length: np.ndarray) -> None:
