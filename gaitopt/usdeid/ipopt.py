@@ -11,8 +11,12 @@ from __future__ import annotations
 
 import dataclasses
 from collections.abc import Callable
+from typing import TYPE_CHECKING
 
 import numpy as np
+
+if TYPE_CHECKING:
+    from gaitopt.usdeid.problem import Problem
 
 __all__ = ["installed", "solve_ipopt", "STATUS"]
 
@@ -44,7 +48,7 @@ def _options(opt) -> dict:
 _SOLVERS: dict = {}  # structure key -> (SymbolicNLP, IPOPT instance); building one takes seconds
 
 
-def _solver(problem) -> tuple:
+def _solver(problem: Problem) -> tuple:
     """The NLP and its IPOPT instance, shared by every speed and phase of one scenario."""
     import casadi as ca
 
@@ -62,7 +66,8 @@ def _solver(problem) -> tuple:
     return _SOLVERS[key]
 
 
-def _run(problem, weight: float, x0: np.ndarray) -> tuple[np.ndarray, dict]:
+def _run(problem: Problem, weight: float,
+         x0: np.ndarray) -> tuple[np.ndarray, dict]:
     from gaitopt.usdeid.nlp import parameters
 
     nlp, solver = _solver(problem)
@@ -72,8 +77,8 @@ def _run(problem, weight: float, x0: np.ndarray) -> tuple[np.ndarray, dict]:
     return sol["x"].full().ravel(), dict(solver.stats())
 
 
-def solve_ipopt(problem, x0: np.ndarray, trace: list, log: Callable[[str], None],
-                label: str) -> tuple:
+def solve_ipopt(problem: Problem, x0: np.ndarray, trace: list,
+                log: Callable[[str], None], label: str) -> tuple:
     """Solve ``problem`` from ``x0`` in two IPOPT phases of up to ``max_iter`` iterations each.
 
     Phase 1 (only when ``x0`` violates the constraints by more than

@@ -12,6 +12,7 @@ constraint against ``Problem.evaluate`` at random points.
 from __future__ import annotations
 
 import dataclasses
+from typing import TYPE_CHECKING
 
 import casadi as ca
 import numpy as np
@@ -19,6 +20,9 @@ import numpy as np
 from gaitopt.usdeid.dynamics import _PASSIVE_RANGE
 from gaitopt.usdeid.model import PlanarModel
 from gaitopt.usdeid.symbolic import skeleton_function
+
+if TYPE_CHECKING:  # problem.py does not import this module; the hint only
+    from gaitopt.usdeid.problem import Problem
 
 __all__ = ["SymbolicNLP", "build_nlp", "parameters"]
 
@@ -48,7 +52,7 @@ class SymbolicNLP:
     nodes: ca.Function
 
 
-def parameters(problem, *, weight: float = 1.0) -> np.ndarray:
+def parameters(problem: Problem, *, weight: float = 1.0) -> np.ndarray:
     """Parameter vector (3) of ``SymbolicNLP``: cost weight, T_SSP [s], speed [m/s]."""
     return np.array([weight, problem.duration, problem.speed])
 
@@ -62,7 +66,7 @@ def _flat(mat: ca.SX) -> ca.SX:
     return ca.vec(mat.T)
 
 
-def _skeleton_nodes(problem, x: ca.SX, dur: ca.SX) -> dict:
+def _skeleton_nodes(problem: Problem, x: ca.SX, dur: ca.SX) -> dict:
     """Joint series, heel-off pitch and the per-node skeleton, stacked to (N x .) matrices."""
     sc, bs, n = problem.sc, problem.basis, len(problem.s)
     c = bs.n_coef
@@ -120,7 +124,8 @@ def _passive(qj: ca.SX, dqj: ca.SX, *, stiffness: float = 5000.0, transition_deg
     return -stiffness * (fplus(qj - hi) - fplus(lo - qj)) - damping * dqj
 
 
-def _forces(problem, x: ca.SX, nodes: dict, dur: ca.SX) -> tuple[ca.SX, ca.SX, ca.SX]:
+def _forces(problem: Problem, x: ca.SX, nodes: dict,
+            dur: ca.SX) -> tuple[ca.SX, ca.SX, ca.SX]:
     """All 16 forces and rates (N x 16) and the passive moments (N x 6) (``Problem.forces``)."""
     pm, bs, n = problem.pm, problem.basis, len(problem.s)
     c = bs.n_coef
@@ -151,7 +156,8 @@ def _trapezoid(t: np.ndarray) -> ca.DM:
     return ca.DM(w)
 
 
-def _cost(problem, a: ca.SX, vce: ca.SX, force_ce: ca.SX, dur: ca.SX) -> ca.SX:
+def _cost(problem: Problem, a: ca.SX, vce: ca.SX, force_ce: ca.SX,
+          dur: ca.SX) -> ca.SX:
     """``Problem._cost``: fatigue over normalised time, or the energy proxy [J/kg]."""
     pm, sc, n = problem.pm, problem.sc, len(problem.s)
     if sc.cost.kind == "fatigue":
@@ -163,7 +169,7 @@ def _cost(problem, a: ca.SX, vce: ca.SX, force_ce: ca.SX, dur: ca.SX) -> ca.SX:
     return ca.dot(_trapezoid(problem.s), rate) * dur
 
 
-def _constraints(problem, nodes: dict, force: ca.SX, a: ca.SX,
+def _constraints(problem: Problem, nodes: dict, force: ca.SX, a: ca.SX,
                  par: ca.SX) -> tuple[dict, dict]:
     """Constraint blocks of ``Problem._constraints``, same names, order and scaling."""
     pm, sc, bw = problem.pm, problem.sc, problem.weight
@@ -201,7 +207,7 @@ def _constraints(problem, nodes: dict, force: ca.SX, a: ca.SX,
     return ineq, eq
 
 
-def build_nlp(problem) -> SymbolicNLP:
+def build_nlp(problem: Problem) -> SymbolicNLP:
     """CasADi cost and constraints of ``problem`` (a ``problem.Problem``)."""
     x, par = ca.SX.sym("x", problem.n_params), ca.SX.sym("p", 3)
     nodes = _skeleton_nodes(problem, x, par[1])
