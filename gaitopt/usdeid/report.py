@@ -22,7 +22,8 @@ __all__ = ["report", "TABLE_COLUMNS"]
 TABLE_COLUMNS = (
     ("speed", "speed [m/s]"), ("ssp_duration_s", "T_SSP [s]"),
     ("mean_speed_m_s", "mean hip speed [m/s]"), ("stop", "stop"), ("feasible", "feasible"),
-    ("iterations", "iter"), ("max_violation", "max viol."), ("cost", "cost"),
+    ("iterations", "iter"), ("inf_du", "KKT inf_du"), ("max_violation", "max viol."),
+    ("cost", "cost"),
     ("sum_sq_torque_Nm2", "sum tau^2 [Nm^2]"), ("grf_ap_min_bw", "Fx min [BW]"),
     ("grf_ap_max_bw", "Fx max [BW]"), ("grf_vertical_max_bw", "Fz max [BW]"),
     ("grf_vertical_mid_bw", "Fz mid [BW]"), ("swing_ankle_max_z_m", "swing ankle max z [m]"),
@@ -202,7 +203,7 @@ def report(result_dir: Path, *, out_dir: Path) -> dict:
     result_dir, out = Path(result_dir), Path(out_dir)
     summary, runs = _load(result_dir)
     out.mkdir(parents=True, exist_ok=True)
-    rows = summary["speeds"]
+    rows = [{**r, "inf_du": r.get("kkt", {}).get("inf_du", "")} for r in summary["speeds"]]
     files = _figures(summary, runs, out)
     with (out / "metrics.csv").open("w", newline="") as fh:
         w = csv.writer(fh)
