@@ -27,7 +27,13 @@ import yaml
 from gaitopt.errors import ScenarioError
 from gaitopt.optimiser import LockstepCMA
 from gaitopt.problem import Problem
-from gaitopt.results import CHECKPOINT, write_run_header, write_seed_files, write_text
+from gaitopt.results import (
+    CHECKPOINT,
+    clean_temporaries,
+    write_run_header,
+    write_seed_files,
+    write_text,
+)
 from gaitopt.run import Progress, finish
 from gaitopt.scenario import Scenario
 from gaitopt.trajectory import ARRAY_FIELDS, Trajectory
@@ -88,6 +94,7 @@ def _open(base: Problem, job: RunJob, folder: Path, log: Callable[[str], None]) 
     problem = dataclasses.replace(base, scenario=job.scenario)
     check_folder(job, folder)
     if (folder / CHECKPOINT).is_file():
+        clean_temporaries(folder)
         opt = LockstepCMA.load(folder / CHECKPOINT)
         log(f"{job.run_id}: resuming at generation {opt.generation}")
     else:
