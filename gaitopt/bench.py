@@ -57,11 +57,13 @@ class _Timer:
 
 
 def measure(K: int, *, seconds: float, nthread: int, overlap: bool = True,
-            jitter: float = 1e-3, root: Path | None = None, **physics: object) -> dict:
+            jitter: float = 1e-3, root: Path | None = None, muscles: str = "rigid",
+            **physics: object) -> dict:
     """Simulate K jittered copies of the shipped gait for `seconds`; the timings.
 
     overlap: world groups side by side (SimConfig.overlap; older checkouts have only a
-    thread pool). physics: SimConfig engine settings (solver_tolerance, ...).
+    thread pool). muscles: the model's muscle option (rigid | compliant; the shipped
+    gait was made with rigid ones). physics: SimConfig engine settings.
     """
     import mujoco.batch
     import numpy as np
@@ -72,7 +74,8 @@ def measure(K: int, *, seconds: float, nthread: int, overlap: bool = True,
     from gaitopt.scenario import load_scenario
 
     root = root or ROOT
-    problem = build_problem(load_scenario(root / SCENARIO))
+    over = [] if muscles == "rigid" else [f"model={{name: h1922, muscles: {muscles}}}"]
+    problem = build_problem(load_scenario(root / SCENARIO, over))
     par = read_par(root / GAIT)
     spec = problem.params
     theta0 = np.array([par.best.get(n, m) for n, m in zip(spec.names, spec.mean)])
@@ -111,6 +114,7 @@ def measure(K: int, *, seconds: float, nthread: int, overlap: bool = True,
     # the engine's CPU time is measurable in the threads that step it: not in a pool's
     engine_cpu = timer.engine_cpu + timer.setup_cpu if groups or cores == 1 else 0.0
     return {"worlds": K, "nthread": nthread, "mode": "groups" if groups else "pool",
+            "muscles": muscles,
             "simulated_s": seconds, "alive": int(traj.alive[:, -1].sum()),
             "engine_s": timer.engine, "controller_s": timer.controller, "setup_s": timer.setup,
             "engine_cpu_s": engine_cpu or math.nan, "controller_cpu_s": timer.controller_cpu,
@@ -174,11 +178,12 @@ def _read_baseline(path: Path) -> dict[tuple[int, int], dict] | Path:
 
 
 def run_bench(*, worlds: list[int], seconds: float = 1.0, nthreads: list[int] = (1, 2),
-              baseline: str | None = None) -> dict:
+              baseline: str | None = None, muscles: tuple[str, ...] = ("rigid",)) -> dict:
     """Measure each (world count, thread count); optionally a baseline beside it.
 
     With more than one thread this checkout is measured twice: world groups side by
     side (its default) and one batch on a thread pool (the baseline's only way).
+    Muscle models other than rigid are measured in this checkout only, at 1 thread.
     """
     base = _read_baseline(Path(baseline)) if baseline else {}  # fail before measuring
     rows, base_rows = [], []
@@ -189,24 +194,32 @@ def run_bench(*, worlds: list[int], seconds: float = 1.0, nthreads: list[int] = 
             rows.append(measure(K, seconds=seconds, nthread=n, overlap=True))
             if rows[-1]["mode"] == "groups":
                 rows.append(measure(K, seconds=seconds, nthread=n, overlap=False))
+        rows += [measure(K, seconds=seconds, nthread=1, muscles=m) for m in muscles
+                 if m != "rigid"]
     if isinstance(base, dict):
         base_rows = [base[(r["worlds"], r["nthread"])] for r in rows
                      if r["mode"] != "pool" or r["nthread"] == 1
                      if (r["worlds"], r["nthread"]) in base]
     by = {(r["worlds"], r["nthread"]): r for r in base_rows}
     for r in rows:
-        b = by.get((r["worlds"], r["nthread"]))
+        b = by.get((r["worlds"], r["nthread"])) if r["muscles"] == "rigid" else None
         if b:
             r["speedup_vs_baseline"] = r["realtime_per_core"] / b["realtime_per_core"]
             r["speedup_vs_baseline_cpu"] = r["realtime_per_cpu_s"] / b["realtime_per_cpu_s"]
     for table in (rows, base_rows):
-        one = {r["worlds"]: r for r in table if r["nthread"] == 1}
+        one = {r["worlds"]: r for r in table if r["nthread"] == 1
+               and r.get("muscles", "rigid") == "rigid"}
         for r in table:
             if r["nthread"] != 1 and r["worlds"] in one:
                 r["thread_speedup"] = one[r["worlds"]]["total_s"] / r["total_s"]
     return {"method": METHOD, "cores": os.cpu_count(), "rows": rows, "baseline": base_rows,
             "baseline_source": str(baseline) if baseline else None,
             "bars": "K >= 102: total <= 1.3 x engine; >= 2x the baseline's real time per core"}
+
+
+def _mode(r: dict) -> str:
+    m = r.get("muscles", "rigid")
+    return r.get("mode", "pool") if m == "rigid" else m[:6]
 
 
 def _table(rows: list[dict]) -> list[str]:
@@ -219,7 +232,7 @@ def _table(rows: list[dict]) -> list[str]:
         vb = (f"{r['speedup_vs_baseline']:.2f}x wall, {r['speedup_vs_baseline_cpu']:.2f}x CPU"
               if "speedup_vs_baseline" in r else "")
         out.append(
-            f"  {r['worlds']:6d} {r['nthread']:3d} {r.get('mode', 'pool'):6s} {r['alive']:5d}"
+            f"  {r['worlds']:6d} {r['nthread']:3d} {_mode(r):6s} {r['alive']:5d}"
             f" {r['engine_s']:6.2f} {r['setup_s']:6.2f} {r['controller_s']:5.2f}"
             f" {r['total_s']:6.2f}  {r['engine_cpu_s']:6.2f} {r['controller_cpu_s']:5.2f}"
             f" {r['cpu_s']:6.2f}  {r['ratio_cpu_engine']:8.2f}"

@@ -21,8 +21,12 @@ def test_bench_times_walking_worlds_and_compares_a_checkout(tmp_path):
     assert "thread_speedup" in res["rows"][1] and "speedup_vs_baseline" in res["rows"][0]
     base = tmp_path / "base.json"
     base.write_text(json.dumps(res) + "\n")
-    again = run_bench(worlds=[4], seconds=0.05, nthreads=[1], baseline=str(base))
+    again = run_bench(worlds=[4], seconds=0.05, nthreads=[1], baseline=str(base),
+                      muscles=("rigid", "compliant"))
     assert again["baseline"][0]["total_s"] == res["rows"][0]["total_s"]
+    rigid, compliant = again["rows"]
+    assert compliant["muscles"] == "compliant" and compliant["engine_s"] > 0
+    assert "speedup_vs_baseline" in rigid and "speedup_vs_baseline" not in compliant
 
 
 def test_bench_rejects_bad_baselines_before_measuring(tmp_path):
