@@ -97,32 +97,46 @@ def simulation_summary(traj, fit) -> dict:  # noqa: ANN001 (Trajectory, Fitness)
             "terms": {k: float(v[0]) for k, v in fit.terms.items()}, "gait_states": legs}
 
 
-def cmd_simulate(args: argparse.Namespace) -> int:
+def _theta(problem, path: str | None) -> tuple[np.ndarray, list[str]]:  # noqa: ANN001 (Problem)
+    """A .par file's best values as the parameter vector (means where it has none)."""
     from gaitopt.params import read_par
+    theta = problem.params.mean.copy()
+    if not path:
+        return theta, []
+    par = read_par(path)
+    names = problem.params.names
+    for i, n in enumerate(names):
+        if n in par.best:
+            theta[i] = par.best[n]
+    skipped = [n for n in par.names if n not in names]
+    missing = [n for n in names if n not in par.best]
+    if skipped:
+        _err(f"{path}: skipped {len(skipped)} unknown parameters: {', '.join(skipped)}")
+    if missing:
+        _err(f"{path}: {len(missing)} scenario parameters not in the file use their "
+             f"means: {', '.join(missing)}")
+    return theta, skipped
+
+
+def cmd_simulate(args: argparse.Namespace) -> int:
     from gaitopt.problem import build_problem
     from gaitopt.results import write_channels_csv, write_npz, write_sto, write_text
     from gaitopt.scenario import load_scenario
     scn = load_scenario(args.scenario, _scenario_overrides(args, []))
     problem = build_problem(scn)
-    theta = problem.params.mean.copy()
-    skipped: list[str] = []
-    if args.params:
-        par = read_par(args.params)
-        names = problem.params.names
-        for i, n in enumerate(names):
-            if n in par.best:
-                theta[i] = par.best[n]
-        skipped = [n for n in par.names if n not in names]
-        missing = [n for n in names if n not in par.best]
-        if skipped:
-            _err(f"{args.params}: skipped {len(skipped)} unknown parameters: {', '.join(skipped)}")
-        if missing:
-            _err(f"{args.params}: {len(missing)} scenario parameters not in the file use their "
-                 f"means: {', '.join(missing)}")
+    theta, skipped = _theta(problem, args.params)
     traj = problem.simulate(theta[None], duration=args.duration)
     fit = problem.fitness(traj)
     s = simulation_summary(traj, fit)
     s["skipped_parameters"] = skipped
+    obj = scn.objective
+    if obj.draws > 1 and args.duration is None:  # the optimiser's fitness: all the draws
+        from gaitopt.noise import aggregate
+        fd = problem.draw_fitness(theta[None])
+        s["draws"] = {"n": obj.draws, "aggregate": obj.aggregate, "fitness": fd.total.tolist(),
+                      "end_time": fd.end_time.tolist(), "fell": fd.fell.tolist(),
+                      "objective": float(aggregate(fd.total, obj.draws, obj.aggregate,
+                                                   q=obj.quantile)[0])}
     if args.out:
         out = Path(args.out)
         out.mkdir(parents=True, exist_ok=True)
@@ -136,6 +150,10 @@ def cmd_simulate(args: argparse.Namespace) -> int:
              f"mean speed {s['speed']:.2f} m/s, {s['steps']} steps, fitness {s['fitness']:.3f}"]
     for leg, seq in s["gait_states"].items():
         lines.append(f"  {leg:5} leg states: {' > '.join(seq)}")
+    if "draws" in s:
+        d = s["draws"]
+        lines.append(f"  the trajectory is draw 0 of {d['n']}; objective over the draws "
+                     f"({d['aggregate']}): {d['objective']:.3f}, {sum(d['fell'])} fell")
     if args.out:
         lines.append(f"  wrote channels.csv, coordinates.sto, trajectory.npz to {args.out}")
     _emit(args, "\n".join(lines), s)
@@ -144,7 +162,7 @@ def cmd_simulate(args: argparse.Namespace) -> int:
 
 def cmd_robustness(args: argparse.Namespace) -> int:
     from gaitopt.problem import build_problem
-    from gaitopt.robustness import par_vector, standard_checks
+    from gaitopt.robustness import standard_checks
     from gaitopt.scenario import load_scenario
     for key in ("long", "noisy", "perturbed", "level"):
         v = getattr(args, key)
@@ -155,7 +173,7 @@ def cmd_robustness(args: argparse.Namespace) -> int:
         raise GaitoptError(f"gaitopt robustness: --draws: expected an integer >= 1, "
                            f"got {args.draws}")
     problem = build_problem(load_scenario(args.scenario, _scenario_overrides(args, [])))
-    theta = par_vector(problem, args.params) if args.params else problem.params.mean
+    theta, _ = _theta(problem, args.params)
     res = standard_checks(problem, theta, long=args.long, noisy=args.noisy,
                           perturbed=args.perturbed, draws=args.draws, level=args.level,
                           seed=args.seed)

@@ -73,14 +73,6 @@ def check(problem: Problem, theta: np.ndarray, *, duration: float, draws: int = 
                             speed=fit.speed, fitness=fit.total)
 
 
-def par_vector(problem: Problem, path: str) -> np.ndarray:
-    """A .par file's best values as the problem's parameter vector (means where absent)."""
-    from gaitopt.params import read_par
-    par = read_par(path)
-    return np.array([par.best.get(n, m) for n, m in zip(problem.params.names,
-                                                        problem.params.mean)])
-
-
 def standard_checks(problem: Problem, theta: np.ndarray, *, long: float = 30.0,
                     noisy: float = 20.0, perturbed: float = 10.0, draws: int = 20,
                     level: float = 0.01, seed: int = CHECK_SEED) -> dict[str, RobustnessResult]:

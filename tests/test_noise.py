@@ -1,6 +1,7 @@
 """Motor noise, initial perturbations and draws (gaitopt.noise)."""
 
 import numpy as np
+import pytest
 
 from gaitopt.noise import NoiseSpec, NoisyController, aggregate
 from gaitopt.simulation import ConstantController
@@ -90,6 +91,15 @@ def test_run_with_draws_books_the_draws_and_reproduces(tmp_path):
     assert s["draws"]["n"] == 2 and len(s["draws"]["fitness"]) == 2
     assert s["fitness"] == sum(s["draws"]["fitness"]) / 2
     assert s["simulations"] == 2 * s["evaluations"] == 2 * 2 * 4
+    # `simulate` with the run's own scenario gives the optimiser's fitness over the draws
+    r = subprocess.run([sys.executable, "-m", "gaitopt.cli", "simulate", "a/scenario.yaml",
+                        "--params", "a/best.par", "--json"], capture_output=True, text=True,
+                       cwd=tmp_path, timeout=300)
+    assert r.returncode == 0, r.stderr
+    sim = json.loads(r.stdout.splitlines()[-1])
+    assert sim["draws"]["objective"] == s["fitness"]
+    # its trajectory is draw 0, simulated alone (a batch of 1: equal to rounding)
+    assert sim["fitness"] == pytest.approx(s["draws"]["fitness"][0], rel=1e-12)
 
 
 def test_robustness_command_counts_walking_draws(capsys):
