@@ -81,3 +81,15 @@ def test_bad_stage_lists_are_one_line_errors(tmp_path, capsys, stages, message):
     err = capsys.readouterr().err.strip()
     assert message in err and len(err.splitlines()) == 1
     assert not (tmp_path / "o" / "01_a").exists()
+
+
+@pytest.mark.parametrize(("argv", "message"), [
+    (["run", "{s}", "--executor", "dask"], "--executor dask takes a single-stage scenario"),
+    (["sweep", "weights", "{s}", "--dry-run"], "a sweep run is a single stage; sweep a scenario without a stage list"),
+])
+def test_staged_scenarios_are_refused_where_stages_cannot_run(tmp_path, capsys, argv, message):
+    (tmp_path / "staged.yaml").write_text(STAGED)
+    argv = [a.format(s=tmp_path / "staged.yaml") for a in argv]
+    assert main(argv) == 2
+    err = capsys.readouterr().err.strip()
+    assert err.endswith(message) and len(err.splitlines()) == 1

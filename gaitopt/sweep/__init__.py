@@ -79,6 +79,9 @@ def plan_sweep(config: SweepConfig, *, scenario: str | Path | None = None,
     ov = (*config.overrides(), *overrides)
     mapping = apply_overrides(load_mapping(path), list(ov), where=str(path))
     base = scenario_from_mapping(mapping, path=path)
+    if base.stages:
+        raise ScenarioError(f"{path}: stages: a sweep run is a single stage; sweep a "
+                            "scenario without a stage list")
     return SweepPlan(config, path, ov, mapping, base, tuple(enumerate_runs(config)))
 
 

@@ -16,7 +16,7 @@ import dataclasses
 from collections.abc import Callable, Iterator
 from pathlib import Path
 
-from gaitopt.errors import Interrupted
+from gaitopt.errors import Interrupted, ScenarioError
 from gaitopt.optimiser import LockstepCMA
 from gaitopt.results import CHECKPOINT, clean_temporaries, write_run_header, write_text
 from gaitopt.scenario import load_scenario
@@ -110,6 +110,9 @@ def run_seed_groups(path: Path, *, overrides: list[str], out_dir: Path, group_si
     from gaitopt.run import finish
     from gaitopt.sweep.distributed import connect
     scenario = load_scenario(path, overrides)
+    if scenario.stages:
+        raise ScenarioError(f"{path}: stages: a staged scenario runs with the local "
+                            "executor; --executor dask takes a single-stage scenario")
     opt = scenario.optimizer
     firsts = range(opt.first_seed, opt.first_seed + opt.seeds, group_size)
     groups = [[*overrides, f"optimizer.first_seed={f}",
