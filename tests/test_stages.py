@@ -85,7 +85,8 @@ def test_bad_stage_lists_are_one_line_errors(tmp_path, capsys, stages, message):
 
 @pytest.mark.parametrize(("argv", "message"), [
     (["run", "{s}", "--executor", "dask"], "--executor dask takes a single-stage scenario"),
-    (["sweep", "weights", "{s}", "--dry-run"], "a sweep run is a single stage; sweep a scenario without a stage list"),
+    (["sweep", "weights", "{s}", "--dry-run"],
+     "a sweep run is a single stage; sweep a scenario without a stage list"),
 ])
 def test_staged_scenarios_are_refused_where_stages_cannot_run(tmp_path, capsys, argv, message):
     (tmp_path / "staged.yaml").write_text(STAGED)
