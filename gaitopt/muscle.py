@@ -163,31 +163,19 @@ def _solve(lmt: float, a: float, x0: float, guess: float, h: float, p: np.ndarra
 
 
 # --- raw access to mjModel / mjData fields inside the cfuncs -------------------------
-@intrinsic
-def _f64p(typingctx, addr):
-    sig = types.CPointer(types.float64)(types.int64)
+def _pointer(nbtype):  # noqa: ANN001, ANN202
+    """An intrinsic that turns an integer address into a typed pointer."""
+    @intrinsic
+    def as_pointer(typingctx, addr):  # noqa: ANN001, ANN202
+        sig = types.CPointer(nbtype)(types.int64)
 
-    def codegen(context, builder, signature, args):
-        return builder.inttoptr(args[0], context.get_value_type(signature.return_type))
-    return sig, codegen
-
-
-@intrinsic
-def _i32p(typingctx, addr):
-    sig = types.CPointer(types.int32)(types.int64)
-
-    def codegen(context, builder, signature, args):
-        return builder.inttoptr(args[0], context.get_value_type(signature.return_type))
-    return sig, codegen
+        def codegen(context, builder, signature, args):  # noqa: ANN001, ANN202
+            return builder.inttoptr(args[0], context.get_value_type(signature.return_type))
+        return sig, codegen
+    return as_pointer
 
 
-@intrinsic
-def _i64p(typingctx, addr):
-    sig = types.CPointer(types.int64)(types.int64)
-
-    def codegen(context, builder, signature, args):
-        return builder.inttoptr(args[0], context.get_value_type(signature.return_type))
-    return sig, codegen
+_f64p, _i32p, _i64p = (_pointer(t) for t in (types.float64, types.int32, types.int64))
 
 
 @intrinsic
