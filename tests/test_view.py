@@ -65,6 +65,7 @@ def test_viewer_plays_under_xvfb(tmp_path):
     xvfb = subprocess.Popen(["Xvfb", "-displayfd", str(write), "-screen", "0", "1280x800x24",
                              "-nolisten", "tcp"], pass_fds=[write], stderr=subprocess.DEVNULL)
     os.close(write)
+    view = None
     try:
         display = ":" + os.read(read, 16).decode().strip()
         env = {k: v for k, v in os.environ.items() if k not in ("MUJOCO_GL",
@@ -82,6 +83,9 @@ def test_viewer_plays_under_xvfb(tmp_path):
         shot.save(tmp_path / "viewer.png")
         assert view.wait(timeout=60) == 0, log.read_text()
     finally:
+        if view is not None and view.poll() is None:  # hung: leave nothing running
+            view.kill()
+            view.wait()
         xvfb.kill()
         xvfb.wait()
     r, g, b = np.moveaxis(np.asarray(Image.open(tmp_path / "viewer.png").convert("RGB"))
