@@ -51,7 +51,8 @@ CATEGORY_OF = {v: c for c, vs in CATEGORIES.items() for v in vs}
 _FOOT = {"right": 0, "left": 1}
 _NAN101 = np.full(101, np.nan)
 MSG_FEW_CYCLES = ("{n} complete gait cycles of the {side} leg (heel strike: vertical GRF rising "
-                  "through {thr:g} % BW, cycles of at least {min:g} s); {need} are needed "
+                  "through {thr:g} % BW after {swing:g} s unloaded, cycles of at least "
+                  "{min:g} s); {need} are needed "
                   "({skip} dropped + {avg} averaged); not scored")
 
 
@@ -223,7 +224,8 @@ def evaluate(traj: Trajectory, *, config: EvaluationConfig, world: int | None = 
     if short:
         s = short[0]
         msg = MSG_FEW_CYCLES.format(n=complete[s], side=s, thr=100 * config.threshold_bw,
-                                    min=config.min_cycle_s, need=config.needed_cycles,
+                                    min=config.min_cycle_s, swing=config.min_swing_s,
+                                    need=config.needed_cycles,
                                     skip=config.skip_cycles, avg=config.average_cycles)
         alive_t = tk.time[tk.alive[0].astype(bool)]
         span = [(alive_t[0], alive_t[-1])] if alive_t.size else []
