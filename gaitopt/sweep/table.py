@@ -28,18 +28,30 @@ __all__ = ["EVALUATION", "R_DECIMALS", "ensure_evaluation", "table_rows", "selec
            "write_table", "format_table", "read_table"]
 
 EVALUATION = "evaluation.json"
+EVALUATOR = 2  # scoring-rule version of a cached evaluation (2: heel strikes need min_swing_s)
 R_DECIMALS = 2
 RULE = ("highest overall r (rounded to 2 decimals), ties by lowest overall RMSE/SD, then "
         "lowest fitness; unscored or fallen runs last")
 
 
 def ensure_evaluation(folder: Path, config: EvaluationConfig) -> dict[str, Any]:
-    """The run's evaluation (curves left out), computed once and kept as evaluation.json."""
+    """The run's evaluation (curves left out), computed once and kept as evaluation.json.
+
+    The cache is used only if it was made with the same evaluation settings and the same
+    `EVALUATOR` version (bumped whenever the scoring rules change); otherwise the run is
+    scored again and the cache rewritten.
+    """
     path = folder / EVALUATION
     if path.is_file():
-        return json.loads(path.read_text())
+        try:
+            d = json.loads(path.read_text())
+        except ValueError:
+            d = {}
+        if (isinstance(d, dict) and d.get("evaluator") == EVALUATOR
+                and d.get("config") == config.to_mapping()):
+            return d
     traj = Trajectory.load(folder / "trajectory.npz")
-    d = evaluate(traj, config=config, world=0).to_dict(curves=False)
+    d = {**evaluate(traj, config=config, world=0).to_dict(curves=False), "evaluator": EVALUATOR}
     write_text(path, json.dumps(d, indent=1, allow_nan=False) + "\n")
     return d
 
