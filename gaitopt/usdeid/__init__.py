@@ -10,10 +10,18 @@ from __future__ import annotations
 import json
 from pathlib import Path
 
-from gaitopt.usdeid.report import report
-from gaitopt.usdeid.run import run
-
 __all__ = ["is_usdeid", "run", "is_usdeid_result", "report"]
+
+
+def __getattr__(name: str) -> object:
+    """`run` and `report` are imported on first use: they load scipy, CasADi and pyplot
+    (about 1.6 s), which a reflex command must not pay just to learn it is not USDEID."""
+    if name not in ("run", "report"):
+        raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+    import importlib
+    fn = getattr(importlib.import_module(f"{__name__}.{name}"), name)
+    globals()[name] = fn  # replaces the submodule the import bound to the same name
+    return fn
 
 
 def is_usdeid(mapping: dict) -> bool:
