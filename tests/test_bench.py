@@ -3,10 +3,10 @@
 import json
 
 import pytest
-from conftest import ROOT
 
 from gaitopt.bench import run_bench
 from gaitopt.errors import DataError
+from tests.conftest import ROOT
 
 
 def test_bench_times_walking_worlds_and_compares_a_checkout(tmp_path):

@@ -99,10 +99,16 @@ def test_failures_must_be_finite_and_are_counted():
 
 
 def test_no_progress_stop():
-    opt = _opt(seeds=1, generations=500, stop_window=5, min_progress=1e9)
-    opt.run(lambda X: (np.ones(len(X)), np.zeros(len(X), bool), {}))
-    assert opt.stop_reason[1] in (StopReason.NO_PROGRESS, StopReason.CMA)
-    assert opt.generation < 50
+    # random fitness in [1, 2): the best-so-far creeps towards 1, pycma sees no flat fitness
+    def noise(seed):
+        rng = np.random.default_rng(seed)
+        return lambda X: (1 + rng.random(len(X)), np.zeros(len(X), bool), {})
+    opt = _opt(seeds=1, generations=500, stop_window=5, min_progress=1e-2)
+    opt.run(noise(0))
+    assert opt.stop_reason[1] is StopReason.NO_PROGRESS and opt.generation == 6
+    slow = _opt(seeds=1, generations=30, stop_window=5, min_progress=0.0)
+    slow.run(noise(0))  # the same fitness without the rule: it runs to its limit
+    assert slow.stop_reason[1] is StopReason.MAX_GENERATIONS
 
 
 def _run(tmp_path, *args):
@@ -138,20 +144,20 @@ def test_tiny_run_end_to_end_reproduces_and_resumes(tmp_path):
 
 def test_sigterm_writes_the_checkpoint_and_exits_130(tmp_path):
     import signal
-    import time
 
     from tests.conftest import SCENARIO
     p = subprocess.Popen([sys.executable, "-m", "gaitopt.cli", "run", str(SCENARIO), "--seeds", "1",
                           "--generations", "1000", "--set", "simulation.duration=0.3",
                           "--set", "optimizer.popsize=4", "--out", "r"], cwd=tmp_path,
                          stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
-    log = tmp_path / "r" / "run.log"
-    deadline = time.time() + 120
-    while time.time() < deadline and not (log.is_file() and log.read_text().count("gen") >= 2):
-        time.sleep(0.2)
+    gens = 0
+    for line in p.stderr:  # progress lines: at the third, generations 1 and 2 are complete
+        gens += line.lstrip().startswith("gen ")
+        if gens == 3:
+            break
     p.send_signal(signal.SIGTERM)
     _, err = p.communicate(timeout=60)
-    assert p.returncode == 130, err
+    assert gens == 3 and p.returncode == 130, err
     assert "checkpoint was written" in err
     opt = LockstepCMA.load(tmp_path / "r" / "checkpoint.json")
     assert opt.generation >= 2 and (tmp_path / "r" / "seeds" / "001" / "history.csv").is_file()

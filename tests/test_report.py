@@ -7,12 +7,12 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-from conftest import SHIPPED
 from test_evaluation import DOFS, synthetic_walk
 
 from gaitopt.errors import DataError
 from gaitopt.report import report
 from gaitopt.report.video import render_video
+from tests.conftest import SHIPPED
 
 SLIDES = {"pelvis_tx": "1 0 0", "pelvis_ty": "0 0 1", "pelvis_tz": "0 -1 0"}
 AXES = ("0 1 0", "1 0 0", "0 0 1")  # flexion/tilt, adduction/list, rotation
@@ -135,8 +135,8 @@ def test_report_scenario_errors_name_the_file(tmp_path):
 def test_report_on_the_shipped_result(tmp_path):
     out = report([SHIPPED], out_dir=tmp_path / "rep", video=False)  # video: test_video.py
     names = {Path(f).name for f in out["files"]}
-    if out["results"][0]["ok"]:
-        assert EXPECTED <= names
+    assert out["results"][0]["ok"]  # the shipped gait is scored
+    assert EXPECTED <= names
     assert np.isfinite(out["results"][0]["speed_m_s"])
 
 

@@ -2,6 +2,7 @@
 
 import subprocess
 import sys
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -9,8 +10,8 @@ import pytest
 from gaitopt.errors import ScenarioError
 from gaitopt.params import parse_param, read_par, write_par
 from gaitopt.problem import build_problem
-from gaitopt.scenario import load_scenario
-from tests.conftest import SCENARIO, SCONE_PAR
+from gaitopt.scenario import load_mapping, load_scenario
+from tests.conftest import SCENARIO, SCONE_PAR, SHIPPED
 
 
 @pytest.fixture(scope="module")
@@ -111,6 +112,34 @@ def test_include_and_overrides(tmp_path):
     s = load_scenario(f, ["optimizer.seeds=4", "controller.reflexes[0].KL=0.5"])
     assert s.simulation.duration == 2.0 and s.simulation.control_rate == 200.0
     assert s.optimizer.seeds == 4 and s.controller.reflexes[0].gains["KL"] == 0.5
-    with pytest.raises(ScenarioError, match="override 'optimizer.seeds': expected key=value|"
-                                            "expected key=value"):
+    with pytest.raises(ScenarioError, match=r"^.*v\.yaml: override 'optimizer\.seeds': "
+                                            r"expected key=value$"):
         load_scenario(f, ["optimizer.seeds"])
+
+
+def test_every_shipped_scenario_and_sweep_config_loads():
+    from gaitopt.stages import _stage_scenarios
+    from gaitopt.sweep import plan_sweep
+    from gaitopt.sweep.config import load_sweep_config
+    from gaitopt.usdeid import is_usdeid
+    from gaitopt.usdeid.scenario import scenario_from_mapping as usdeid_scenario
+
+    root = SCENARIO.parent
+    staged = {}
+    for path in sorted(root.glob("*.yaml")):
+        mapping = load_mapping(path)
+        if path.stem.startswith("sweep_"):
+            plan = plan_sweep(load_sweep_config(path))
+            assert plan.runs, path
+        elif is_usdeid(mapping):
+            usdeid_scenario(mapping, file=str(path))
+        else:
+            s = load_scenario(path)
+            staged[path.stem] = len(_stage_scenarios(s.mapping, s.path, s.stages))
+            if s.optimizer.init_file:
+                assert Path(s.optimizer.init_file).is_file(), path
+    quick = load_scenario(root / "quickstart.yaml")
+    assert Path(quick.optimizer.init_file).samefile(SHIPPED / "best.par")
+    assert quick.optimizer.init_use_best and quick.optimizer.generations == 4
+    assert staged == {"h1922_compliant": 6, "h1922_curriculum": 6, "h1922_gait": 0,
+                      "h1922_robust": 2, "quickstart": 0}

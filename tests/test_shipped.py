@@ -4,9 +4,9 @@ import json
 from pathlib import Path
 
 import pytest
-from conftest import ROOT, SHIPPED
 
 from gaitopt.cli import main
+from tests.conftest import ROOT, SHIPPED
 
 
 def _simulate(scenario: Path, capsys) -> dict:

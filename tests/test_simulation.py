@@ -95,9 +95,11 @@ def test_recording_rate_and_shapes(model):
 
 
 def test_bad_rates_are_reported():
-    with pytest.raises(Exception, match="control_rate"):
+    with pytest.raises(GaitoptError, match=r"^simulation.control_rate: 300.0 Hz is not a whole "
+                                           r"number of 2.5 ms timesteps$"):
         SimConfig(control_rate=300.0).substeps(0.0025)
-    with pytest.raises(Exception, match="record_rate"):
+    with pytest.raises(GaitoptError, match=r"^simulation.record_rate: 70.0 Hz must divide "
+                                           r"control_rate 200.0 Hz$"):
         SimConfig(record_rate=70.0).record_every()
 
 

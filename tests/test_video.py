@@ -10,7 +10,6 @@ import imageio_ffmpeg
 import mujoco
 import numpy as np
 import pytest
-from conftest import ROOT, SHIPPED
 from PIL import Image
 
 from gaitopt.report.render import GRF_SCALE, GaitPlayback, muscle_rgba, render_model
@@ -18,6 +17,7 @@ from gaitopt.report.results import load_run
 from gaitopt.report.stills import BAR, stacked_filmstrips
 from gaitopt.report.video import FPS, HEIGHT, WIDTH, render_gait
 from gaitopt.trajectory import Trajectory
+from tests.conftest import ROOT, SHIPPED
 
 MODEL, TRAJ = SHIPPED / "model.xml", SHIPPED / "trajectory.npz"
 

@@ -10,10 +10,10 @@ import time
 
 import numpy as np
 import pytest
-from conftest import ROOT, SHIPPED
 from PIL import Image, ImageGrab
 
 from gaitopt.cli import main
+from tests.conftest import ROOT, SHIPPED
 
 
 def _run(capsys, *argv: str) -> tuple[int, list[str]]:
