@@ -12,6 +12,7 @@ from gaitopt.errors import ScenarioError
 from gaitopt.evaluation import (
     CATEGORIES,
     EMG_ENVELOPES,
+    EMG_ONOFF,
     MUSCLES,
     VARIABLES,
     EvaluationConfig,
@@ -275,7 +276,13 @@ def test_reference_walk_scores_near_perfect():
     for m in EMG_ENVELOPES:
         assert ev.emg[m].kind == "envelope" and ev.emg[m].r > 0.995, m
     assert ev.emg["glut_max"].kind == "onoff" and math.isnan(ev.emg["glut_max"].r)
-    assert 0 <= ev.emg["glut_max"].onoff_agreement <= 1
+    # glut_max has on/off timing only, and the synthetic walk drives it with the soleus
+    # envelope: the agreement is that envelope's on-time (>= 25 % of peak) against Perry's
+    sol = load_source("falisse2019_subject1_3d")["emg_soleus"].mean
+    perry = load_source("perry1992_emg_onoff")
+    on = np.any([perry[v].mean > 0.5 for v in EMG_ONOFF["glut_max"]], axis=0)
+    assert ev.emg["glut_max"].onoff_agreement == pytest.approx(
+        np.mean((sol / sol.max() >= 0.25) == on), abs=1.5 / 101)
     d = ev.to_dict(curves=False)
     assert set(d["categories"]) == set(CATEGORIES) and "curves" not in d["variables"]["grf_ap"]
     assert d["overall"]["r"] == pytest.approx(ev.overall_r)
