@@ -11,6 +11,7 @@ import hashlib
 import json
 import os
 import pickle
+import re
 import shutil
 import subprocess
 import sys
@@ -150,7 +151,14 @@ def test_convert_checkpoint_needs_trust_and_keeps_the_state(tmp_path, capsys):
 def test_shipped_checkpoints_read_back_exactly(stage):
     data = (stage / "checkpoint.json").read_bytes()
     opt = LockstepCMA.load(stage / "checkpoint.json")
-    assert opt.dumps() == data  # every value and every shared object, as stored
+    # every value and every shared object, as stored; except the directory of pycma's data
+    # logger, an absolute path of the working directory that gaitopt never reads back (the
+    # shipped files were written in another checkout), and so the checksum over it
+    def norm(b: bytes) -> bytes:
+        b = re.sub(rb'"/[^"]*/outcmaes/"', b'"LOGDIR"', b)
+        return re.sub(rb'"sha256":"[0-9a-f]{64}"', b'"sha256":""', b)
+    same = norm(opt.dumps()) == norm(data)
+    assert same
     assert not (stage / "checkpoint.pkl").exists()
     for s in opt.seeds:  # the histories are the folder's own, to the printed digits
         rows = list(csv.DictReader((stage / "seeds" / f"{s:03d}" / "history.csv").open()))
