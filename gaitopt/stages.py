@@ -153,14 +153,14 @@ def resume_stages(folder: Path, *, log: Callable[[str], None] = print) -> dict:
 
 def _header(folder: Path) -> tuple[dict, Path]:
     """A staged run folder's resolved scenario and the path that names it."""
-    try:
-        mapping = yaml.safe_load((folder / "scenario.yaml").read_text())
-    except (OSError, yaml.YAMLError):
-        raise ResumeError(f"{folder / 'scenario.yaml'}: missing or malformed") from None
-    if not isinstance(mapping, dict):
-        raise ResumeError(f"{folder / 'scenario.yaml'}: expected a mapping of sections")
+    from gaitopt.results import read_saved_scenario
+    mapping = read_saved_scenario(folder / "scenario.yaml")
     src = folder / "source.txt"
-    return mapping, Path(src.read_text().strip()) if src.is_file() else folder / "scenario.yaml"
+    try:
+        source = Path(src.read_text().strip()) if src.is_file() else folder / "scenario.yaml"
+    except (OSError, UnicodeDecodeError):
+        raise ResumeError(f"{src}: unreadable") from None
+    return mapping, source
 
 
 def _continue(folder: Path, mapping: dict, source: Path, stages: tuple[Stage, ...],
