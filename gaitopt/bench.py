@@ -31,7 +31,7 @@ from pathlib import Path
 __all__ = ["measure", "run_bench", "format_bench"]
 
 ROOT = Path(__file__).resolve().parents[1]
-SCENARIO = "scenarios/h1922_gait.yaml"
+SCENARIO = "scenarios/h1922_rigid.yaml"  # the shipped gait's model
 GAIT = "results/h1922_gait/stage9_10s/best.par"
 METHOD = "walking-worlds-v2"
 
@@ -74,7 +74,8 @@ def measure(K: int, *, seconds: float, nthread: int, overlap: bool = True,
     from gaitopt.scenario import load_scenario
 
     root = root or ROOT
-    over = [] if muscles == "rigid" else [f"model={{name: h1922, muscles: {muscles}}}"]
+    over = [] if muscles == "rigid" else [  # the same contact, other muscles
+        f"model={{name: h1922, muscles: {muscles}, contact: mujoco}}"]
     problem = build_problem(load_scenario(root / SCENARIO, over))
     par = read_par(root / GAIT)
     spec = problem.params

@@ -16,7 +16,7 @@ from __future__ import annotations
 import math
 import sys
 
-__all__ = ["MUSCLES", "build_xml", "GROUND_CONTACT", "TIMESTEP", "OPTIONS"]
+__all__ = ["MUSCLES", "build_xml", "GROUND_CONTACT", "TIMESTEP", "OPTIONS", "RIGID"]
 
 # Engine settings, chosen by measurement (README "Model"): implicitfast at 2.5 ms gives two
 # physics substeps per 5 ms (200 Hz) control step.
@@ -30,9 +30,11 @@ GROUND_CONTACT = {"solref": "0.01 1", "solimp": "0 0.95 0.01", "friction": "0.9 
 HC_CONTACT = {"solref": "0.08 0.25", "solimp": "0 0.95 0.02", "solreffriction": "0.025 1",
               "friction": "0.9 0.9 0.005 0.0001 0.0001"}  # needs cone="elliptic"
 # Named model options (scenario `model: {name: h1922, muscles: ..., contact: ...}`); the
-# first value of each is the default, today's model bit for bit.
-OPTIONS = {"muscles": ("rigid", "compliant"), "contact": ("mujoco", "hunt_crossley"),
+# first value of each is the default: Hyfydy-like physics (docs/physics.md). The shipped
+# rigid-tendon results pin `{muscles: rigid, contact: mujoco}`.
+OPTIONS = {"muscles": ("compliant", "rigid"), "contact": ("hunt_crossley", "mujoco"),
            "activation": ("opensim", "hyfydy")}
+RIGID = {"name": "h1922", "muscles": "rigid", "contact": "mujoco"}  # the first model
 # Compliant muscle (gaitopt/muscle.py): activation time constants and minimum excitation
 # (option `activation`): OpenSim's first-order time constants 10/40 ms, as the rigid
 # muscle, or Hyfydy's activation_rate 100 / deactivation_rate 25 per s (facts section 3)
@@ -270,7 +272,8 @@ def check_options(options: dict[str, str], where: str = "model") -> dict[str, st
     return out
 
 
-def build_xml(muscles: str = "rigid", contact: str = "mujoco", activation: str = "opensim"
+def build_xml(muscles: str = "compliant", contact: str = "hunt_crossley",
+              activation: str = "opensim"
               ) -> str:
     """The MJCF text of the H1922-like model with the named options (OPTIONS)."""
     check_options({"muscles": muscles, "contact": contact, "activation": activation})
@@ -366,5 +369,5 @@ def build_xml(muscles: str = "rigid", contact: str = "mujoco", activation: str =
 
 
 if __name__ == "__main__":
-    # python -m gaitopt.h1922 [muscles=compliant] [contact=hunt_crossley]
+    # python -m gaitopt.h1922 [muscles=rigid] [contact=mujoco] [activation=hyfydy]
     sys.stdout.write(build_xml(**dict(a.split("=", 1) for a in sys.argv[1:])))

@@ -5,7 +5,7 @@
 # CMA-ES from the previous stage's best (docs/stages.md). The hand-run chain took about 3 h on
 # this machine; this staged form has not been rerun end to end yet (the chain is chaotic, so a
 # rerun finds a different gait).
-include: h1922_gait.yaml
+include: h1922_rigid.yaml   # rigid tendons, as the shipped stage-9 gait
 controller: {auto_std_factor: 0.03}
 optimizer:
   seeds: 6

@@ -1,6 +1,7 @@
 # H1922 3D gait: SCONE's "Gait3D - H1922" scenario on gaitopt's MuJoCo model.
 include: includes/h1922_rs2_reflexes.yaml
-model: h1922            # the built-in model (models/h1922.xml), or a path to an MJCF
+model: h1922            # the built-in model (models/h1922.xml: compliant tendons, Hunt-Crossley-
+                        # fitted contact; docs/physics.md), or a path to an MJCF
 simulation:
   duration: 10.0        # s
   control_rate: 200.0   # Hz (SCONE's fixed_control_step_size 0.005)

@@ -1,7 +1,7 @@
 # Robust walking: the shipped stage-9 gait (rigid tendons) re-optimised under 1 % motor noise.
 # Each candidate is simulated in 3 noise draws (common to all candidates); the fitness is the
 # draws' mean. Stages lengthen the horizon once the gait survives the noise.
-include: h1922_gait.yaml
+include: h1922_rigid.yaml   # rigid tendons, as the shipped stage-9 gait
 controller: {auto_std_factor: 0.03}
 objective:
   draws: 3

@@ -6,7 +6,7 @@
 # results. With 4 s of gait the score averages one cycle after one skipped one (the study:
 # 5 after 2, of 10 s).
 #   gaitopt sweep weights --config scenarios/sweep_subset.yaml --out results/sweep_subset
-scenario: h1922_gait.yaml
+scenario: h1922_rigid.yaml         # rigid tendons, as its 3 s init solution
 criteria: [MusAct, HeadStab, FGImpact]
 weights: [1.5]                    # CoT1+MusAct1.5, ..., CoT1+MusAct1.5+HeadStab1.5+FGImpact1.5
 single_criteria: true

@@ -128,12 +128,15 @@ def test_load_model_from_path_equals_builtin():
     assert a.dof_names == b.dof_names and np.array_equal(a.fmax, b.fmax)
 
 
-def test_model_options_default_is_todays_model_bit_for_bit():
-    assert h1922.build_xml(muscles="rigid", contact="mujoco") == h1922.build_xml()
+def test_default_model_is_compliant_with_hunt_crossley_contact():
+    assert h1922.build_xml(muscles="compliant", contact="hunt_crossley") == h1922.build_xml()
     a = load_model({"name": "h1922"})
-    assert a.options == {} and not a.compliant
-    xml = h1922.build_xml(muscles="compliant", contact="hunt_crossley")
-    assert xml != h1922.build_xml() and 'cone="elliptic"' in xml
+    assert a.options == {} and a.compliant and a.mj.opt.cone == mujoco.mjtCone.mjCONE_ELLIPTIC
+    assert load_model(ROOT / "models" / "h1922.xml").compliant
+    rigid = load_model(h1922.RIGID)
+    assert rigid.options == {"muscles": "rigid", "contact": "mujoco"} and not rigid.compliant
+    xml = h1922.build_xml(**rigid.options)
+    assert xml != h1922.build_xml() and 'cone="pyramidal"' in xml
 
 
 def test_compliant_option_keeps_the_muscle_table(model):
@@ -153,11 +156,11 @@ def test_unknown_model_option_is_a_one_line_error():
                         "--set", "model={name: h1922, muscles: elastic}"],
                        capture_output=True, text=True)
     assert r.returncode == 2 and r.stderr.count("\n") == 1
-    assert "model.muscles: unknown value 'elastic' (valid: rigid, compliant)" in r.stderr
+    assert "model.muscles: unknown value 'elastic' (valid: compliant, rigid)" in r.stderr
     for spec, text in (({"tendons": "compliant"}, "model.tendons: unknown model option (valid: "
                         "muscles, contact, activation)"),
-                       ({"activation": "hyfydy"}, "model.activation: 'hyfydy' needs muscles: "
-                        "compliant"),
+                       ({"muscles": "rigid", "activation": "hyfydy"},
+                        "model.activation: 'hyfydy' needs muscles: compliant"),
                        ({"name": "other.xml", "muscles": "compliant"}, "options apply only to")):
         with pytest.raises(ModelError, match=re.escape(text)):
             load_model({"name": "h1922", **spec})

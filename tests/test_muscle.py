@@ -53,7 +53,7 @@ def test_quick_release_shortens_at_the_force_velocity_speed() -> None:
 
 
 def _step_rigid(n: int) -> np.ndarray:
-    m = mujoco.MjModel.from_xml_string(build_xml())
+    m = mujoco.MjModel.from_xml_string(build_xml(muscles="rigid", contact="mujoco"))
     d = mujoco.MjData(m)
     d.qpos[2] = 1.0
     d.ctrl[:22] = 0.5

@@ -16,7 +16,7 @@ def _simulate(scenario: Path, capsys) -> dict:
 
 
 def test_shipped_gait_walks_the_full_10_s(capsys):
-    s = _simulate(ROOT / "scenarios" / "h1922_gait.yaml", capsys)
+    s = _simulate(ROOT / "scenarios" / "h1922_rigid.yaml", capsys)
     assert not s["fell"] and s["simulated_time"] == pytest.approx(10.0)
     assert s["speed"] >= 0.75 and s["distance"] >= 7.5
     assert s["skipped_parameters"] == []

@@ -194,3 +194,18 @@ def test_dropping_fallen_worlds_from_the_controller_changes_no_number(monkeypatc
     assert full.fell.sum() >= 3 and not full.fell[0]
     for f in ("qpos", "excitation", "activation", "gait_state", "alive", "end_time"):
         np.testing.assert_array_equal(getattr(fast, f), getattr(full, f))
+
+
+def test_pyramidal_cone_is_refused_with_hunt_crossley_contact():
+    """The fitted creep (solreffriction) acts on elliptic cones only (docs/physics.md)."""
+    from gaitopt.errors import ScenarioError
+    from gaitopt.problem import build_problem
+    from gaitopt.scenario import load_scenario
+    from tests.conftest import ROOT, SCENARIO
+
+    default = load_scenario(ROOT / "scenarios" / "h1922_gait.yaml", ["simulation.cone=pyramidal"])
+    with pytest.raises(ScenarioError, match="^simulation.cone: pyramidal drops the contact "
+                                            "pairs' fitted friction creep"):
+        build_problem(default)
+    rigid = build_problem(load_scenario(SCENARIO, ["simulation.cone=pyramidal"]))
+    assert rigid.model.mj.npair == 0

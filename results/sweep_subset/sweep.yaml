@@ -1,5 +1,6 @@
 scenario: /work/main/scenarios/h1922_gait.yaml
 overrides:
+- model={name: h1922, muscles: rigid, contact: mujoco}
 - optimizer.init_file="/work/main/results/sweep_subset/init/stage1_3s_best.par"
 - optimizer.init_use_best=true
 - optimizer.seeds=2

@@ -230,7 +230,7 @@ controller:
     KP: 150~7.5<0,500>
     KV: 30~1.5<0,50>
     P0: 0
-model: h1922
+model: {name: h1922, muscles: rigid, contact: mujoco}
 simulation:
   duration: 10.0
   control_rate: 200.0
