@@ -219,7 +219,7 @@ def _scone_problem(root: Path, model: dict | str = COMPLIANT):  # noqa: ANN202
     from gaitopt.params import read_par
     from gaitopt.problem import build_problem
     from gaitopt.scenario import load_scenario
-    scn = load_scenario(root / "scenarios" / "h1922_gait.yaml")
+    scn = load_scenario(root / "scenarios" / "h1922.yaml")
     problem = build_problem(dataclasses.replace(scn, model=model))
     par = read_par(root / SCONE_PAR)
     theta = np.array([par.best.get(n, m) for n, m in zip(problem.params.names,

@@ -1,6 +1,6 @@
 """Stages: one `gaitopt run` that chains CMA-ES restarts, each from the last one's best.
 
-A scenario's ``stages:`` section lists the stages in order (docs/stages.md)::
+A scenario's ``stages:`` section lists the stages in order (docs/robustness.md, "Stages")::
 
     stages:
       - name: survive             # [a-z0-9_]+, names the stage folder

@@ -2,7 +2,7 @@
 #   gaitopt run scenarios/h1922_curriculum.yaml
 # From SCONE's published parameters (H1922GaitRS2Hfd5.par) through the stages that led to the
 # shipped stage-9 gait (1-4, 8, 9 of curriculum.sh; 5-7 were dead ends). Each stage restarts
-# CMA-ES from the previous stage's best (docs/stages.md). The hand-run chain took about 3 h on
+# CMA-ES from the previous stage's best (docs/robustness.md, "Stages"). The hand-run chain took about 3 h on
 # this machine; this staged form has not been rerun end to end yet (the chain is chaotic, so a
 # rerun finds a different gait).
 include: h1922_rigid.yaml   # rigid tendons, as the shipped stage-9 gait

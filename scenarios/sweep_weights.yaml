@@ -2,7 +2,7 @@
 # the four single criteria, every "CoT + additional criteria" form with each added weight
 # from the set below (3 x 5 + 3 x 25 + 125 = 215 CoT-based runs), and ExpTrack: 220 runs.
 #   gaitopt sweep weights --config scenarios/sweep_weights.yaml --out results/sweep_weights
-scenario: h1922_gait.yaml         # relative to this file; a SCENARIO argument replaces it
+scenario: h1922.yaml         # relative to this file; a SCENARIO argument replaces it
 base: CoT                         # in every combination, at base_weight
 base_weight: 1.0
 criteria: [MusAct, HeadStab, FGImpact]   # added to the base

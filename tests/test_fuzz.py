@@ -31,7 +31,7 @@ EXAMPLES = int(os.environ.get("GAITOPT_FUZZ_EXAMPLES", "12"))
 FUZZ = settings(max_examples=EXAMPLES, deadline=None, derandomize=EXAMPLES <= 12,
                 database=None, suppress_health_check=[HealthCheck.function_scoped_fixture,
                                                       HealthCheck.too_slow])
-SCENARIOS = ("h1922_gait.yaml", "quickstart.yaml", "h1922_robust.yaml",
+SCENARIOS = ("h1922.yaml", "quickstart.yaml", "h1922_robust.yaml",
              "h1922_curriculum.yaml")
 POISON = [math.nan, math.inf, -math.inf, "", "abc", [], {}, [1.0], {"mean": 1}]
 ANY = POISON + [None, 0, -1, 1, 0.5, -1e300, 1e300, 10**30, True, False, "~1<0,2>",
@@ -149,7 +149,7 @@ def test_mutated_scenarios_and_includes(capsys, tree, data):
 @given(data=st.data())
 def test_raw_bytes_of_a_scenario(capsys, tree, data):
     """Truncated or overwritten YAML text."""
-    path = tree / "h1922_gait.yaml"
+    path = tree / "h1922.yaml"
     original = path.read_bytes()
     try:
         cut = data.draw(st.integers(0, len(original)))
@@ -194,7 +194,7 @@ def test_mutated_par_files(capsys, tree, data, tmp_path):
         text = text[: data.draw(st.integers(0, len(text)))]
         must_fail = False
     par.write_bytes(text.encode() + data.draw(st.sampled_from([b"", b"\xff\xfe", b"\x00"])))
-    code = _run(capsys, ["simulate", tree / "h1922_gait.yaml", "--params", par,
+    code = _run(capsys, ["simulate", tree / "h1922.yaml", "--params", par,
                          "--duration", "0.02", "--quiet"])
     if must_fail:
         assert code == 2, (lines[i], token)
@@ -204,7 +204,7 @@ def test_mutated_par_files(capsys, tree, data, tmp_path):
 def run_folder(tmp_path_factory):
     """A finished tiny run (1 seed, 2 generations of 0.05 s simulations)."""
     d = tmp_path_factory.mktemp("fuzzrun") / "run"
-    assert main(["run", str(ROOT / "scenarios" / "h1922_gait.yaml"), "--seeds", "1",
+    assert main(["run", str(ROOT / "scenarios" / "h1922.yaml"), "--seeds", "1",
                  "--generations", "2", "--set", "simulation.duration=0.05",
                  "--set", "optimizer.popsize=4", "--out", str(d), "--quiet"]) == 0
     return d

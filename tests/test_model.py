@@ -152,7 +152,7 @@ def test_compliant_option_keeps_the_muscle_table(model):
 
 def test_unknown_model_option_is_a_one_line_error():
     r = subprocess.run([sys.executable, "-m", "gaitopt.cli", "simulate",
-                        str(ROOT / "scenarios" / "h1922_gait.yaml"), "--duration", "0.01",
+                        str(ROOT / "scenarios" / "h1922.yaml"), "--duration", "0.01",
                         "--set", "model={name: h1922, muscles: elastic}"],
                        capture_output=True, text=True)
     assert r.returncode == 2 and r.stderr.count("\n") == 1

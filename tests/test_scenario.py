@@ -141,6 +141,6 @@ def test_every_shipped_scenario_and_sweep_config_loads():
     quick = load_scenario(root / "quickstart.yaml")
     assert Path(quick.optimizer.init_file).samefile(SHIPPED / "best.par")
     assert quick.optimizer.init_use_best and quick.optimizer.generations == 4
-    assert staged == {"h1922_compliant": 6, "h1922_curriculum": 6, "h1922_gait": 0,
+    assert staged == {"h1922_compliant": 6, "h1922_curriculum": 6, "h1922": 0, "h1922_gait": 3,
                       "h1922_rigid": 0, "h1922_robust": 2, "h1922_robust_compliant": 3,
                       "quickstart": 0}

@@ -203,7 +203,7 @@ def test_pyramidal_cone_is_refused_with_hunt_crossley_contact():
     from gaitopt.scenario import load_scenario
     from tests.conftest import ROOT, SCENARIO
 
-    default = load_scenario(ROOT / "scenarios" / "h1922_gait.yaml", ["simulation.cone=pyramidal"])
+    default = load_scenario(ROOT / "scenarios" / "h1922.yaml", ["simulation.cone=pyramidal"])
     with pytest.raises(ScenarioError, match="^simulation.cone: pyramidal drops the contact "
                                             "pairs' fitted friction creep"):
         build_problem(default)

@@ -25,7 +25,7 @@ from gaitopt.sweep.table import read_table
 
 ROOT = Path(__file__).resolve().parents[1]
 SCENARIOS = ROOT / "scenarios"
-TINY = {"scenario": "h1922_gait.yaml", "criteria": ["MusAct"], "weights": [0.5],
+TINY = {"scenario": "h1922.yaml", "criteria": ["MusAct"], "weights": [0.5],
         "single_criteria": True, "exptrack": False, "max_parallel_runs": 3,
         "set": {"optimizer.init_file": "init/H1922GaitRS2Hfd5.par", "optimizer.seeds": 2,
                 "optimizer.generations": 2, "optimizer.popsize": 4,
@@ -152,7 +152,7 @@ def test_a_sweep_run_equals_gaitopt_run(tiny_sweep, tmp_path):
     folder = out / "runs" / "CoT1+MusAct0.5"
     sets = [a for o in (folder / "overrides.txt").read_text().split() for a in ("--set", o)]
     from gaitopt.run import run_scenario
-    summary = run_scenario(SCENARIOS / "h1922_gait.yaml", overrides=sets[1::2],
+    summary = run_scenario(SCENARIOS / "h1922.yaml", overrides=sets[1::2],
                            out_dir=tmp_path / "alone", log=lambda m: None)
     assert summary["fitness"] == json.loads((folder / "summary.json").read_text())["fitness"]
 
@@ -234,7 +234,7 @@ def test_seed_groups_of_one_run_on_dask_equal_the_lockstep_run(cluster_address, 
     from gaitopt.sweep.seeds import run_seed_groups
     ov = [f"{k}={v}" for k, v in TINY["set"].items() if k != "optimizer.seeds"]
     ov += ["optimizer.seeds=3", "objective.weights={CoT: 1}"]
-    scn = SCENARIOS / "h1922_gait.yaml"
+    scn = SCENARIOS / "h1922.yaml"
     alone = run_scenario(scn, overrides=ov, out_dir=tmp_path / "alone", log=lambda m: None)
     split = run_seed_groups(scn, overrides=ov, out_dir=tmp_path / "split", group_size=2,
                             address=cluster_address)

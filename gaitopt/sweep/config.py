@@ -46,7 +46,7 @@ class SweepConfig:
       max_parallel_runs: runs whose candidates share one simulation batch.
     """
 
-    scenario: str = "h1922_gait.yaml"
+    scenario: str = "h1922.yaml"
     base: str = "CoT"
     base_weight: float = 1.0
     criteria: tuple[str, ...] = ("MusAct", "HeadStab", "FGImpact")
@@ -200,7 +200,7 @@ def sweep_config_from_mapping(d: dict, *, where: str, base_dir: Path) -> SweepCo
 
 
 def load_sweep_config(path: str | Path | None) -> SweepConfig:
-    """Read a sweep YAML; ``None`` gives the study's defaults (scenario h1922_gait.yaml)."""
+    """Read a sweep YAML; ``None`` gives the study's defaults (scenario h1922.yaml)."""
     if path is None:
         scenarios = Path(__file__).resolve().parents[2] / "scenarios"
         return sweep_config_from_mapping({}, where="<default sweep>", base_dir=scenarios)
