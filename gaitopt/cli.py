@@ -120,7 +120,8 @@ def _theta(problem, path: str | None) -> tuple[np.ndarray, list[str]]:  # noqa: 
 
 def cmd_simulate(args: argparse.Namespace) -> int:
     from gaitopt.problem import build_problem
-    from gaitopt.results import write_channels_csv, write_npz, write_sto, write_text
+    from gaitopt.results import write_channels_csv, write_sto
+    from gaitopt.runfolder import RunFolder
     from gaitopt.scenario import load_scenario
     scn = load_scenario(args.scenario, _scenario_overrides(args, []))
     problem = build_problem(scn)
@@ -138,13 +139,12 @@ def cmd_simulate(args: argparse.Namespace) -> int:
                       "objective": float(aggregate(fd.total, obj.draws, obj.aggregate,
                                                    q=obj.quantile)[0])}
     if args.out:
-        out = Path(args.out)
-        out.mkdir(parents=True, exist_ok=True)
-        write_channels_csv(out / "channels.csv", traj)
-        write_sto(out / "coordinates.sto", traj)
-        write_npz(out / "trajectory.npz", traj)
-        write_text(out / "summary.json", json.dumps(s, indent=2) + "\n")
-        s["out"] = str(out)
+        out = RunFolder.open_new(Path(args.out))
+        write_channels_csv(out / out.CHANNELS, traj)
+        write_sto(out / out.COORDINATES, traj)
+        out.write_trajectory(traj)
+        out.write_summary(s)
+        s["out"] = str(out.path)
     fall = f"fell at {s['fall_time']:.2f} s" if s["fell"] else "did not fall"
     lines = [f"simulated {s['simulated_time']:.2f} s: {fall}; distance {s['distance']:.2f} m, "
              f"mean speed {s['speed']:.2f} m/s, {s['steps']} steps, fitness {s['fitness']:.3f}"]
@@ -206,11 +206,13 @@ def _refuse_on_resume(args: argparse.Namespace) -> None:
 
 
 def cmd_run(args: argparse.Namespace) -> int:
-    from gaitopt.run import resume_run, run_scenario
+    from gaitopt.methods import METHODS, RunOptions, scenario_method
     log = (lambda m: None) if args.quiet else _err
     if args.resume:
+        from gaitopt.run import resume_run
         _refuse_on_resume(args)
         summary = resume_run(Path(args.resume), log=log, generations=args.generations)
+        method = METHODS["reflex"]  # only reflex runs checkpoint
     else:
         if not args.scenario:
             raise GaitoptError("gaitopt run: give a SCENARIO or --resume DIR")
@@ -225,23 +227,13 @@ def cmd_run(args: argparse.Namespace) -> int:
             extra.append(f"optimizer.generations={args.generations}")
         if args.init:
             extra.append(f"optimizer.init_file={Path(args.init).resolve()}")
-        overrides = _scenario_overrides(args, extra)
-        if args.executor == "dask":
-            from gaitopt.results import new_run_dir
-            from gaitopt.sweep import run_seed_groups
-            out = Path(args.out) if args.out else new_run_dir(Path("results"),
-                                                              Path(args.scenario).stem)
-            summary = run_seed_groups(Path(args.scenario).resolve(), overrides=overrides,
-                                      out_dir=out, group_size=args.seed_group,
-                                      address=args.scheduler, security=args.security, log=log)
-        else:
-            summary = run_scenario(Path(args.scenario), overrides=overrides,
-                                   out_dir=Path(args.out) if args.out else None, log=log)
-    fall = "fell" if summary["fell"] else "no fall"
-    human = (f"best seed {summary['best_seed']}: fitness {summary['fitness']:.4f}, "
-             f"{summary['distance']:.2f} m at {summary['speed']:.2f} m/s, {fall} "
-             f"({summary['generations']} generations) -> {summary['out_dir']}")
-    _emit(args, human, summary)
+        from gaitopt.scenario import load_mapping
+        method = scenario_method(load_mapping(args.scenario), where=args.scenario)
+        summary = method.run(Path(args.scenario), RunOptions(
+            overrides=tuple(_scenario_overrides(args, extra)),
+            out_dir=Path(args.out) if args.out else None, log=log, executor=args.executor,
+            scheduler=args.scheduler, security=args.security, seed_group=args.seed_group))
+    _emit(args, method.headline(summary), summary)
     return 0
 
 
@@ -275,15 +267,11 @@ def _check_npz_files(paths: list[Path]) -> None:
 
 
 def cmd_report(args: argparse.Namespace) -> int:
-    from gaitopt import usdeid
+    from gaitopt.methods import results_method
     paths = [Path(p) for p in args.results]
     _check_npz_files(paths)
     out = Path(args.out) if args.out else paths[0] / "report"
-    if all(usdeid.is_usdeid_result(p) for p in paths):
-        res = usdeid.report(paths[0], out_dir=out)
-    else:
-        from gaitopt.report import report
-        res = report(paths, out_dir=out, log=_err, video=not args.no_video)
+    res = results_method(paths).report(paths, out_dir=out, log=_err, video=not args.no_video)
     files = res.get("files", [])
     _emit(args, f"report: {len(files)} files in {out}", res)
     return 0
@@ -461,15 +449,6 @@ def main(argv: list[str] | None = None) -> int:
     _interrupt_on_signals()
     debug = os.environ.get("GAITOPT_DEBUG") == "1"
     try:
-        if args.command == "run" and args.scenario and not args.resume:
-            from gaitopt import usdeid
-            from gaitopt.scenario import load_mapping
-            if usdeid.is_usdeid(load_mapping(args.scenario)):
-                log = (lambda m: None) if args.quiet else _err
-                res = usdeid.run(Path(args.scenario), overrides=list(args.set or []),
-                                 out_dir=Path(args.out) if args.out else None, log=log)
-                _emit(args, f"usdeid: results in {res['out_dir']}", res)
-                return 0
         return args.fn(args)
     except GaitoptError as e:
         if debug:

@@ -1,109 +1,28 @@
-"""Result folders: atomic writes, per-seed histories, .par, .sto, summary, resume.
-
-A run folder is self-contained: `scenario.yaml` (resolved), `overrides.txt`,
-`versions.json`, `checkpoint.json`, `seeds/<seed>/history.csv` and `best.par`,
-and, when finished, `best.par`, `summary.json`, `trajectory.npz`, `model.xml`,
-`coordinates.sto` and `run.log`.
-"""
+"""What an optimisation writes into its run folder (`gaitopt.runfolder`): per-seed
+histories and .par files, .sto and channel CSVs; reading a folder back to resume it."""
 
 from __future__ import annotations
 
 import csv
-import datetime
 import io
-import json
-import os
-import platform
-from importlib import metadata
 from pathlib import Path
 
 import numpy as np
-import yaml
 
 from gaitopt.errors import ResumeError
 from gaitopt.optimiser import LEGACY_CHECKPOINT, LockstepCMA
 from gaitopt.params import ParamSpec, write_par
+from gaitopt.runfolder import RunFolder, write_text
 from gaitopt.trajectory import Trajectory
 
-__all__ = ["new_run_dir", "write_text", "write_npz", "write_run_header", "write_seed_files",
-           "write_sto", "write_channels_csv", "versions", "open_resume", "clean_temporaries",
-           "read_saved_scenario", "convert_legacy_checkpoint", "CHECKPOINT"]
-
-CHECKPOINT = "checkpoint.json"  # data only: gaitopt.checkpoint
-TMP_SUFFIX = ".tmp"
-
-
-def _tmp(path: Path) -> Path:
-    return path.with_name(path.name + TMP_SUFFIX)
-
-
-def _fsync_replace(tmp: Path, path: Path) -> None:
-    with open(tmp, "rb+") as f:
-        os.fsync(f.fileno())
-    os.replace(tmp, path)
-
-
-def write_text(path: Path, text: str | bytes) -> None:
-    """Write a file atomically: a temporary `<name>.tmp`, flushed to disk, then renamed."""
-    tmp = _tmp(path)
-    if isinstance(text, bytes):
-        tmp.write_bytes(text)
-    else:
-        tmp.write_text(text)
-    _fsync_replace(tmp, path)
-
-
-def write_npz(path: Path, traj: Trajectory) -> None:
-    """`Trajectory.save`, atomically (np.savez writes to an open file, then rename)."""
-    tmp = _tmp(path)
-    with open(tmp, "wb") as f:
-        traj.save(f)
-    _fsync_replace(tmp, path)
-
-
-def clean_temporaries(folder: Path) -> list[Path]:
-    """Remove the `*.tmp` files a killed run left in its folder; returns them."""
-    left = [p for p in folder.rglob("*" + TMP_SUFFIX) if p.is_file()]
-    for p in left:
-        p.unlink()
-    return left
-
-
-def new_run_dir(root: Path, name: str) -> Path:
-    """`root/<name>/<YYMMDD.HHMMSS>`, never an existing folder."""
-    stamp = datetime.datetime.now().strftime("%y%m%d.%H%M%S")
-    base = root / name / stamp
-    path, n = base, 1
-    while path.exists():
-        path, n = base.with_name(f"{base.name}.{n}"), n + 1
-    path.mkdir(parents=True)
-    return path
-
-
-def versions() -> dict[str, str]:
-    out = {"python": platform.python_version()}
-    for pkg in ("gaitopt", "mujoco", "cma", "numpy"):
-        try:
-            out[pkg] = metadata.version(pkg)
-        except metadata.PackageNotFoundError:
-            out[pkg] = "unknown"
-    return out
-
-
-def write_run_header(path: Path, mapping: dict, overrides: list[str], *,
-                     source: Path | None = None) -> None:
-    """The resolved scenario, the overrides, package versions and the scenario's source."""
-    write_text(path / "scenario.yaml", yaml.safe_dump(mapping, sort_keys=False, width=100))
-    if source is not None:
-        write_text(path / "source.txt", str(source) + "\n")
-    write_text(path / "overrides.txt", "".join(o + "\n" for o in overrides))
-    write_text(path / "versions.json", json.dumps(versions(), indent=2) + "\n")
+__all__ = ["write_seed_files", "write_sto", "write_channels_csv", "open_resume",
+           "convert_legacy_checkpoint"]
 
 
 def write_seed_files(path: Path, opt: LockstepCMA, spec: ParamSpec) -> None:
     """Per seed: history.csv and best.par (SCONE format)."""
     for s in opt.seeds:
-        d = path / "seeds" / f"{s:03d}"
+        d = path / RunFolder.SEEDS / f"{s:03d}"
         d.mkdir(parents=True, exist_ok=True)
         buf = io.StringIO()
         w = csv.writer(buf)
@@ -114,7 +33,7 @@ def write_seed_files(path: Path, opt: LockstepCMA, spec: ParamSpec) -> None:
                         f"{h.best_so_far:.10g}", f"{h.sigma:.6g}", h.evaluations, h.failed])
         write_text(d / "history.csv", buf.getvalue())
         es = opt.es[s]
-        write_par(d / "best.par", spec, opt.best_x[s], mean=np.asarray(es.result.xfavorite),
+        write_par(d / RunFolder.BEST_PAR, spec, opt.best_x[s], mean=np.asarray(es.result.xfavorite),
                   std=np.asarray(es.result.stds))
 
 
@@ -158,43 +77,18 @@ def write_channels_csv(path: Path, traj: Trajectory, *, world: int = 0) -> None:
     write_text(path, buf.getvalue())
 
 
-def read_saved_scenario(path: Path) -> dict:
-    """A run folder's scenario.yaml as a mapping (safe_load; one-line errors)."""
-    try:
-        d = yaml.safe_load(path.read_text())
-    except (yaml.YAMLError, UnicodeDecodeError, RecursionError) as e:
-        mark = getattr(e, "problem_mark", None)
-        at = f" at line {mark.line + 1}" if mark else ""
-        raise ResumeError(f"{path}: malformed YAML{at}: {getattr(e, 'problem', None) or e}"
-                          ) from None
-    except OSError as e:
-        raise ResumeError(f"{path}: cannot read ({e.strerror})") from None
-    if not isinstance(d, dict):
-        raise ResumeError(f"{path}: expected a mapping of sections, got {type(d).__name__}")
-    if "include" in d:
-        raise ResumeError(f"{path}: include: a saved scenario is resolved and has no includes")
-    return d
-
-
 def open_resume(path: Path) -> tuple[dict, Path, LockstepCMA]:
     """The resolved scenario, its source path and the checkpoint of a run folder.
 
     The source path only names the scenario: the saved scenario.yaml is used.
     """
-    if not path.is_dir():
+    folder = RunFolder(path)
+    if not folder.path.is_dir():
         raise ResumeError(f"{path}: no such results folder")
-    scn = path / "scenario.yaml"
-    if not scn.is_file():
+    if not folder.scenario_file.is_file():
         raise ResumeError(f"{path}: not a gaitopt run folder (no scenario.yaml)")
-    mapping = read_saved_scenario(scn)
-    src = path / "source.txt"
-    try:
-        source = Path(src.read_text().strip()) if src.is_file() else scn
-    except (OSError, UnicodeDecodeError):
-        raise ResumeError(f"{src}: unreadable") from None
-    if not source.name:
-        source = scn
-    return mapping, source, LockstepCMA.load(path / CHECKPOINT)
+    mapping = folder.read_scenario()
+    return mapping, folder.source(), LockstepCMA.load(folder.checkpoint_file)
 
 
 def convert_legacy_checkpoint(folder: Path) -> Path:
@@ -204,7 +98,7 @@ def convert_legacy_checkpoint(folder: Path) -> Path:
     (`gaitopt convert-checkpoint --trusted`). The new file is read back and must encode
     to the same bytes before the pickle is removed.
     """
-    old, new = folder / LEGACY_CHECKPOINT, folder / CHECKPOINT
+    old, new = folder / LEGACY_CHECKPOINT, RunFolder(folder).checkpoint_file
     if not old.is_file():
         raise ResumeError(f"{old}: no pickle checkpoint to convert")
     import pickle

@@ -8,31 +8,20 @@ lost: checkpoints every N generations and on Ctrl-C; `resume` continues from one
 from __future__ import annotations
 
 import dataclasses
-import json
 import math
 import time
 from collections.abc import Callable
 from pathlib import Path
 
 import numpy as np
-import yaml
 
 from gaitopt.errors import GaitoptError, Interrupted, ResumeError
 from gaitopt.noise import aggregate
 from gaitopt.optimiser import GenerationLog, LockstepCMA, StopReason
 from gaitopt.params import write_par
 from gaitopt.problem import Problem, build_problem
-from gaitopt.results import (
-    CHECKPOINT,
-    clean_temporaries,
-    new_run_dir,
-    open_resume,
-    write_npz,
-    write_run_header,
-    write_seed_files,
-    write_sto,
-    write_text,
-)
+from gaitopt.results import open_resume, write_seed_files, write_sto
+from gaitopt.runfolder import RunFolder, clean_temporaries, write_text
 from gaitopt.scenario import Scenario, load_scenario, scenario_from_mapping
 
 __all__ = ["run_scenario", "resume_run", "finish", "Progress"]
@@ -44,7 +33,7 @@ class Progress:
     def __init__(self, opt: LockstepCMA, folder: Path, log: Callable[[str], None],
                  sim_seconds: float) -> None:
         self.opt, self.log, self.sim_seconds = opt, log, sim_seconds
-        self.file = open(folder / "run.log", "a")  # noqa: SIM115 (closed in close())
+        self.file = open(RunFolder(folder).log_file, "a")  # noqa: SIM115 (closed in close())
         self.t_start = time.perf_counter()
         self.gen0 = opt.generation
 
@@ -78,17 +67,17 @@ def _start(problem: Problem, scenario: Scenario) -> LockstepCMA:
 def finish(problem: Problem, opt: LockstepCMA, folder: Path) -> dict:
     """Write per-seed files, the best seed's .par, trajectory and summary.json."""
     spec = problem.params
+    rf = RunFolder(folder)
     write_seed_files(folder, opt, spec)
     s = opt.best_seed
     x = opt.best_x[s]
-    write_par(folder / "best.par", spec, x)
+    write_par(rf.best_par, spec, x)
     traj = problem.simulate(x[None])
     fit = problem.fitness(traj)
-    write_npz(folder / "trajectory.npz", traj)
-    write_sto(folder / "coordinates.sto", traj)
-    model_xml = folder / "model.xml"
+    rf.write_trajectory(traj)
+    write_sto(rf / rf.COORDINATES, traj)
     from gaitopt.model import model_xml as model_text
-    write_text(model_xml, model_text(problem.model))  # with its options (compliant, ...)
+    write_text(rf.model_file, model_text(problem.model))  # with its options (compliant, ...)
     summary = {
         "scenario": problem.scenario.name, "best_seed": s, "fitness": float(fit.total[0]),
         "terms": {k: float(v[0]) for k, v in fit.terms.items()},
@@ -115,18 +104,17 @@ def finish(problem: Problem, opt: LockstepCMA, folder: Path) -> dict:
     summary["simulations"] = summary["evaluations"] * obj.draws
     if not math.isclose(summary["fitness"], opt.best_f[s], rel_tol=1e-9, abs_tol=1e-9):
         summary["note"] = "re-simulated fitness differs from the optimiser's record"
-    write_text(folder / "summary.json", json.dumps(summary, indent=2) + "\n")
-    return summary
+    return rf.write_summary(summary)
 
 
 def _optimise(problem: Problem, opt: LockstepCMA, folder: Path, log: Callable[[str], None]
               ) -> dict:
     progress = Progress(opt, folder, log, problem.scenario.simulation.duration)
-    had_checkpoint = (folder / CHECKPOINT).is_file()
+    had_checkpoint = RunFolder(folder).has_checkpoint()
     written: list[int] = []
 
     def save(data: bytes) -> None:
-        write_text(folder / CHECKPOINT, data)
+        write_text(RunFolder(folder).checkpoint_file, data)
         written.append(1)
 
     try:
@@ -156,7 +144,7 @@ def run_scenario(path: Path, *, overrides: list[str], out_root: Path | None = No
     """Optimise a scenario into a new results folder; returns the summary."""
     scenario = load_scenario(path, overrides)
     if out_dir is None:
-        out_dir = new_run_dir(out_root or Path("results"), scenario.name)
+        out_dir = RunFolder.fresh(out_root or Path("results"), scenario.name).path
     if scenario.stages:
         from gaitopt.stages import run_stages
         return run_stages(scenario, overrides=overrides, out_dir=out_dir, log=log)
@@ -167,8 +155,7 @@ def run_loaded(scenario: Scenario, *, overrides: list[str], out_dir: Path,
                log: Callable[[str], None] = print) -> dict:
     """Optimise a loaded scenario into ``out_dir``; returns the summary."""
     problem = build_problem(scenario)
-    out_dir.mkdir(parents=True, exist_ok=True)
-    write_run_header(out_dir, scenario.mapping, overrides, source=scenario.path)
+    RunFolder.open_new(out_dir).write_header(scenario.mapping, overrides, source=scenario.path)
     opt = _start(problem, scenario)
     log(f"{scenario.path}: {len(problem.params)} parameters, {len(opt.seeds)} seeds x "
         f"lambda {opt.lam}, up to {scenario.optimizer.generations} generations -> {out_dir}")
@@ -196,7 +183,8 @@ def resume_run(folder: Path, *, log: Callable[[str], None] = print,
                               "stage's own folder with it, or edit the stage list")
         return resume_stages(folder, log=log)
     mapping, source, opt = open_resume(folder)
-    saved = folder / "scenario.yaml"
+    rf = RunFolder(folder)
+    saved = rf.scenario_file
     try:
         scenario_from_mapping(mapping, path=saved)  # errors name the file they are in
     except GaitoptError as e:
@@ -216,10 +204,8 @@ def resume_run(folder: Path, *, log: Callable[[str], None] = print,
         if not isinstance(mapping.get("optimizer"), dict):
             mapping["optimizer"] = {}
         mapping["optimizer"]["generations"] = generations
-        write_text(saved, yaml.safe_dump(mapping, sort_keys=False, width=100))
-        ov = folder / "overrides.txt"
-        old = ov.read_text() if ov.is_file() else ""
-        write_text(ov, old + f"optimizer.generations={generations}\n")
+        rf.write_scenario(mapping)
+        rf.add_override(f"optimizer.generations={generations}")
         cfg = dataclasses.replace(opt.config, generations=generations)
         opt.config = cfg
         for s in opt.seeds:

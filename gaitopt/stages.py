@@ -26,7 +26,6 @@ import dataclasses
 import hashlib
 import json
 import re
-import shutil
 from collections.abc import Callable
 from pathlib import Path
 
@@ -125,10 +124,9 @@ def _stage_scenarios(mapping: dict, source: Path, stages: tuple[Stage, ...]) -> 
 def run_stages(scenario, *, overrides: list[str], out_dir: Path,  # noqa: ANN001 (Scenario)
                log: Callable[[str], None] = print) -> dict:
     """Run a staged scenario into the new folder ``out_dir``; returns the final summary."""
-    from gaitopt.results import write_run_header, write_text
+    from gaitopt.runfolder import RunFolder, write_text
     _stage_scenarios(scenario.mapping, scenario.path, scenario.stages)  # fail before running
-    out_dir.mkdir(parents=True, exist_ok=True)
-    write_run_header(out_dir, scenario.mapping, overrides, source=scenario.path)
+    RunFolder.open_new(out_dir).write_header(scenario.mapping, overrides, source=scenario.path)
     write_text(out_dir / STAGES_FILE, json.dumps({
         "version": 1, "fingerprint": fingerprint(scenario.mapping["stages"]),
         "stages": [_folder(out_dir, i, s).name for i, s in enumerate(scenario.stages)]},
@@ -138,8 +136,10 @@ def run_stages(scenario, *, overrides: list[str], out_dir: Path,  # noqa: ANN001
 
 def resume_stages(folder: Path, *, log: Callable[[str], None] = print) -> dict:
     """Continue a staged run: inside the stage that was running, then the rest."""
-    mapping, source = _header(folder)
-    stages = parse_stages(mapping.get("stages"), where=f"{folder / 'scenario.yaml'}: stages")
+    from gaitopt.runfolder import RunFolder
+    rf = RunFolder(folder)
+    mapping, source = rf.read_scenario(), rf.source()
+    stages = parse_stages(mapping.get("stages"), where=f"{rf.scenario_file}: stages")
     try:
         saved = json.loads((folder / STAGES_FILE).read_text())
         ok = saved["fingerprint"] == fingerprint(mapping.get("stages"))
@@ -151,22 +151,10 @@ def resume_stages(folder: Path, *, log: Callable[[str], None] = print) -> dict:
     return _continue(folder, mapping, source, stages, log)
 
 
-def _header(folder: Path) -> tuple[dict, Path]:
-    """A staged run folder's resolved scenario and the path that names it."""
-    from gaitopt.results import read_saved_scenario
-    mapping = read_saved_scenario(folder / "scenario.yaml")
-    src = folder / "source.txt"
-    try:
-        source = Path(src.read_text().strip()) if src.is_file() else folder / "scenario.yaml"
-    except (OSError, UnicodeDecodeError):
-        raise ResumeError(f"{src}: unreadable") from None
-    return mapping, source
-
-
 def _continue(folder: Path, mapping: dict, source: Path, stages: tuple[Stage, ...],
               log: Callable[[str], None]) -> dict:
-    from gaitopt.results import CHECKPOINT, write_text
     from gaitopt.run import resume_run, run_loaded
+    from gaitopt.runfolder import RunFolder, write_text
     from gaitopt.scenario import apply_overrides, scenario_from_mapping
     _stage_scenarios(mapping, source, stages)
     base = {k: v for k, v in mapping.items() if k != "stages"}
@@ -174,26 +162,26 @@ def _continue(folder: Path, mapping: dict, source: Path, stages: tuple[Stage, ..
     done: dict[str, dict] = {}
     for i, st in enumerate(stages):
         sub = _folder(folder, i, st)
+        rf = RunFolder(sub)
         tag = f"[stage {i + 1}/{len(stages)} {st.name}]"
         say = (lambda m, tag=tag: log(f"{tag} {m}"))  # noqa: E731
-        if (sub / "summary.json").is_file():
-            done[st.name] = json.loads((sub / "summary.json").read_text())
+        if rf.is_finished():
+            done[st.name] = rf.read_summary()
             say(f"done before: fitness {done[st.name]['fitness']:.4f}")
             continue
-        if (sub / CHECKPOINT).is_file():
+        if rf.has_checkpoint():
             done[st.name] = resume_run(sub, log=say)
             continue
         over = st.overrides()
         if i > 0:
             j = names.index(st.start or names[i - 1])
-            best = _folder(folder, j, stages[j]) / "best.par"
+            best = RunFolder(_folder(folder, j, stages[j])).best_par
             over += [f"optimizer.init_file={best.resolve()}", "optimizer.init_use_best=true"]
         scn = scenario_from_mapping(apply_overrides(base, over, where=tag), path=source)
         done[st.name] = run_loaded(scn, overrides=over, out_dir=sub, log=say)
     final = done[stages[-1].name]
     last = _folder(folder, len(stages) - 1, stages[-1])
-    shutil.copyfile(last / "best.par", folder / "best.par.tmp")
-    (folder / "best.par.tmp").replace(folder / "best.par")
+    write_text(RunFolder(folder).best_par, RunFolder(last).best_par.read_bytes())
     summary = {**final, "out_dir": str(folder), "final_stage": last.name,
                "stages": [{"name": s.name, "folder": _folder(folder, i, s).name,
                            "fitness": done[s.name]["fitness"],
@@ -201,5 +189,4 @@ def _continue(folder: Path, mapping: dict, source: Path, stages: tuple[Stage, ..
                            "end_time": done[s.name]["end_time"],
                            "speed": done[s.name]["speed"]}
                           for i, s in enumerate(stages)]}
-    write_text(folder / "summary.json", json.dumps(summary, indent=2) + "\n")
-    return summary
+    return RunFolder(folder).write_summary(summary)

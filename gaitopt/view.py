@@ -34,6 +34,7 @@ import mujoco
 
 from gaitopt.errors import DataError, GaitoptError
 from gaitopt.report.render import SIDE, GaitPlayback, render_model
+from gaitopt.runfolder import RunFolder
 from gaitopt.trajectory import Trajectory
 
 __all__ = ["KEYS", "load_target", "view"]
@@ -98,20 +99,20 @@ def load_target(target: Path, *, scenario: Path | None = None,
       DataError, ScenarioError, ModelError: missing or unfit inputs (one-line messages).
     """
     if target.is_dir():
-        traj_path = target / "trajectory.npz"
-        if not traj_path.is_file():
+        rf = RunFolder(target)
+        if not rf.trajectory_file.is_file():
             raise DataError(MSG_NO_TRAJECTORY.format(path=target))
-        if not (target / "model.xml").is_file() and scenario is None:
+        if not rf.model_file.is_file() and scenario is None:
             raise DataError(MSG_NO_MODEL.format(path=target))
 
         def read() -> tuple[mujoco.MjModel, Trajectory]:
-            traj = Trajectory.load(traj_path)
-            if (target / "model.xml").is_file():
-                return render_model(target / "model.xml"), traj
+            traj = rf.read_trajectory()
+            if rf.model_file.is_file():
+                return render_model(rf.model_file), traj
             return _model_from_scenario(scenario), traj
         make = read
     elif target.is_file() and target.suffix == ".par":
-        scenario = scenario or (target.parent / "scenario.yaml")
+        scenario = scenario or RunFolder(target.parent).scenario_file
         if not scenario.is_file():
             raise DataError(MSG_NO_SCENARIO.format(par=target))
         make = _par_loader(target, scenario, log)

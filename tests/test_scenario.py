@@ -118,10 +118,10 @@ def test_include_and_overrides(tmp_path):
 
 
 def test_every_shipped_scenario_and_sweep_config_loads():
+    from gaitopt.methods import scenario_method
     from gaitopt.stages import _stage_scenarios
     from gaitopt.sweep import plan_sweep
     from gaitopt.sweep.config import load_sweep_config
-    from gaitopt.usdeid import is_usdeid
     from gaitopt.usdeid.scenario import scenario_from_mapping as usdeid_scenario
 
     root = SCENARIO.parent
@@ -131,7 +131,7 @@ def test_every_shipped_scenario_and_sweep_config_loads():
         if path.stem.startswith("sweep_"):
             plan = plan_sweep(load_sweep_config(path))
             assert plan.runs, path
-        elif is_usdeid(mapping):
+        elif scenario_method(mapping, where=path).name == "usdeid":
             usdeid_scenario(mapping, file=str(path))
         else:
             s = load_scenario(path)

@@ -282,20 +282,20 @@ def test_report_of_the_tiny_sweep_notes_unscored_runs(tiny_sweep, tmp_path):
 
 def test_a_cached_evaluation_is_used_only_for_the_same_rules(tmp_path):
     from gaitopt.evaluation import EvaluationConfig
-    from gaitopt.sweep.table import EVALUATOR, ensure_evaluation
+    from gaitopt.runfolder import EVALUATOR, RunFolder
     run = tmp_path / "CoT1"
     run.mkdir()
     src = Path(__file__).resolve().parents[1] / "results" / "sweep_subset" / "runs" / "CoT1"
     for f in ("trajectory.npz", "evaluation.json"):
         shutil.copy(src / f, run / f)
     config = EvaluationConfig(skip_cycles=1, average_cycles=1)
-    fresh = ensure_evaluation(run, config)
+    fresh = RunFolder(run).evaluation(config)
     assert fresh["evaluator"] == EVALUATOR
     cache = json.loads((run / "evaluation.json").read_text())
     cache["overall"]["r"] = 99.0  # a marker: kept only while the cache is valid
     (run / "evaluation.json").write_text(json.dumps(cache))
-    assert ensure_evaluation(run, config)["overall"]["r"] == 99.0
+    assert RunFolder(run).evaluation(config)["overall"]["r"] == 99.0
     for stale in ({**cache, "evaluator": EVALUATOR - 1},
                   {**cache, "config": {**cache["config"], "min_swing_s": 0.0}}):
         (run / "evaluation.json").write_text(json.dumps(stale))
-        assert ensure_evaluation(run, config)["overall"]["r"] == fresh["overall"]["r"]
+        assert RunFolder(run).evaluation(config)["overall"]["r"] == fresh["overall"]["r"]

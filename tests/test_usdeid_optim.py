@@ -6,7 +6,8 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from gaitopt.usdeid import is_usdeid_result, report, run
+from gaitopt.methods import METHODS, result_method
+from gaitopt.usdeid import report, run
 from gaitopt.usdeid.model import load_model
 from gaitopt.usdeid.problem import Problem
 from gaitopt.usdeid.scenario import load_scenario
@@ -46,7 +47,7 @@ def test_small_optimisation_converges_to_a_feasible_gait(tiny_run):
     assert any("max violation" in s for s in lines)
     sc = json.loads((out / "summary.json").read_text())
     assert sc["method"] == "usdeid" and sc["out_dir"] == str(out)
-    assert (out / "scenario.yaml").is_file() and is_usdeid_result(out)
+    assert (out / "scenario.yaml").is_file() and result_method(out) is METHODS["usdeid"]
 
 
 def test_report_writes_figures_and_tables(tiny_run, tmp_path):

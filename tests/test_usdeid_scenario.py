@@ -6,7 +6,7 @@ import pytest
 import yaml
 
 from gaitopt.errors import ScenarioError
-from gaitopt.usdeid import is_usdeid, is_usdeid_result
+from gaitopt.methods import METHODS, result_method, scenario_method
 from gaitopt.usdeid.scenario import load_scenario, scenario_from_mapping
 
 SHIPPED = Path(__file__).resolve().parents[1] / "scenarios" / "ssp2d_usdeid.yaml"
@@ -21,8 +21,11 @@ def _write(tmp_path, mapping):
 def test_shipped_scenario_loads_with_four_speeds():
     sc, resolved = load_scenario(SHIPPED)
     assert sc.speeds == (1.55, 2.07, 3.10, 4.07)
-    assert is_usdeid(yaml.safe_load(SHIPPED.read_text())) and resolved["method"] == "usdeid"
-    assert not is_usdeid({"method": "cmaes"})
+    shipped = yaml.safe_load(SHIPPED.read_text())
+    assert scenario_method(shipped, where=SHIPPED) is METHODS["usdeid"]
+    assert resolved["method"] == "usdeid"
+    with pytest.raises(ScenarioError, match="^x.yaml: method: unknown method 'cmaes'"):
+        scenario_method({"method": "cmaes"}, where="x.yaml")
 
 
 @pytest.mark.parametrize("mapping, message", [
@@ -59,7 +62,7 @@ def test_harmonics_must_fit_the_nodes():
                                "fourier": {"harmonics": 4}}, file="f.yaml")
 
 
-def test_result_predicate(tmp_path):
-    assert not is_usdeid_result(tmp_path)
+def test_result_method(tmp_path):
+    assert result_method(tmp_path) is METHODS["reflex"]  # not a run folder: a sweep's, say
     (tmp_path / "summary.json").write_text('{"method": "usdeid"}')
-    assert is_usdeid_result(tmp_path)
+    assert result_method(tmp_path) is METHODS["usdeid"]

@@ -29,6 +29,7 @@ from gaitopt.report.tables import (
     write_rows,
 )
 from gaitopt.report.video import FPS, HEIGHT, WIDTH, Media, media_figures, render_gait
+from gaitopt.runfolder import RunFolder
 
 __all__ = ["MAX_OVERLAID", "headline", "report"]
 
@@ -83,7 +84,7 @@ def _video(best: RunResult, out: Path, *, fps: int, size: tuple[int, int]) -> Me
         cycle = (strikes[cfg.skip_cycles], strikes[cfg.skip_cycles + 1])  # the filmstrip's
     else:
         start, end = float(best.trajectory.time[0]), float(best.trajectory.time[-1])
-    return render_gait(best.model_path, best.path / "trajectory.npz", out, start=start,
+    return render_gait(best.model_path, RunFolder(best.path).trajectory_file, out, start=start,
                        end=end, cycle=cycle, fps=fps, width=size[0], height=size[1])
 
 

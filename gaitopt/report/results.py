@@ -4,14 +4,12 @@ from __future__ import annotations
 
 import csv
 import dataclasses
-import json
 from pathlib import Path
 from typing import Any
 
-import yaml
-
-from gaitopt.errors import DataError
-from gaitopt.evaluation import Evaluation, EvaluationConfig, evaluate
+from gaitopt.errors import DataError, GaitoptError
+from gaitopt.evaluation import Evaluation, EvaluationConfig
+from gaitopt.runfolder import RunFolder
 from gaitopt.trajectory import Trajectory
 
 __all__ = ["RunResult", "Sweep", "is_run", "is_sweep", "load_results", "load_run"]
@@ -19,7 +17,6 @@ __all__ = ["RunResult", "Sweep", "is_run", "is_sweep", "load_results", "load_run
 MSG_NOT_RESULT = ("{path}: not a gaitopt result folder (a run folder has summary.json and "
                   "trajectory.npz, a sweep folder sweep.csv and runs/); give a folder written by "
                   "`gaitopt run` or `gaitopt sweep`")
-MSG_BAD_JSON = "{file}: not valid JSON ({err}); rerun `gaitopt run` to rewrite it"
 MSG_BAD_YAML = "{file}: not valid YAML ({err})"
 MSG_EMPTY_SWEEP = "{path}: sweep folder has no runs/<run_id>/ with summary.json and trajectory.npz"
 
@@ -47,7 +44,7 @@ class Sweep:
 
 
 def is_run(path: Path) -> bool:
-    return (path / "summary.json").is_file() and (path / "trajectory.npz").is_file()
+    return RunFolder(path).is_result()
 
 
 def is_sweep(path: Path) -> bool:
@@ -57,30 +54,36 @@ def is_sweep(path: Path) -> bool:
 def _config(path: Path, override: EvaluationConfig | None) -> EvaluationConfig:
     if override is not None:
         return override
-    file = path / "scenario.yaml"
+    folder = RunFolder(path)
+    file = folder.scenario_file
     if not file.is_file():
         return EvaluationConfig()
     try:
-        scenario = yaml.safe_load(file.read_text(encoding="utf-8")) or {}
-    except yaml.YAMLError as e:
-        raise DataError(MSG_BAD_YAML.format(file=file, err=str(e).splitlines()[0])) from None
-    section = scenario.get("evaluation") if isinstance(scenario, dict) else None
-    return EvaluationConfig.from_mapping(section, where=f"{file}: evaluation", base_dir=path)
+        scenario = folder.read_scenario()
+    except GaitoptError as e:
+        raise DataError(MSG_BAD_YAML.format(file=file, err=str(e).removeprefix(f"{file}: "))
+                        ) from None
+    return EvaluationConfig.from_mapping(scenario.get("evaluation"), where=f"{file}: evaluation",
+                                         base_dir=path)
 
 
 def load_run(path: Path, *, label: str | None = None,
              config: EvaluationConfig | None = None) -> RunResult:
-    """Load a run folder and evaluate its trajectory (world 0)."""
-    if not is_run(path):
+    """Load a run folder and evaluate its trajectory (world 0).
+
+    The scores come from `RunFolder.evaluate`, the same as the sweep's cached
+    evaluation.json; a cache made with other settings or rules is brought up to date.
+    """
+    folder = RunFolder(path)
+    if not folder.is_result():
         raise DataError(MSG_NOT_RESULT.format(path=path))
-    file = path / "summary.json"
-    try:
-        summary = json.loads(file.read_text(encoding="utf-8"))
-    except json.JSONDecodeError as e:
-        raise DataError(MSG_BAD_JSON.format(file=file, err=e)) from None
-    traj = Trajectory.load(path / "trajectory.npz")
-    ev = evaluate(traj, config=_config(path, config), world=0)
-    model = path / "model.xml"
+    summary = folder.read_summary()
+    traj = folder.read_trajectory()
+    cfg = _config(path, config)
+    ev = folder.evaluate(cfg, traj=traj)
+    if folder.evaluation_file.is_file() and folder.cached_evaluation(cfg) is None:
+        folder.keep_evaluation(ev)  # a sweep run's stale cache: the report's scores win
+    model = folder.model_file
     return RunResult(label=label or path.name, path=path, summary=summary, trajectory=traj,
                      evaluation=ev, model_path=model if model.is_file() else None)
 

@@ -9,6 +9,7 @@ from PIL import Image, ImageDraw, ImageFont
 
 from gaitopt.report.results import RunResult
 from gaitopt.report.video import render_filmstrip
+from gaitopt.runfolder import RunFolder
 
 __all__ = ["cycle_of", "stacked_filmstrips"]
 
@@ -32,7 +33,7 @@ def stacked_filmstrips(runs: list[tuple[str, RunResult]], out: Path) -> tuple[Pa
     rows = []
     for title, run in runs:
         tmp = out.with_name(f".{out.stem}_{len(rows)}.png")
-        path, why = render_filmstrip(run.model_path, run.path / "trajectory.npz", tmp,
+        path, why = render_filmstrip(run.model_path, RunFolder(run.path).trajectory_file, tmp,
                                      cycle=cycle_of(run))
         if path is None:
             return None, f"stills skipped: {run.label}: {why}"

@@ -21,6 +21,7 @@ import argparse
 import copy
 import dataclasses
 import json
+import os
 import time
 from collections.abc import Callable
 from pathlib import Path
@@ -29,7 +30,7 @@ from typing import Any
 import yaml
 
 from gaitopt.errors import Interrupted, ScenarioError
-from gaitopt.results import write_text
+from gaitopt.runfolder import stored_overrides, write_text
 from gaitopt.scenario import Scenario, apply_overrides, load_mapping, scenario_from_mapping
 from gaitopt.sweep.config import (
     RunSpec,
@@ -95,7 +96,8 @@ def rebuild_table(plan: SweepPlan, out_dir: Path) -> tuple[list[dict[str, Any]],
 
 def _write_plan(plan: SweepPlan, out_dir: Path) -> None:
     c = plan.config
-    d = {"scenario": str(plan.scenario_path.resolve()), "overrides": list(plan.overrides),
+    d = {"scenario": os.path.relpath(plan.scenario_path.resolve(), out_dir.resolve()),
+         "overrides": stored_overrides(list(plan.overrides), plan.scenario_path),
          "base": c.base, "base_weight": c.base_weight, "criteria": list(c.criteria),
          "weights": list(c.weights), "single_criteria": c.single_criteria,
          "exptrack": c.exptrack, "max_parallel_runs": c.max_parallel_runs,

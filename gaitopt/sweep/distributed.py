@@ -22,7 +22,6 @@ from __future__ import annotations
 
 import contextlib
 import io
-import json
 import os
 import shutil
 import tarfile
@@ -31,6 +30,7 @@ from collections.abc import Callable, Iterator
 from pathlib import Path
 
 from gaitopt.errors import GaitoptError
+from gaitopt.runfolder import RunFolder
 from gaitopt.sweep.engine import RunJob, run_group
 
 __all__ = ["run_on_dask", "group_task", "local_cluster", "connect", "load_security", "pack",
@@ -161,11 +161,11 @@ def _receive(run_id: str, data: bytes, runs_dir: Path) -> Path:
     incoming = runs_dir / f".incoming-{run_id}"
     shutil.rmtree(incoming, ignore_errors=True)
     unpack(data, incoming)
-    summary = incoming / "summary.json"
-    if summary.is_file():
-        d = json.loads(summary.read_text())
+    rf = RunFolder(incoming)
+    if rf.is_finished():
+        d = rf.read_summary()
         d["out_dir"] = str(runs_dir / run_id)
-        summary.write_text(json.dumps(d, indent=2) + "\n")
+        rf.write_summary(d)
     final = runs_dir / run_id
     if final.exists():
         old = runs_dir / f".replaced-{run_id}"

@@ -27,14 +27,9 @@ import yaml
 from gaitopt.errors import ScenarioError
 from gaitopt.optimiser import LockstepCMA
 from gaitopt.problem import Problem
-from gaitopt.results import (
-    CHECKPOINT,
-    clean_temporaries,
-    write_run_header,
-    write_seed_files,
-    write_text,
-)
+from gaitopt.results import write_seed_files
 from gaitopt.run import Progress, finish
+from gaitopt.runfolder import RunFolder, clean_temporaries, write_text
 from gaitopt.scenario import Scenario
 from gaitopt.trajectory import ARRAY_FIELDS, Trajectory
 
@@ -69,7 +64,7 @@ class _Probed(Exception):
 
 
 def is_finished(folder: Path) -> bool:
-    return (folder / "summary.json").is_file()
+    return RunFolder(folder).is_finished()
 
 
 def slice_worlds(traj: Trajectory, start: int, stop: int) -> Trajectory:
@@ -79,13 +74,14 @@ def slice_worlds(traj: Trajectory, start: int, stop: int) -> Trajectory:
 
 
 def _same_mapping(folder: Path, mapping: dict) -> bool:
-    stored = yaml.safe_load((folder / "scenario.yaml").read_text())
+    stored = RunFolder(folder).read_scenario()
     return stored == yaml.safe_load(yaml.safe_dump(mapping, sort_keys=False, width=100))
 
 
 def check_folder(job: RunJob, folder: Path) -> None:
     """An existing run folder must hold this job's scenario (else ScenarioError)."""
-    if (folder / "scenario.yaml").is_file() and not _same_mapping(folder, job.scenario.mapping):
+    if RunFolder(folder).scenario_file.is_file() and not _same_mapping(folder,
+                                                                        job.scenario.mapping):
         raise ScenarioError(MSG_CHANGED.format(folder=folder, run_id=job.run_id))
 
 
@@ -93,13 +89,14 @@ def _open(base: Problem, job: RunJob, folder: Path, log: Callable[[str], None]) 
     """Resume a run folder from its checkpoint, or start it."""
     problem = dataclasses.replace(base, scenario=job.scenario)
     check_folder(job, folder)
-    if (folder / CHECKPOINT).is_file():
+    rf = RunFolder(folder)
+    if rf.has_checkpoint():
         clean_temporaries(folder)
-        opt = LockstepCMA.load(folder / CHECKPOINT)
+        opt = LockstepCMA.load(rf.checkpoint_file)
         log(f"{job.run_id}: resuming at generation {opt.generation}")
     else:
-        folder.mkdir(parents=True, exist_ok=True)
-        write_run_header(folder, job.scenario.mapping, list(job.overrides))
+        RunFolder.open_new(folder).write_header(job.scenario.mapping, list(job.overrides),
+                                                source=job.scenario.path)
         spec = problem.params
         opt = LockstepCMA(spec.mean, spec.std, spec.lower, spec.upper,
                           config=job.scenario.optimizer)
@@ -152,7 +149,7 @@ def _generation(base: Problem, active: list[_Active]) -> tuple[int, float]:
         logs = a.opt.step(_replay(x, _score(a.problem, part)))
         a.snap = a.opt.snapshot()
         if a.opt.generation % a.opt.config.checkpoint_every == 0 or not a.opt.running:
-            write_text(a.folder / CHECKPOINT, a.opt.dumps())
+            write_text(RunFolder(a.folder).checkpoint_file, a.opt.dumps())
         a.progress(logs, time.perf_counter() - t0)
     return start, time.perf_counter() - t0
 
@@ -203,7 +200,8 @@ def run_group(base: Problem, jobs: list[RunJob], *, root: Path, max_parallel: in
                 on_finished(a.job, a.folder)
     except KeyboardInterrupt:
         for a in active:
-            write_text(a.folder / CHECKPOINT, LockstepCMA.from_snapshot(a.snap).dumps())
+            write_text(RunFolder(a.folder).checkpoint_file,
+                       LockstepCMA.from_snapshot(a.snap).dumps())
         raise
     finally:
         for a in active:

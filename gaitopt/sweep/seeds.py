@@ -18,7 +18,7 @@ from pathlib import Path
 
 from gaitopt.errors import Interrupted, ScenarioError
 from gaitopt.optimiser import LockstepCMA
-from gaitopt.results import CHECKPOINT, clean_temporaries, write_run_header, write_text
+from gaitopt.runfolder import RunFolder, clean_temporaries, write_text
 from gaitopt.scenario import load_scenario
 
 __all__ = ["merge_seed_groups", "run_seed_groups"]
@@ -56,13 +56,13 @@ def _seed_group_task(path: str, overrides: list[str], folder: str) -> bytes:
     scenario = load_scenario(Path(path), overrides)
     check_folder(RunJob(d.name, scenario, tuple(overrides)), d)
     problem = build_problem(scenario)
-    if (d / CHECKPOINT).is_file():
+    rf = RunFolder(d)
+    if rf.has_checkpoint():
         clean_temporaries(d)
-        opt = LockstepCMA.load(d / CHECKPOINT)
+        opt = LockstepCMA.load(rf.checkpoint_file)
         note = f"resuming {d} at generation {opt.generation}"
     else:
-        d.mkdir(parents=True, exist_ok=True)
-        write_run_header(d, scenario.mapping, overrides, source=Path(path))
+        RunFolder.open_new(d).write_header(scenario.mapping, overrides, source=Path(path))
         spec = problem.params
         opt = LockstepCMA(spec.mean, spec.std, spec.lower, spec.upper, config=scenario.optimizer)
         note = f"starting {d}"
@@ -70,7 +70,7 @@ def _seed_group_task(path: str, overrides: list[str], folder: str) -> bytes:
     progress.file.write(note + "\n")
     try:
         opt.run(problem.evaluate, on_generation=progress,
-                checkpoint=lambda b: write_text(d / CHECKPOINT, b))
+                checkpoint=lambda b: write_text(rf.checkpoint_file, b))
     finally:
         progress.close()
     return opt.dumps()
@@ -123,10 +123,10 @@ def run_seed_groups(path: Path, *, overrides: list[str], out_dir: Path, group_si
         folders = [group_folder(out_dir, g) for g in groups]
         futures = [client.submit(_seed_group_task, str(path), g, str(f), pure=False)
                    for g, f in zip(groups, folders)]
-        parts = [LockstepCMA.loads(fut.result(), where=f / CHECKPOINT)
+        parts = [LockstepCMA.loads(fut.result(), where=RunFolder(f).checkpoint_file)
                  for fut, f in zip(futures, folders)]
     merged = merge_seed_groups(parts)
-    out_dir.mkdir(parents=True, exist_ok=True)
-    write_run_header(out_dir, scenario.mapping, list(overrides))
-    write_text(out_dir / CHECKPOINT, merged.dumps())
+    rf = RunFolder.open_new(out_dir)
+    rf.write_header(scenario.mapping, list(overrides), source=path)
+    write_text(rf.checkpoint_file, merged.dumps())
     return finish(build_problem(scenario), merged, out_dir)

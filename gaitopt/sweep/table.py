@@ -2,8 +2,8 @@
 
 One row per enumerated run: objective form and weights, status, best fitness, overall
 r and RMSE/SD, category means, walking speed, fell. Each finished run's score is kept
-in its folder as ``evaluation.json`` (`gaitopt.evaluation.evaluate` of its
-trajectory), so the table can be rebuilt at any moment from the folders alone.
+in its folder as ``evaluation.json`` (`RunFolder.evaluation`, which `gaitopt report`
+shares), so the table can be rebuilt at any moment from the folders alone.
 
 Selection (the study's sections 2.6, 3.2): highest overall r, rounded to
 `R_DECIMALS` as reported, ties broken by the lowest overall RMSE/SD, then by the
@@ -19,64 +19,37 @@ import math
 from pathlib import Path
 from typing import Any
 
-from gaitopt.evaluation import EvaluationConfig, evaluate
-from gaitopt.results import CHECKPOINT, write_text
+from gaitopt.evaluation import EvaluationConfig
+from gaitopt.runfolder import RunFolder, Status, write_text
 from gaitopt.sweep.config import RunSpec
-from gaitopt.trajectory import Trajectory
 
-__all__ = ["EVALUATION", "R_DECIMALS", "ensure_evaluation", "table_rows", "select",
-           "write_table", "format_table", "read_table"]
+__all__ = ["R_DECIMALS", "table_rows", "select", "write_table", "format_table", "read_table"]
 
-EVALUATION = "evaluation.json"
-EVALUATOR = 2  # scoring-rule version of a cached evaluation (2: heel strikes need min_swing_s)
 R_DECIMALS = 2
 RULE = ("highest overall r (rounded to 2 decimals), ties by lowest overall RMSE/SD, then "
         "lowest fitness; unscored or fallen runs last")
 
 
-def ensure_evaluation(folder: Path, config: EvaluationConfig) -> dict[str, Any]:
-    """The run's evaluation (curves left out), computed once and kept as evaluation.json.
-
-    The cache is used only if it was made with the same evaluation settings and the same
-    `EVALUATOR` version (bumped whenever the scoring rules change); otherwise the run is
-    scored again and the cache rewritten.
-    """
-    path = folder / EVALUATION
-    if path.is_file():
-        try:
-            d = json.loads(path.read_text())
-        except ValueError:
-            d = {}
-        if (isinstance(d, dict) and d.get("evaluator") == EVALUATOR
-                and d.get("config") == config.to_mapping()):
-            return d
-    traj = Trajectory.load(folder / "trajectory.npz")
-    d = {**evaluate(traj, config=config, world=0).to_dict(curves=False), "evaluator": EVALUATOR}
-    write_text(path, json.dumps(d, indent=1, allow_nan=False) + "\n")
-    return d
-
-
-def _status(folder: Path) -> tuple[str, int | None]:
-    if (folder / "summary.json").is_file():
-        return "done", None
-    if (folder / CHECKPOINT).is_file():
+def _status(folder: RunFolder) -> tuple[str, int | None]:
+    status = folder.status()
+    if status is Status.INTERRUPTED:
         from gaitopt.optimiser import LockstepCMA
-        return "interrupted", LockstepCMA.load(folder / CHECKPOINT).generation
-    return ("started" if folder.is_dir() else "pending"), None
+        return status.value, LockstepCMA.load(folder.checkpoint_file).generation
+    return status.value, None
 
 
 def _row(spec: RunSpec, folder: Path, criteria: list[str], cats: list[str],
          config: EvaluationConfig) -> dict[str, Any]:
     row: dict[str, Any] = {"run_id": spec.run_id, "kind": spec.kind, "form": spec.form}
     row.update({f"w_{c}": spec.weights.get(c, 0.0) for c in criteria})
-    status, gen = _status(folder)
+    status, gen = _status(RunFolder(folder))
     row.update({"status": status, "generations": gen, "fitness": None, "fell": None,
                 "speed_m_s": None, "scored": None, "overall_r": None, "overall_rmse_sd": None})
     row.update({f"{c}_{m}": None for c in cats for m in ("r", "rmse_sd")})
     if status != "done":
         return row
-    summary = json.loads((folder / "summary.json").read_text())
-    ev = ensure_evaluation(folder, config)
+    summary = RunFolder(folder).read_summary()
+    ev = RunFolder(folder).evaluation(config)
     speed = ev["speed_m_s"] if ev["speed_m_s"] is not None else summary["speed"]
     row.update({"generations": summary["generations"], "fitness": summary["fitness"],
                 "fell": summary["fell"], "speed_m_s": speed, "scored": ev["ok"],

@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import csv
-import json
 from pathlib import Path
 
 import matplotlib
@@ -13,6 +12,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
 from gaitopt.errors import DataError  # noqa: E402
+from gaitopt.runfolder import RunFolder  # noqa: E402
 from gaitopt.usdeid.model import JOINT_NAMES, MUSCLE_GROUPS  # noqa: E402
 from gaitopt.usdeid.reference import emg_on_off  # noqa: E402
 from gaitopt.usdeid.trends import speed_trends, trend_table, trends_figure  # noqa: E402
@@ -38,7 +38,7 @@ _LABELS = {"hip_r": "right (stance) hip", "knee_r": "right knee", "ankle_r": "ri
 
 def _load(result_dir: Path) -> tuple[dict, list[dict]]:
     try:
-        summary = json.loads((result_dir / "summary.json").read_text())
+        summary = RunFolder(result_dir).read_summary()
         runs = [dict(np.load(result_dir / f)) for f in summary["files"]]
     except (OSError, KeyError, ValueError) as exc:
         raise DataError(f"{result_dir}: summary.json: cannot read the USDEID result: {exc}; "

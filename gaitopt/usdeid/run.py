@@ -3,8 +3,6 @@
 from __future__ import annotations
 
 import dataclasses
-import datetime
-import json
 import os
 import platform
 import time
@@ -12,9 +10,9 @@ from collections.abc import Callable
 from pathlib import Path
 
 import numpy as np
-import yaml
 
 from gaitopt.errors import ScenarioError
+from gaitopt.runfolder import RunFolder
 from gaitopt.usdeid.model import JOINT_NAMES, MUSCLE_GROUPS, MUSCLE_NAMES, PlanarModel, load_model
 from gaitopt.usdeid.problem import Problem, node_interval
 from gaitopt.usdeid.reference import emg_on_off, mse_percent
@@ -35,15 +33,6 @@ def _versions() -> dict:
     return {"python": platform.python_version(), "numpy": np.__version__,
             "scipy": scipy.__version__, "mujoco": mujoco.__version__, "cma": cma.__version__,
             "casadi": casadi.__version__}
-
-
-def _new_folder(base: Path) -> Path:
-    stamp = datetime.datetime.now().strftime("%y%m%d.%H%M%S")
-    out, k = base / stamp, 1
-    while out.exists():  # never overwrite an existing run
-        out, k = base / f"{stamp}.{k}", k + 1
-    out.mkdir(parents=True)
-    return out
 
 
 def speed_metrics(problem: Problem, res: SolveResult, *, emg_threshold: float) -> dict:
@@ -193,8 +182,9 @@ def run(path: Path, *, overrides: list[str], out_dir: Path | None,
         log: Callable[[str], None]) -> dict:
     """Load, validate and solve a ``method: usdeid`` scenario; write and return the summary.
 
-    The folder (default ``results/<scenario stem>/<YYMMDD.HHMMSS>/``) holds ``scenario.yaml``
-    (resolved), ``overrides.yaml``, ``speed_<v>.npz`` per speed and ``summary.json``.
+    The run folder (`gaitopt.runfolder`; default ``results/<scenario stem>/<YYMMDD.HHMMSS>/``)
+    holds ``scenario.yaml`` (resolved), ``source.txt``, ``overrides.txt``, ``versions.json``,
+    ``speed_<v>.npz`` per speed and ``summary.json`` (``method: usdeid``).
     """
     path = Path(path)
     sc, resolved = load_scenario(path, overrides=overrides)
@@ -204,14 +194,16 @@ def run(path: Path, *, overrides: list[str], out_dir: Path | None,
         raise ScenarioError(f"{path}: model.path: file {sc.model.path!r} not found; "
                             "use models/planar7.xml")
     pm = load_model(model_path, fmax_source=sc.model.fmax, dependent=sc.model.dependent)
-    out = _new_folder(REPO_ROOT / "results" / path.stem) if out_dir is None else Path(out_dir)
-    if out_dir is not None:
-        if out.exists() and any(out.iterdir()):
-            raise ScenarioError(f"{path}: out_dir: {out} exists and is not empty; "
+    if out_dir is None:
+        rf = RunFolder.create(REPO_ROOT / "results", path.stem)
+    else:
+        rf = RunFolder(out_dir)
+        if rf.path.exists() and any(rf.path.iterdir()):
+            raise ScenarioError(f"{path}: out_dir: {rf.path} exists and is not empty; "
                                 "choose a new folder")
-        out.mkdir(parents=True, exist_ok=True)
-    (out / "scenario.yaml").write_text(yaml.safe_dump(resolved, sort_keys=False))
-    (out / "overrides.yaml").write_text(yaml.safe_dump(list(overrides)))
+        rf.path.mkdir(parents=True, exist_ok=True)
+    out = rf.path
+    rf.write_header(resolved, list(overrides), source=path)
     t0, cpu0 = time.perf_counter(), time.process_time()
     rows, files, start = [], [], None
     for speed in sc.speeds:
@@ -229,7 +221,7 @@ def run(path: Path, *, overrides: list[str], out_dir: Path | None,
         if sc.optimizer.continuation and row["feasible"]:
             start = (speed, res.x)
     summary = {
-        "method": "usdeid", "scenario": str(path), "name": sc.name, "out_dir": str(out),
+        "scenario": str(path), "name": sc.name, "out_dir": str(out),
         "model": str(sc.model.path), "body_mass_kg": pm.mass, "body_height_m": pm.height,
         "ssp_window_percent": [sc.validation.ssp_start_percent, sc.validation.ssp_end_percent],
         "run_seconds": round(time.perf_counter() - t0, 1),
@@ -237,5 +229,4 @@ def run(path: Path, *, overrides: list[str], out_dir: Path | None,
         "load_average": [round(x, 2) for x in os.getloadavg()], "versions": _versions(),
         "speeds": rows, "files": files,
     }
-    (out / "summary.json").write_text(json.dumps(summary, indent=2))
-    return summary
+    return rf.write_summary(summary, method="usdeid")
