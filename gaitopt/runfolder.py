@@ -5,7 +5,8 @@ a stage, a USDEID solve) holds::
 
     scenario.yaml    the resolved scenario (paths relative to this folder)
     source.txt       the scenario file it came from (relative to this folder)
-    overrides.txt    the overrides (paths relative to the source scenario's folder)
+    overrides.txt    the overrides (paths relative to the folder of the scenario they apply
+                     to: source.txt's, or this folder without one)
     versions.json    python, gaitopt, mujoco, cma, numpy
     checkpoint.json  the optimiser's state (data only: gaitopt.checkpoint)
     seeds/NNN/       history.csv and best.par per seed
@@ -146,16 +147,16 @@ def _absolute(path: str, base: Path) -> str:
     return path if Path(path).is_absolute() else str((base / path).resolve())
 
 
-def stored_overrides(overrides: list[str], scenario: Path | None) -> list[str]:
+def stored_overrides(overrides: list[str], scenario: Path) -> list[str]:
     """Overrides as stored: file paths relative to the folder of the scenario they apply to."""
-    base = Path(scenario).resolve().parent if scenario is not None else None
+    base = Path(scenario).resolve().parent
     return [_override(o, base) for o in overrides]
 
 
-def _override(o: str, base: Path | None) -> str:
+def _override(o: str, base: Path) -> str:
     """An override `key=value` with an absolute file path made relative to ``base``."""
     key, sep, val = o.partition("=")
-    if not sep or base is None:
+    if not sep:
         return o
     try:
         value = yaml.safe_load(val)
@@ -258,7 +259,7 @@ class RunFolder:
         self.write_scenario(mapping)
         if source is not None:
             write_text(self / self.SOURCE, _relative(Path(source).resolve(), self.path) + "\n")
-        stored = stored_overrides(overrides, source)
+        stored = stored_overrides(overrides, source or self.scenario_file)
         write_text(self / self.OVERRIDES, "".join(o + "\n" for o in stored))
         write_text(self / self.VERSIONS, json.dumps(versions(), indent=2) + "\n")
 

@@ -6,6 +6,7 @@ import subprocess
 import sys
 
 import pytest
+import yaml
 
 from gaitopt.cli import main
 from tests.conftest import SCENARIO, SHIPPED
@@ -33,8 +34,12 @@ def test_stages_chain_restarts_and_resume_is_identical(tmp_path):
     assert [st["folder"] for st in s["stages"]] == ["01_first", "02_second"]
     assert s["final_stage"] == "02_second" and s["generations"] == 3
     assert "[stage 2/2 second] gen" in r.stderr
+    # stored paths are relative: overrides to the scenario they apply to, scenario.yaml's
+    # to its own folder
     second = (tmp_path / "a" / "02_second" / "overrides.txt").read_text()
-    assert f"optimizer.init_file={(tmp_path / 'a' / '01_first' / 'best.par').resolve()}" in second
+    assert "optimizer.init_file=a/01_first/best.par\n" in second
+    saved = yaml.safe_load((tmp_path / "a" / "02_second" / "scenario.yaml").read_text())
+    assert saved["optimizer"]["init_file"] == "../01_first/best.par"
     assert (tmp_path / "a" / "best.par").read_text() == (
         tmp_path / "a" / "02_second" / "best.par").read_text()
     # interrupted inside stage 2, then resumed: the same result as the uninterrupted run

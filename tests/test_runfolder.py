@@ -1,0 +1,104 @@
+"""The run folder: its layout, its status, relative stored paths, and a moved folder."""
+
+import json
+import shutil
+import subprocess
+import sys
+
+import pytest
+import yaml
+
+from gaitopt.cli import main
+from gaitopt.errors import ResumeError
+from gaitopt.runfolder import RunFolder, Status
+from tests.conftest import ROOT, SCENARIO, SCONE_PAR, SHIPPED
+
+TINY = ["--seeds", "1", "--set", "simulation.duration=0.1", "--set", "optimizer.popsize=4",
+        "--quiet", "--json"]
+STAGED = f"""include: {SCENARIO}
+simulation: {{duration: 0.1}}
+optimizer: {{seeds: 1, popsize: 4, init_file: init.par, checkpoint_every: 1}}
+stages:
+  - {{name: first, generations: 2}}
+  - {{name: second, generations: 2, set: {{optimizer.sigma: 0.01}}}}
+"""
+
+
+def _json(capsys) -> dict:
+    return json.loads(capsys.readouterr().out.strip().splitlines()[-1])
+
+
+def _stored_text(folder):
+    names = (RunFolder.SCENARIO, RunFolder.SOURCE, RunFolder.OVERRIDES, "stages.json")
+    return "".join(p.read_text() for p in folder.rglob("*") if p.name in names)
+
+
+def test_status_follows_the_files(tmp_path):
+    f = RunFolder(tmp_path / "r")
+    assert f.status() is Status.PENDING
+    f.path.mkdir()
+    assert f.status() is Status.STARTED
+    f.checkpoint_file.write_text("{}")
+    assert f.status() is Status.INTERRUPTED
+    f.write_summary({"fitness": 1.0})
+    assert f.status() is Status.DONE and f.read_summary() == {"method": "reflex", "fitness": 1.0}
+    with pytest.raises(ResumeError, match="holds a finished run"):
+        RunFolder.open_new(f.path)
+
+
+def test_method_of_old_summaries_is_read_from_their_content(tmp_path):
+    assert RunFolder(SHIPPED).method() == "reflex"  # written before summaries named it
+    assert RunFolder(ROOT / "results" / "ssp2d_usdeid").method() == "usdeid"
+    (tmp_path / "summary.json").write_text('{"speeds": [], "files": []}')
+    assert RunFolder(tmp_path).method() == "usdeid"
+
+
+def test_moved_run_folders_resume_and_report(tmp_path, capsys):
+    src = tmp_path / "here"
+    src.mkdir()
+    shutil.copy(SCONE_PAR, src / "init.par")
+    (src / "staged.yaml").write_text(STAGED)
+    (src / "plain.yaml").write_text(f"include: {SCENARIO}\noptimizer: {{init_file: init.par}}\n")
+    assert main(["run", str(src / "plain.yaml"), "--generations", "2", *TINY,
+                 "--out", str(src / "runs" / "plain")]) == 0
+    capsys.readouterr()
+    assert main(["run", str(src / "staged.yaml"), "--out", str(src / "runs" / "staged"),
+                 "--quiet", "--json"]) == 0
+    staged = _json(capsys)
+    plain = src / "runs" / "plain"
+    stage2 = yaml.safe_load((src / "runs" / "staged" / "02_second" / "scenario.yaml").read_text())
+    assert stage2["optimizer"]["init_file"] == "../01_first/best.par"
+    assert yaml.safe_load((plain / "scenario.yaml").read_text())["optimizer"]["init_file"] == (
+        "../../init.par")
+    assert (plain / "source.txt").read_text() == "../../plain.yaml\n"
+    reference = tmp_path / "reference"
+    shutil.copytree(plain, reference)
+
+    away = tmp_path / "else" / "where"  # another depth: no stored path may be absolute
+    away.mkdir(parents=True)
+    for name in ("plain", "staged"):
+        shutil.move(src / "runs" / name, away / name)
+    shutil.rmtree(src)
+    for name in ("plain", "staged"):
+        assert str(tmp_path) not in _stored_text(away / name)
+
+    # the plain run continues from its checkpoint exactly as an unmoved copy does
+    assert main(["run", "--resume", str(away / "plain"), "--generations", "3", "--quiet",
+                 "--json"]) == 0
+    moved = _json(capsys)
+    assert main(["run", "--resume", str(reference), "--generations", "3", "--quiet",
+                 "--json"]) == 0
+    assert moved["generations"] == 3 and moved["fitness"] == _json(capsys)["fitness"]
+    assert main(["report", str(away / "plain"), "--no-video", "--quiet", "--json"]) == 0
+    assert (away / "plain" / "report" / "metrics.csv").is_file()
+
+    # the staged run redoes its last stage from the moved first stage's best.par
+    shutil.rmtree(away / "staged" / "02_second")
+    assert main(["run", "--resume", str(away / "staged"), "--quiet", "--json"]) == 0
+    again = _json(capsys)
+    assert again["fitness"] == staged["fitness"] and again["stages"] == staged["stages"]
+    # its saved scenario still finds the first stage's best.par (its init file)
+    r = subprocess.run([sys.executable, "-m", "gaitopt.cli", "simulate",
+                        str(away / "staged" / "02_second" / "scenario.yaml"), "--json"],
+                       capture_output=True, text=True, timeout=120)
+    assert r.returncode == 0, r.stderr
