@@ -93,9 +93,12 @@ def test_bad_stage_lists_are_one_line_errors(tmp_path, capsys, stages, message):
     (["sweep", "weights", "{s}", "--dry-run"],
      "a sweep run is a single stage; sweep a scenario without a stage list"),
 ])
-def test_staged_scenarios_are_refused_where_stages_cannot_run(tmp_path, capsys, argv, message):
+def test_staged_scenarios_are_refused_where_stages_cannot_run(tmp_path, capsys, monkeypatch,
+                                                             argv, message):
     (tmp_path / "staged.yaml").write_text(STAGED)
+    monkeypatch.chdir(tmp_path)  # the default results/<scenario>/<date> would be made here
     argv = [a.format(s=tmp_path / "staged.yaml") for a in argv]
     assert main(argv) == 2
     err = capsys.readouterr().err.strip()
     assert err.endswith(message) and len(err.splitlines()) == 1
+    assert [p.name for p in tmp_path.iterdir()] == ["staged.yaml"]  # refused before any folder
