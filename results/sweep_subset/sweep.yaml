@@ -1,6 +1,6 @@
-scenario: /work/main/scenarios/h1922_gait.yaml
+scenario: ../../scenarios/h1922_gait.yaml
 overrides:
-- optimizer.init_file="/work/main/results/sweep_subset/init/stage1_3s_best.par"
+- optimizer.init_file="../results/sweep_subset/init/stage1_3s_best.par"
 - optimizer.init_use_best=true
 - optimizer.seeds=2
 - optimizer.generations=16

@@ -285,7 +285,7 @@ optimizer:
   stop_window: 150
   min_progress: 1.0e-05
   checkpoint_every: 10
-  init_file: /work/main/scenarios/init/H1922GaitRS2Hfd5.par
+  init_file: ../../../scenarios/init/H1922GaitRS2Hfd5.par
 evaluation: {}
 stages:
 - name: short4s

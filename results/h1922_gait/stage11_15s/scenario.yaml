@@ -283,5 +283,5 @@ optimizer:
   min_progress: 1.0e-05
   checkpoint_every: 10
   init_use_best: true
-  init_file: /work/main/results/h1922_gait/stage9_10s/best.par
+  init_file: ../stage9_10s/best.par
 evaluation: {}

@@ -285,5 +285,5 @@ optimizer:
   stop_window: 40
   min_progress: 1.0e-05
   checkpoint_every: 10
-  init_file: /work/main/scenarios/init/H1922GaitRS2Hfd5.par
+  init_file: ../../../../scenarios/init/H1922GaitRS2Hfd5.par
 evaluation: {}

@@ -285,6 +285,6 @@ optimizer:
   stop_window: 150
   min_progress: 1.0e-05
   checkpoint_every: 10
-  init_file: /work/main/results/h1922_compliant/curriculum/01_short4s/best.par
+  init_file: ../01_short4s/best.par
   init_use_best: true
 evaluation: {}

@@ -279,7 +279,7 @@ optimizer:
   stop_window: 500
   min_progress: 1.0e-05
   checkpoint_every: 2
-  init_file: /work/main/results/sweep_subset/init/stage1_3s_best.par
+  init_file: ../../init/stage1_3s_best.par
   init_use_best: true
 evaluation:
   skip_cycles: 1
