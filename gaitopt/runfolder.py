@@ -20,12 +20,14 @@ still resumes and reports; `read_scenario` gives them back as absolute paths.
 
 from __future__ import annotations
 
+import copy
 import dataclasses
 import datetime
 import enum
 import json
 import os
 import platform
+from collections.abc import Callable
 from importlib import metadata
 from pathlib import Path
 from typing import TYPE_CHECKING, Any, ClassVar
@@ -116,9 +118,8 @@ def _is_path(key: tuple[str, ...], value: object) -> bool:
         key[1:] == ("reference_csv",) or len(key) == 3 and key[1] in ("sources", "sd_sources"))
 
 
-def _map_paths(d: dict, fn: Any) -> dict:
+def _map_paths(d: dict, fn: Callable[[str], str]) -> dict:
     """A copy of a scenario mapping with ``fn`` applied to every stored file path."""
-    import copy
     d = copy.deepcopy(d)
     for section in ("model", "optimizer", "evaluation"):
         node = d.get(section)
