@@ -206,13 +206,12 @@ def _refuse_on_resume(args: argparse.Namespace) -> None:
 
 
 def cmd_run(args: argparse.Namespace) -> int:
-    from gaitopt.methods import METHODS, RunOptions, scenario_method
+    from gaitopt.methods import RunOptions, result_method, scenario_method
     log = (lambda m: None) if args.quiet else _err
     if args.resume:
-        from gaitopt.run import resume_run
         _refuse_on_resume(args)
-        summary = resume_run(Path(args.resume), log=log, generations=args.generations)
-        method = METHODS["reflex"]  # only reflex runs checkpoint
+        method = result_method(Path(args.resume))
+        summary = method.resume(Path(args.resume), log=log, generations=args.generations)
     else:
         if not args.scenario:
             raise GaitoptError("gaitopt run: give a SCENARIO or --resume DIR")

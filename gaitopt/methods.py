@@ -11,7 +11,7 @@ import dataclasses
 from collections.abc import Callable, Sequence
 from pathlib import Path
 
-from gaitopt.errors import ScenarioError, did_you_mean
+from gaitopt.errors import ResumeError, ScenarioError, did_you_mean
 from gaitopt.runfolder import RunFolder
 
 __all__ = ["Method", "RunOptions", "METHODS", "DEFAULT", "scenario_method", "result_method",
@@ -41,12 +41,14 @@ class Method:
     """One method: how its scenarios run and its results are reported.
 
     run: (scenario file, options) -> summary.
+    resume: (run folder, log, generations) -> summary.
     report: (result folders, out_dir, log, video) -> {"files": [...], ...}.
     headline: summary -> the one line `gaitopt run` prints.
     """
 
     name: str
     run: Callable[[Path, RunOptions], dict]
+    resume: Callable[..., dict]
     report: Callable[..., dict]
     headline: Callable[[dict], str]
 
@@ -61,6 +63,12 @@ def _run_reflex(path: Path, opts: RunOptions) -> dict:
                                security=opts.security, log=opts.log)
     from gaitopt.run import run_scenario
     return run_scenario(path, overrides=overrides, out_dir=opts.out_dir, log=opts.log)
+
+
+def _resume_reflex(folder: Path, *, log: Callable[[str], None], generations: int | None
+                   ) -> dict:
+    from gaitopt.run import resume_run
+    return resume_run(folder, log=log, generations=generations)
 
 
 def _report_reflex(paths: list[Path], *, out_dir: Path, log: Callable[[str], None],
@@ -80,6 +88,12 @@ def _run_usdeid(path: Path, opts: RunOptions) -> dict:
     return run(path, overrides=list(opts.overrides), out_dir=opts.out_dir, log=opts.log)
 
 
+def _resume_usdeid(folder: Path, *, log: Callable[[str], None], generations: int | None
+                   ) -> dict:
+    raise ResumeError(f"{folder}: a USDEID result has no checkpoint (its solves do not "
+                      "resume); run its scenario again")
+
+
 def _report_usdeid(paths: list[Path], *, out_dir: Path, log: Callable[[str], None],
                    video: bool) -> dict:
     from gaitopt.usdeid.report import report
@@ -87,8 +101,8 @@ def _report_usdeid(paths: list[Path], *, out_dir: Path, log: Callable[[str], Non
 
 
 METHODS: dict[str, Method] = {
-    "reflex": Method("reflex", _run_reflex, _report_reflex, _headline_reflex),
-    "usdeid": Method("usdeid", _run_usdeid, _report_usdeid,
+    "reflex": Method("reflex", _run_reflex, _resume_reflex, _report_reflex, _headline_reflex),
+    "usdeid": Method("usdeid", _run_usdeid, _resume_usdeid, _report_usdeid,
                      lambda s: f"usdeid: results in {s['out_dir']}"),
 }
 

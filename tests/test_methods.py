@@ -1,6 +1,7 @@
 """The method registry: a scenario's `method:` and a result's summary.json choose it."""
 
 import json
+import shutil
 import subprocess
 import sys
 
@@ -41,6 +42,14 @@ def test_the_method_comes_from_the_scenario_and_the_result():
     assert str(e.value) == "s.yaml: method: unknown method 'usdied' (did you mean 'usdeid'?)"
     assert results_method([SHIPPED]) is METHODS["reflex"]
     assert results_method([ROOT / "results" / "ssp2d_usdeid"]) is METHODS["usdeid"]
+
+
+def test_a_usdeid_result_is_not_resumed(capsys, tmp_path):
+    shutil.copytree(ROOT / "results" / "ssp2d_usdeid", tmp_path / "u")
+    assert main(["run", "--resume", str(tmp_path / "u")]) == 2
+    assert capsys.readouterr().err.strip() == (
+        f"gaitopt: {tmp_path / 'u'}: a USDEID result has no checkpoint (its solves do not "
+        "resume); run its scenario again")
 
 
 def test_a_report_of_two_methods_is_refused(capsys, tmp_path):
