@@ -247,9 +247,12 @@ class RunFolder:
         return self.checkpoint_file.is_file()
 
     def status(self) -> Status:
+        """DONE, else INTERRUPTED where it (or a stage or Dask seed group inside) has a
+        checkpoint, else STARTED where the folder exists, else PENDING."""
         if self.is_finished():
             return Status.DONE
-        if self.has_checkpoint():
+        parts = (f"*/{self.CHECKPOINT}", f"groups/*/{self.CHECKPOINT}")  # stages, seed groups
+        if self.has_checkpoint() or any(p for g in parts for p in self.path.glob(g)):
             return Status.INTERRUPTED
         return Status.STARTED if self.path.is_dir() else Status.PENDING
 

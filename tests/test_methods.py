@@ -45,7 +45,8 @@ def test_the_method_comes_from_the_scenario_and_the_result():
 
 
 def test_a_usdeid_result_is_not_resumed(capsys, tmp_path):
-    shutil.copytree(ROOT / "results" / "ssp2d_usdeid", tmp_path / "u")
+    (tmp_path / "u").mkdir()
+    shutil.copy(ROOT / "results" / "ssp2d_usdeid" / "summary.json", tmp_path / "u")
     assert main(["run", "--resume", str(tmp_path / "u")]) == 2
     assert capsys.readouterr().err.strip() == (
         f"gaitopt: {tmp_path / 'u'}: a USDEID result has no checkpoint (its solves do not "

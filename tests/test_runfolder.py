@@ -38,6 +38,9 @@ def test_status_follows_the_files(tmp_path):
     assert f.status() is Status.PENDING
     f.path.mkdir()
     assert f.status() is Status.STARTED
+    (f / "01_first").mkdir()
+    (f / "01_first" / RunFolder.CHECKPOINT).write_text("{}")  # a stage's
+    assert f.status() is Status.INTERRUPTED
     f.checkpoint_file.write_text("{}")
     assert f.status() is Status.INTERRUPTED
     f.write_summary({"fitness": 1.0})
