@@ -32,7 +32,7 @@ RULE = ("highest overall r (rounded to 2 decimals), ties by lowest overall RMSE/
 
 def _status(folder: RunFolder) -> tuple[str, int | None]:
     status = folder.status()
-    if status is Status.INTERRUPTED:
+    if status is Status.INTERRUPTED and folder.has_checkpoint():
         from gaitopt.optimiser import LockstepCMA
         return status.value, LockstepCMA.load(folder.checkpoint_file).generation
     return status.value, None
