@@ -463,7 +463,7 @@ def main(argv: list[str] | None = None) -> int:
     try:
         if args.command == "run" and args.scenario and not args.resume:
             from gaitopt import usdeid
-            from gaitopt.scenario import load_mapping
+            from gaitopt.config import load_mapping
             if usdeid.is_usdeid(load_mapping(args.scenario)):
                 log = (lambda m: None) if args.quiet else _err
                 res = usdeid.run(Path(args.scenario), overrides=list(args.set or []),

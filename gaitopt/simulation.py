@@ -21,6 +21,7 @@ import mujoco
 import mujoco.batch
 import numpy as np
 
+from gaitopt.config import check, setting
 from gaitopt.errors import GaitoptError, ScenarioError
 from gaitopt.model import Model
 from gaitopt.recorder import Recorder
@@ -38,46 +39,40 @@ _VEL = mujoco.mjtStage.mjSTAGE_VEL.value
 _ACC = mujoco.mjtStage.mjSTAGE_ACC.value
 
 
+_TINY = 1e-12  # "above zero" as a closed bound
+
+
 @dataclasses.dataclass(frozen=True)
 class SimConfig:
-    """Simulation settings (scenario section `simulation`)."""
+    """Simulation settings (scenario section `simulation`), checked when made: the
+    ranges below, and that the rates fit the timestep when `timestep` is set (the
+    scenario loader checks the H1922 model's own timestep; `build_problem` any other)."""
 
-    duration: float = 10.0  # simulated time [s]
-    control_rate: float = 200.0  # controller calls per second [Hz]
-    record_rate: float = 200.0  # recorded samples per second; divides control_rate
-    fall_fraction: float = 0.85  # fallen when COM height < this x initial COM height
-    initial_load: float = 1.0  # ground reaction at the start, in body weights
-    nthread: int = 0  # engine threads; 0: all cores
+    duration: float = setting(10.0, lo=_TINY, hi=1e5)  # simulated time [s]
+    control_rate: float = setting(200.0, lo=_TINY, hi=1e6)  # controller calls per second [Hz]
+    record_rate: float = setting(200.0, lo=_TINY, hi=1e6)  # samples per second; divides the above
+    # fallen when COM height < this x initial COM height
+    fall_fraction: float = setting(0.85, lo=0.0, hi=1.0)
+    initial_load: float = setting(1.0, lo=0.0, hi=10.0)  # ground reaction at the start [BW]
+    nthread: int = setting(0, lo=0, hi=4096)  # engine threads; 0: all cores
     # split the worlds into one lockstep group per thread, each its own batch and
     # controller, run side by side (world_groups); False: one batch on a thread pool
-    overlap: bool = True
+    overlap: bool = setting(True)
     # Engine settings over the model's own (None keeps them; docs/performance.md has the
     # cost/error table behind the choices): Newton solver tolerance and iterations,
     # integrator (euler | implicit | implicitfast), friction cone (pyramidal | elliptic)
     # and timestep [s], which must divide the control step.
-    solver_tolerance: float | None = None
-    solver_iterations: int | None = None
-    integrator: str | None = None
-    cone: str | None = None
-    timestep: float | None = None
+    solver_tolerance: float | None = setting(None, gt=0, what="a number > 0")
+    solver_iterations: int | None = setting(None, lo=1, what="an integer >= 1")
+    integrator: str | None = setting(None, choices=_INTEGRATORS, what=", ".join(_INTEGRATORS))
+    cone: str | None = setting(None, choices=_CONES, what=", ".join(_CONES))
+    timestep: float | None = setting(None, gt=0, what="a number > 0 [s]")
 
     def __post_init__(self) -> None:
-        for key, ok, want in (
-                ("solver_tolerance", self.solver_tolerance is None or (
-                    isinstance(self.solver_tolerance, int | float) and self.solver_tolerance > 0),
-                 "a number > 0"),
-                ("solver_iterations", self.solver_iterations is None or (
-                    isinstance(self.solver_iterations, int)
-                    and not isinstance(self.solver_iterations, bool)
-                    and self.solver_iterations >= 1), "an integer >= 1"),
-                ("integrator", self.integrator in (None, *_INTEGRATORS), ", ".join(_INTEGRATORS)),
-                ("cone", self.cone in (None, *_CONES), ", ".join(_CONES)),
-                ("timestep", self.timestep is None or (
-                    isinstance(self.timestep, int | float) and self.timestep > 0),
-                 "a number > 0 [s]")):
-            if not ok:
-                raise ScenarioError(f"simulation.{key}: expected {want}, "
-                                    f"got {getattr(self, key)!r}")
+        check(self, "simulation", name_types=True)
+        self.record_every()
+        if self.timestep is not None:
+            self.substeps(self.timestep)
 
     def engine_model(self, mj: mujoco.MjModel) -> mujoco.MjModel:
         """`mj` with these engine settings (a copy), or `mj` itself if none is set."""
@@ -101,14 +96,14 @@ class SimConfig:
     def substeps(self, timestep: float) -> int:
         n = round(1.0 / (self.control_rate * timestep))
         if n < 1 or abs(n * timestep * self.control_rate - 1.0) > 1e-9:
-            raise GaitoptError(f"simulation.control_rate: {self.control_rate} Hz is not a "
+            raise ScenarioError(f"simulation.control_rate: {self.control_rate} Hz is not a "
                                f"whole number of {timestep * 1000:g} ms timesteps")
         return n
 
     def record_every(self) -> int:
         n = round(self.control_rate / self.record_rate)
         if n < 1 or abs(n * self.record_rate - self.control_rate) > 1e-9:
-            raise GaitoptError(f"simulation.record_rate: {self.record_rate} Hz must divide "
+            raise ScenarioError(f"simulation.record_rate: {self.record_rate} Hz must divide "
                                f"control_rate {self.control_rate} Hz")
         return n
 

@@ -108,7 +108,8 @@ def _folder(run: Path, i: int, st: Stage) -> Path:
 
 def _stage_scenarios(mapping: dict, source: Path, stages: tuple[Stage, ...]) -> list:
     """Every stage's validated scenario (without its init file), before anything runs."""
-    from gaitopt.scenario import apply_overrides, scenario_from_mapping
+    from gaitopt.config import apply_overrides
+    from gaitopt.scenario import scenario_from_mapping
     base = {k: v for k, v in mapping.items() if k != "stages"}
     out = []
     for i, st in enumerate(stages):
@@ -167,7 +168,8 @@ def _continue(folder: Path, mapping: dict, source: Path, stages: tuple[Stage, ..
               log: Callable[[str], None]) -> dict:
     from gaitopt.results import CHECKPOINT, write_text
     from gaitopt.run import resume_run, run_loaded
-    from gaitopt.scenario import apply_overrides, scenario_from_mapping
+    from gaitopt.config import apply_overrides
+    from gaitopt.scenario import scenario_from_mapping
     _stage_scenarios(mapping, source, stages)
     base = {k: v for k, v in mapping.items() if k != "stages"}
     names = [s.name for s in stages]

@@ -10,7 +10,8 @@ import pytest
 from gaitopt.errors import ScenarioError
 from gaitopt.params import parse_param, read_par, write_par
 from gaitopt.problem import build_problem
-from gaitopt.scenario import load_mapping, load_scenario
+from gaitopt.config import load_mapping
+from gaitopt.scenario import load_scenario
 from tests.conftest import SCENARIO, SCONE_PAR, SHIPPED
 
 

@@ -97,10 +97,29 @@ def test_recording_rate_and_shapes(model):
 def test_bad_rates_are_reported():
     with pytest.raises(GaitoptError, match=r"^simulation.control_rate: 300.0 Hz is not a whole "
                                            r"number of 2.5 ms timesteps$"):
-        SimConfig(control_rate=300.0).substeps(0.0025)
+        SimConfig(control_rate=300.0, record_rate=100.0).substeps(0.0025)
     with pytest.raises(GaitoptError, match=r"^simulation.record_rate: 70.0 Hz must divide "
                                            r"control_rate 200.0 Hz$"):
-        SimConfig(record_rate=70.0).record_every()
+        SimConfig(record_rate=70.0)
+
+
+@pytest.mark.parametrize("overrides, message", [
+    (["simulation.record_rate=70"], "simulation.record_rate: 70.0 Hz must divide control_rate "
+     "200.0 Hz"),
+    (["simulation.control_rate=300", "simulation.record_rate=100"],
+     "simulation.control_rate: 300.0 Hz is not a whole number of 2.5 ms timesteps"),
+    (["simulation.timestep=0.003"],
+     "simulation.control_rate: 200.0 Hz is not a whole number of 3 ms timesteps"),
+])
+def test_bad_rates_fail_when_the_scenario_loads(overrides, message):
+    """Rates are checked against the timestep (the model's or `simulation.timestep`) by
+    the loader, before any model is compiled, and the error names the file."""
+    from gaitopt.errors import ScenarioError
+    from gaitopt.scenario import load_scenario
+    from tests.conftest import SCENARIO
+    with pytest.raises(ScenarioError) as e:
+        load_scenario(SCENARIO, overrides)
+    assert str(e.value) == f"{SCENARIO}: {message}"
 
 
 def test_selected_channels_match_a_full_recording(model):

@@ -30,7 +30,8 @@ import yaml
 
 from gaitopt.errors import Interrupted, ScenarioError
 from gaitopt.results import write_text
-from gaitopt.scenario import Scenario, apply_overrides, load_mapping, scenario_from_mapping
+from gaitopt.config import apply_overrides, load_mapping
+from gaitopt.scenario import Scenario, scenario_from_mapping
 from gaitopt.sweep.config import (
     RunSpec,
     SweepConfig,
