@@ -26,7 +26,7 @@ import yaml
 
 from gaitopt.errors import ScenarioError, did_you_mean, is_file
 
-__all__ = ["setting", "build", "values", "check", "at", "number", "flag", "merge",
+__all__ = ["setting", "build", "values", "check", "at", "split_at", "number", "flag", "merge",
            "load_mapping", "load_yaml", "apply_overrides", "check_finite"]
 
 # Words for "expected <what>" when a field's metadata gives no `what`.
@@ -68,6 +68,16 @@ def at(where: str, key: str) -> str:
     ('walk.yaml: optimizer.sigma', 'init.config.seeds')
     """
     return f"{where}: {key}" if where else key
+
+
+def split_at(where: str) -> dict[str, str]:
+    """`build`'s where and key from a section's location, for `from_mapping(d, where=...)`.
+
+    >>> split_at("walk.yaml: optimizer"), split_at("init.config")
+    ({'where': 'walk.yaml', 'key': 'optimizer'}, {'where': '', 'key': 'init.config'})
+    """
+    file, sep, key = where.rpartition(": ")
+    return {"where": file, "key": key} if sep else {"where": "", "key": where}
 
 
 def _join(key: str, name: str) -> str:

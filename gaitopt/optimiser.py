@@ -25,7 +25,8 @@ from cma.logger import CMADataLogger
 from cma.utilities.utils import ElapsedWCTime
 
 from gaitopt import checkpoint as ckpt
-from gaitopt.errors import ResumeError, ScenarioError, did_you_mean
+from gaitopt.config import build, check, setting, split_at
+from gaitopt.errors import ResumeError, ScenarioError
 
 __all__ = ["OptimizerConfig", "StopReason", "GenerationLog", "LockstepCMA", "Evaluate"]
 
@@ -38,54 +39,35 @@ MAX_SEEDS = 100_000
 
 @dataclasses.dataclass(frozen=True)
 class OptimizerConfig:
-    """Scenario section `optimizer`."""
+    """Scenario section `optimizer` (built by gaitopt.config)."""
 
-    seeds: int = 30
-    first_seed: int = 1  # seeds are first_seed, first_seed + 1, ...
-    generations: int = 2000
+    seeds: int = setting(30, lo=1)
+    first_seed: int = setting(1, lo=0, what=">= 0")  # seeds are first_seed, first_seed + 1, ...
+    generations: int = setting(2000, lo=1)
     popsize: int = 0  # 0: 4 + floor(3 ln P)
     sigma: float = 1.0  # multiplies the per-parameter std
     init_file: str = ""  # a SCONE .par: means (and stds) for the parameters
     init_use_best: bool = False  # use the .par's best column instead of its mean
-    init_std: str = "scenario"  # 'scenario': keep scenario stds; 'par': .par std x factor
-    init_std_factor: float = 1.0
-    stop_window: int = 500  # generations over which progress is measured
-    min_progress: float = 1e-5  # stop when relative improvement per generation is below
-    checkpoint_every: int = 10  # generations
+    # 'scenario': keep scenario stds; 'par': .par std x factor
+    init_std: str = setting("scenario", choices=("scenario", "par"), what="'scenario' or 'par'")
+    init_std_factor: float = setting(1.0, gt=0, what="> 0")
+    stop_window: int = setting(500, lo=1)  # generations over which progress is measured
+    # stop when relative improvement per generation is below
+    min_progress: float = setting(1e-5, lo=0, what=">= 0")
+    checkpoint_every: int = setting(10, lo=1)  # generations
+
+    def __post_init__(self) -> None:
+        check(self, "optimizer", name_types=True)
+        if self.popsize < 0 or self.sigma <= 0:
+            raise ScenarioError("optimizer: popsize must be >= 0 and sigma > 0")
+        for k, ok, want in (("popsize", self.popsize != 1, "0 (automatic) or >= 2"),
+                            ("seeds", self.seeds <= MAX_SEEDS, f"<= {MAX_SEEDS}")):
+            if not ok:
+                raise ScenarioError(f"optimizer.{k}: expected {want}, got {getattr(self, k)!r}")
 
     @classmethod
     def from_mapping(cls, d: dict, *, where: str) -> OptimizerConfig:
-        fields = {f.name: f for f in dataclasses.fields(cls)}
-        for k, v in d.items():
-            if k not in fields:
-                raise ScenarioError(f"{where}.{k}: unknown key{did_you_mean(k, list(fields))}")
-            t = type(fields[k].default)
-            ok = isinstance(v, str) if t is str else (
-                isinstance(v, int) and not isinstance(v, bool) if t is int
-                else isinstance(v, int | float) and not isinstance(v, bool) if t is float
-                else isinstance(v, bool))
-            if not ok:
-                raise ScenarioError(f"{where}.{k}: expected {t.__name__}, got {v!r}")
-            if t is float and not math.isfinite(v):
-                raise ScenarioError(f"{where}.{k}: expected a finite number, got {v!r}")
-        c = cls(**{k: (float(v) if type(fields[k].default) is float else v) for k, v in d.items()})
-        for k in ("seeds", "generations", "checkpoint_every", "stop_window"):
-            if getattr(c, k) < 1:
-                raise ScenarioError(f"{where}.{k}: expected a positive integer, "
-                                    f"got {getattr(c, k)}")
-        if c.popsize < 0 or c.sigma <= 0:
-            raise ScenarioError(f"{where}: popsize must be >= 0 and sigma > 0")
-        for k, ok, want in (("popsize", c.popsize != 1, "0 (automatic) or >= 2"),
-                            ("first_seed", c.first_seed >= 0, ">= 0"),
-                            ("init_std_factor", c.init_std_factor > 0, "> 0"),
-                            ("min_progress", c.min_progress >= 0, ">= 0"),
-                            ("seeds", c.seeds <= MAX_SEEDS, f"<= {MAX_SEEDS}")):
-            if not ok:
-                raise ScenarioError(f"{where}.{k}: expected {want}, got {getattr(c, k)!r}")
-        if c.init_std not in ("scenario", "par"):
-            raise ScenarioError(f"{where}.init_std: expected 'scenario' or 'par', "
-                                f"got {c.init_std!r}")
-        return c
+        return build(cls, d, **split_at(where), name_types=True)
 
     def lam(self, nparam: int) -> int:
         return self.popsize or 4 + int(math.floor(3 * math.log(nparam)))

@@ -166,9 +166,9 @@ def _header(folder: Path) -> tuple[dict, Path]:
 
 def _continue(folder: Path, mapping: dict, source: Path, stages: tuple[Stage, ...],
               log: Callable[[str], None]) -> dict:
+    from gaitopt.config import apply_overrides
     from gaitopt.results import CHECKPOINT, write_text
     from gaitopt.run import resume_run, run_loaded
-    from gaitopt.config import apply_overrides
     from gaitopt.scenario import scenario_from_mapping
     _stage_scenarios(mapping, source, stages)
     base = {k: v for k, v in mapping.items() if k != "stages"}

@@ -28,9 +28,9 @@ from typing import Any
 
 import yaml
 
+from gaitopt.config import apply_overrides, load_mapping
 from gaitopt.errors import Interrupted, ScenarioError
 from gaitopt.results import write_text
-from gaitopt.config import apply_overrides, load_mapping
 from gaitopt.scenario import Scenario, scenario_from_mapping
 from gaitopt.sweep.config import (
     RunSpec,
