@@ -11,24 +11,47 @@ from __future__ import annotations
 import dataclasses
 import itertools
 import json
-import math
 from pathlib import Path
 from typing import Any
 
-import yaml
-
-from gaitopt.errors import ScenarioError, did_you_mean, is_file
+from gaitopt.config import MSG_EXPECTED, at, load_yaml, setting, values
+from gaitopt.errors import ScenarioError, did_you_mean
 from gaitopt.objectives import CRITERIA
 
 __all__ = ["SweepConfig", "RunSpec", "load_sweep_config", "sweep_config_from_mapping",
            "enumerate_runs", "run_id", "KINDS"]
 
 KINDS = ("single", "combination", "tracking")
-MSG_UNKNOWN_KEY = "{where}: {key}: unknown key{hint}"
-MSG_EXPECTED = "{where}: {key}: expected {what}, got {value!r}"
-MSG_CRITERION = "{where}: {key}: unknown criterion '{name}'{hint}"
-MSG_DUPLICATE = "{where}: {key}: '{name}' is listed twice"
+MSG_CRITERION = "{at}: unknown criterion '{name}'{hint}"
+MSG_DUPLICATE = "{at}: '{name}' is listed twice"
 PATH_KEYS = ("optimizer.init_file", "evaluation.reference_csv", "model")
+
+
+def _file_name(v: object, where: str) -> str:
+    if not isinstance(v, str) or not v:
+        raise ScenarioError(MSG_EXPECTED.format(at=where, what="a file name", value=v))
+    return v
+
+
+def _criterion(name: object, where: str) -> str:
+    if not isinstance(name, str) or name not in CRITERIA or name == "ExpTrack":
+        choices = [c for c in CRITERIA if c != "ExpTrack"]
+        raise ScenarioError(MSG_CRITERION.format(at=where, name=name,
+                                                 hint=did_you_mean(str(name), choices)))
+    return name
+
+
+def _criteria(v: object, where: str) -> tuple[str, ...]:
+    if not isinstance(v, list) or not v:
+        raise ScenarioError(MSG_EXPECTED.format(at=where, what="a non-empty list", value=v))
+    return tuple(_criterion(c, f"{where}[{i}]") for i, c in enumerate(v))
+
+
+def _set(v: object, where: str) -> tuple[tuple[str, Any], ...]:
+    if not isinstance(v, dict):
+        raise ScenarioError(MSG_EXPECTED.format(at=where, value=v,
+                                                what="a mapping of dotted scenario keys to values"))
+    return tuple((str(k), x) for k, x in v.items())
 
 
 @dataclasses.dataclass(frozen=True)
@@ -46,15 +69,15 @@ class SweepConfig:
       max_parallel_runs: runs whose candidates share one simulation batch.
     """
 
-    scenario: str = "h1922_gait.yaml"
-    base: str = "CoT"
-    base_weight: float = 1.0
-    criteria: tuple[str, ...] = ("MusAct", "HeadStab", "FGImpact")
-    weights: tuple[float, ...] = (0.1, 0.25, 1.0, 1.5, 5.0)
+    scenario: str = setting("h1922_gait.yaml", parse=_file_name)
+    base: str = setting("CoT", parse=_criterion)
+    base_weight: float = setting(1.0, gt=0, what="a number > 0")
+    criteria: tuple[str, ...] = setting(("MusAct", "HeadStab", "FGImpact"), parse=_criteria)
+    weights: tuple[float, ...] = setting((0.1, 0.25, 1.0, 1.5, 5.0), gt=0, what="a number > 0")
     single_criteria: bool = True
     exptrack: bool = True
-    set: tuple[tuple[str, Any], ...] = ()
-    max_parallel_runs: int = 4
+    set: tuple[tuple[str, Any], ...] = setting((), parse=_set)
+    max_parallel_runs: int = setting(4, lo=1)
 
     def overrides(self) -> list[str]:
         """``set`` as `key=value` overrides (values as JSON, which YAML reads back)."""
@@ -111,88 +134,24 @@ def enumerate_runs(config: SweepConfig) -> list[RunSpec]:
     return runs
 
 
-def _criterion(name: object, where: str, key: str) -> str:
-    if not isinstance(name, str) or name not in CRITERIA or name == "ExpTrack":
-        choices = [c for c in CRITERIA if c != "ExpTrack"]
-        raise ScenarioError(MSG_CRITERION.format(where=where, key=key, name=name,
-                                                 hint=did_you_mean(str(name), choices)))
-    return name
-
-
-def _number(v: object, where: str, key: str, *, positive: bool = True) -> float:
-    if isinstance(v, bool) or not isinstance(v, int | float) or not math.isfinite(v) or (
-            positive and v <= 0):
-        raise ScenarioError(MSG_EXPECTED.format(where=where, key=key, value=v,
-                                                what="a number > 0" if positive else "a number"))
-    return float(v)
-
-
-def _flag(v: object, where: str, key: str) -> bool:
-    if not isinstance(v, bool):
-        raise ScenarioError(MSG_EXPECTED.format(where=where, key=key, what="true or false",
-                                                value=v))
-    return v
-
-
-def _set(v: object, where: str, base_dir: Path) -> tuple[tuple[str, Any], ...]:
-    if not isinstance(v, dict):
-        raise ScenarioError(MSG_EXPECTED.format(where=where, key="set", value=v,
-                                                what="a mapping of dotted scenario keys to values"))
-    out = []
-    for k, x in v.items():
-        if k in PATH_KEYS and isinstance(x, str) and x and not (k == "model" and x == "h1922"):
-            x = str((base_dir / x).resolve())  # relative to the sweep file
-        out.append((str(k), x))
-    return tuple(out)
-
-
-def _list(v: object, where: str, key: str) -> list:
-    if not isinstance(v, list) or not v:
-        raise ScenarioError(MSG_EXPECTED.format(where=where, key=key, what="a non-empty list",
-                                                value=v))
-    return v
-
-
 def sweep_config_from_mapping(d: dict, *, where: str, base_dir: Path) -> SweepConfig:
     """Validate a sweep mapping; ``where`` names it in errors, paths are relative to base_dir."""
     if not isinstance(d, dict):
         raise ScenarioError(f"{where}: expected a mapping, got {type(d).__name__}")
-    fields = [f.name for f in dataclasses.fields(SweepConfig)]
-    kw: dict[str, Any] = {}
-    for k, v in d.items():
-        if k not in fields:
-            raise ScenarioError(MSG_UNKNOWN_KEY.format(where=where, key=k,
-                                                       hint=did_you_mean(str(k), fields)))
-        if k == "scenario":
-            if not isinstance(v, str) or not v:
-                raise ScenarioError(MSG_EXPECTED.format(where=where, key=k, what="a file name",
-                                                        value=v))
-            kw[k] = str((base_dir / v).resolve())
-        elif k == "base":
-            kw[k] = _criterion(v, where, k)
-        elif k == "criteria":
-            kw[k] = tuple(_criterion(c, where, f"{k}[{i}]")
-                          for i, c in enumerate(_list(v, where, k)))
-        elif k == "weights":
-            kw[k] = tuple(_number(w, where, f"{k}[{i}]") for i, w in enumerate(_list(v, where, k)))
-        elif k == "base_weight":
-            kw[k] = _number(v, where, k)
-        elif k in ("single_criteria", "exptrack"):
-            kw[k] = _flag(v, where, k)
-        elif k == "set":
-            kw[k] = _set(v, where, base_dir)
-        elif k == "max_parallel_runs":
-            if isinstance(v, bool) or not isinstance(v, int) or v < 1:
-                raise ScenarioError(MSG_EXPECTED.format(where=where, key=k, value=v,
-                                                        what="a positive integer"))
-            kw[k] = v
+    kw = values(SweepConfig, d, where=where)
+    if "scenario" in kw:
+        kw["scenario"] = str((base_dir / kw["scenario"]).resolve())
+    kw["set"] = tuple((k, str((base_dir / x).resolve())
+                       if k in PATH_KEYS and isinstance(x, str) and x
+                       and not (k == "model" and x == "h1922") else x)  # relative to the file
+                      for k, x in kw.get("set", ()))
     cfg = SweepConfig(**kw)
     if "scenario" not in kw:
         cfg = dataclasses.replace(cfg, scenario=str((base_dir / cfg.scenario).resolve()))
     for key, seq in (("criteria", cfg.criteria), ("weights", cfg.weights)):
         dup = [x for i, x in enumerate(seq) if x in seq[:i]]
         if dup:
-            raise ScenarioError(MSG_DUPLICATE.format(where=where, key=key, name=dup[0]))
+            raise ScenarioError(MSG_DUPLICATE.format(at=at(where, key), name=dup[0]))
     if cfg.base in cfg.criteria:
         raise ScenarioError(f"{where}: criteria: '{cfg.base}' is the base criterion; "
                             "list only the additional ones")
@@ -200,19 +159,10 @@ def sweep_config_from_mapping(d: dict, *, where: str, base_dir: Path) -> SweepCo
 
 
 def load_sweep_config(path: str | Path | None) -> SweepConfig:
-    """Read a sweep YAML; ``None`` gives the study's defaults (scenario h1922_gait.yaml)."""
+    """Read a sweep YAML; ``None`` gives the study's defaults, with the scenario
+    ``scenarios/h1922_gait.yaml`` of the working directory (a checkout's root)."""
     if path is None:
-        scenarios = Path(__file__).resolve().parents[2] / "scenarios"
-        return sweep_config_from_mapping({}, where="<default sweep>", base_dir=scenarios)
+        return sweep_config_from_mapping({}, where="<default sweep>", base_dir=Path("scenarios"))
     path = Path(path)
-    if not is_file(path):
-        raise ScenarioError(f"{path}: sweep config not found")
-    try:
-        d = yaml.safe_load(path.read_text()) or {}
-    except yaml.YAMLError as e:
-        mark = getattr(e, "problem_mark", None)
-        at = f" at line {mark.line + 1}" if mark else ""
-        raise ScenarioError(f"{path}: malformed YAML{at}: {getattr(e, 'problem', e)}") from None
-    except (UnicodeDecodeError, RecursionError):
-        raise ScenarioError(f"{path}: not a readable YAML text file") from None
+    d = load_yaml(path, "sweep config") or {}
     return sweep_config_from_mapping(d, where=str(path), base_dir=path.parent)
