@@ -27,6 +27,7 @@ import dataclasses
 
 import numpy as np
 
+from gaitopt.config import setting
 from gaitopt.simulation import Controller
 from gaitopt.trajectory import Observation
 
@@ -49,11 +50,11 @@ class NoiseSpec:
       draws: simulations per candidate (>= 1).
     """
 
-    motor: float = 0.0
-    motor_base: float = 0.0
-    initial: float = 0.0
-    seed: int = 0
-    draws: int = 1
+    motor: float = setting(0.0, lo=0, what="a number >= 0")
+    motor_base: float = setting(0.0, lo=0, what="a number >= 0")
+    initial: float = setting(0.0, lo=0, what="a number >= 0")
+    seed: int = setting(0, lo=0, what="an integer >= 0")
+    draws: int = 1  # objective.draws, not a key of `noise:`
 
     @property
     def active(self) -> bool:

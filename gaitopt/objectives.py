@@ -25,6 +25,7 @@ from importlib import resources
 
 import numpy as np
 
+from gaitopt.config import build, setting, split_at, values
 from gaitopt.errors import ScenarioError, did_you_mean
 from gaitopt.evaluation import EvaluationConfig, exptrack_cost
 from gaitopt.model import Model, active_force, fibre_force_length
@@ -48,61 +49,16 @@ def default_normalisation() -> dict[str, float]:
     return {r[0]: float(r[1]) for r in rows}
 
 
-@dataclasses.dataclass(frozen=True)
-class ObjectiveConfig:
-    """Scenario section `objective`: weights of the criteria and the penalties."""
-
-    weights: dict[str, float] = dataclasses.field(default_factory=lambda: {"CoT": 1.0})
-    normalisation: dict[str, float] = dataclasses.field(default_factory=default_normalisation)
-    fall_penalty: float = 100.0  # x fraction of the duration missed by a fall
-    min_speed: float = 0.75  # m/s
-    speed_penalty: float = 100.0  # x relative shortfall below min_speed
-    ankle_limit: float = 60.0  # deg, |ankle_angle| beyond this is penalised
-    ankle_penalty: float = 0.1  # x time-mean of the squared excess [deg^2] (SCONE DofKnee1)
-    failure_fitness: float = 1000.0  # a diverged simulation
-    min_distance: float = 1.0  # m
-    slow_twitch_ratio: float = 0.5
-    draws: int = 1  # simulations per candidate, each with its own noise (gaitopt.noise)
-    aggregate: str = "mean"  # of the draws' fitness: mean | worst | quantile
-    quantile: float = 0.75  # the quantile of `aggregate: quantile`
-    noise: NoiseSpec = NoiseSpec()  # `noise: {motor, motor_base, initial, seed}`
-
-    @classmethod
-    def from_mapping(cls, d: dict, *, where: str) -> ObjectiveConfig:
-        fields = {f.name for f in dataclasses.fields(cls)}
-        kw = {}
-        for k, v in d.items():
-            if k not in fields:
-                raise ScenarioError(f"{where}.{k}: unknown key{did_you_mean(k, sorted(fields))}")
-            if k in ("weights", "normalisation"):
-                if not isinstance(v, dict):
-                    raise ScenarioError(f"{where}.{k}: expected a mapping of criterion to number")
-                for c, w in v.items():
-                    if c not in CRITERIA:
-                        raise ScenarioError(f"{where}.{k}.{c}: unknown criterion"
-                                            f"{did_you_mean(str(c), CRITERIA)}")
-                    if isinstance(w, bool) or not isinstance(w, int | float) or w < 0:
-                        raise ScenarioError(f"{where}.{k}.{c}: expected a number >= 0, got {w!r}")
-                v = {c: float(w) for c, w in v.items()}
-                if k == "normalisation":
-                    v = {**default_normalisation(), **v}
-            elif k in _DRAW_KEYS:
-                v = _DRAW_KEYS[k](v, f"{where}.{k}")
-            elif isinstance(v, bool) or not isinstance(v, int | float):
-                raise ScenarioError(f"{where}.{k}: expected a number, got {v!r}")
-            kw[k] = v
-        out = cls(**kw)
-        out = dataclasses.replace(out, noise=dataclasses.replace(out.noise, draws=out.draws))
-        missing = [c for c in out.weights if c != "ExpTrack" and c not in out.normalisation]
-        if missing:
-            raise ScenarioError(f"{where}.normalisation: no factor for {missing[0]}")
-        return out
-
-
-def _draws(v: object, where: str) -> int:
-    if isinstance(v, bool) or not isinstance(v, int) or v < 1:
-        raise ScenarioError(f"{where}: expected an integer >= 1, got {v!r}")
-    return v
+def _weights(v: object, where: str) -> dict[str, float]:
+    """A mapping of criterion to a number >= 0 (objective.weights, objective.normalisation)."""
+    if not isinstance(v, dict):
+        raise ScenarioError(f"{where}: expected a mapping of criterion to number")
+    for c, w in v.items():
+        if c not in CRITERIA:
+            raise ScenarioError(f"{where}.{c}: unknown criterion{did_you_mean(str(c), CRITERIA)}")
+        if isinstance(w, bool) or not isinstance(w, int | float) or w < 0:
+            raise ScenarioError(f"{where}.{c}: expected a number >= 0, got {w!r}")
+    return {c: float(w) for c, w in v.items()}
 
 
 def _aggregate(v: object, where: str) -> str:
@@ -112,32 +68,51 @@ def _aggregate(v: object, where: str) -> str:
     return str(v)
 
 
-def _quantile(v: object, where: str) -> float:
-    if isinstance(v, bool) or not isinstance(v, int | float) or not 0 <= v <= 1:
-        raise ScenarioError(f"{where}: expected a number between 0 and 1, got {v!r}")
-    return float(v)
-
-
 def _noise(v: object, where: str) -> NoiseSpec:
     if not isinstance(v, dict):
         raise ScenarioError(f"{where}: expected a mapping with keys motor, motor_base, "
                             "initial, seed")
-    keys = ("motor", "motor_base", "initial", "seed")
-    kw = {}
-    for k, x in v.items():
-        if k not in keys:
-            raise ScenarioError(f"{where}.{k}: unknown key{did_you_mean(str(k), keys)}")
-        if k == "seed":
-            if isinstance(x, bool) or not isinstance(x, int) or x < 0:
-                raise ScenarioError(f"{where}.seed: expected an integer >= 0, got {x!r}")
-        elif (isinstance(x, bool) or not isinstance(x, int | float) or not math.isfinite(x)
-              or x < 0):
-            raise ScenarioError(f"{where}.{k}: expected a number >= 0, got {x!r}")
-        kw[k] = x if k == "seed" else float(x)
-    return NoiseSpec(**kw)
+    if "draws" in v:  # objective.draws sets it
+        raise ScenarioError(f"{where}.draws: unknown key (valid: motor, motor_base, initial, "
+                            "seed)")
+    return build(NoiseSpec, v, **split_at(where))
 
 
-_DRAW_KEYS = {"draws": _draws, "aggregate": _aggregate, "quantile": _quantile, "noise": _noise}
+@dataclasses.dataclass(frozen=True)
+class ObjectiveConfig:
+    """Scenario section `objective`: weights of the criteria and the penalties."""
+
+    weights: dict[str, float] = setting(factory=lambda: {"CoT": 1.0}, parse=_weights)
+    # the given factors over the study's (default_normalisation)
+    normalisation: dict[str, float] = setting(factory=default_normalisation, parse=_weights)
+    fall_penalty: float = 100.0  # x fraction of the duration missed by a fall
+    min_speed: float = 0.75  # m/s
+    speed_penalty: float = 100.0  # x relative shortfall below min_speed
+    ankle_limit: float = 60.0  # deg, |ankle_angle| beyond this is penalised
+    ankle_penalty: float = 0.1  # x time-mean of the squared excess [deg^2] (SCONE DofKnee1)
+    failure_fitness: float = 1000.0  # a diverged simulation
+    min_distance: float = 1.0  # m
+    slow_twitch_ratio: float = 0.5
+    # simulations per candidate, each with its own noise (gaitopt.noise)
+    draws: int = setting(1, lo=1, what="an integer >= 1")
+    # of the draws' fitness: mean | worst | quantile
+    aggregate: str = setting("mean", parse=_aggregate)
+    # the quantile of `aggregate: quantile`
+    quantile: float = setting(0.75, lo=0, hi=1, what="a number between 0 and 1")
+    # `noise: {motor, motor_base, initial, seed}`
+    noise: NoiseSpec = setting(NoiseSpec(), parse=_noise)
+
+    @classmethod
+    def from_mapping(cls, d: dict, *, where: str) -> ObjectiveConfig:
+        kw = values(cls, d, **split_at(where))
+        if "normalisation" in kw:
+            kw["normalisation"] = {**default_normalisation(), **kw["normalisation"]}
+        out = cls(**kw)
+        out = dataclasses.replace(out, noise=dataclasses.replace(out.noise, draws=out.draws))
+        missing = [c for c in out.weights if c != "ExpTrack" and c not in out.normalisation]
+        if missing:
+            raise ScenarioError(f"{where}.normalisation: no factor for {missing[0]}")
+        return out
 
 
 def _alive_dt(traj: Trajectory) -> np.ndarray:
