@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import dataclasses
 
+from gaitopt.config import flag, number, split_at, values
 from gaitopt.errors import ScenarioError, did_you_mean
 from gaitopt.model import MUSCLE_BASE_NAMES
 from gaitopt.params import Param, parse_param
@@ -64,13 +65,9 @@ class ControllerSpec:
 
     @classmethod
     def from_mapping(cls, d: dict, *, where: str) -> ControllerSpec:
-        d = dict(d)
-        known = {f.name for f in dataclasses.fields(cls)} | {"trunk"}
-        for k in d:
-            if k not in known:
-                raise ScenarioError(f"{where}.{k}: unknown key{did_you_mean(k, sorted(known))}")
-        factor = _number(d.get("auto_std_factor", 0.1), f"{where}.auto_std_factor")
-        minimum = _number(d.get("auto_std_minimum", 0.01), f"{where}.auto_std_minimum")
+        kw = values(cls, d, skip=("reflexes", "trunk", "stance_load_threshold"),
+                    **split_at(where))
+        factor, minimum = kw.get("auto_std_factor", 0.1), kw.get("auto_std_minimum", 0.01)
         if factor < 0 or minimum <= 0:
             raise ScenarioError(f"{where}: auto_std_factor must be >= 0 and auto_std_minimum > 0")
         reflexes = []
@@ -82,30 +79,10 @@ class ControllerSpec:
                 reflexes.append(_reflex(r, where=f"{where}.{section}[{i}]",
                                         trunk=section == "trunk", factor=factor,
                                         minimum=minimum))
-        kw = {}
-        for k in ("swing_load_threshold", "late_stance_threshold", "liftoff_threshold",
-                  "landing_threshold"):
-            if d.get(k) is not None:
-                kw[k] = _number(d[k], f"{where}.{k}")
         thr = parse_param(d.get("stance_load_threshold", 0.1), "stance_load_threshold",
                           where=f"{where}.stance_load_threshold", auto_std_factor=factor,
                           auto_std_minimum=minimum)
-        return cls(reflexes=tuple(reflexes), stance_load_threshold=thr,
-                   symmetric=_flag(d.get("symmetric", True), f"{where}.symmetric"),
-                   auto_std_factor=factor,
-                   auto_std_minimum=minimum, **kw)
-
-
-def _flag(v: object, where: str) -> bool:
-    if not isinstance(v, bool):
-        raise ScenarioError(f"{where}: expected true or false, got {v!r}")
-    return v
-
-
-def _number(v: object, where: str) -> float:
-    if isinstance(v, bool) or not isinstance(v, int | float):
-        raise ScenarioError(f"{where}: expected a number, got {v!r}")
-    return float(v)
+        return cls(reflexes=tuple(reflexes), stance_load_threshold=thr, **kw)
 
 
 def _mask(states: object, where: str) -> int:
@@ -152,7 +129,7 @@ def _reflex(r: object, *, where: str, trunk: bool, factor: float, minimum: float
                             f"{did_you_mean(str(source), sources)}")
     if "delay" not in r:
         raise ScenarioError(f"{where}.delay: missing; the neural delay in seconds")
-    delay = _number(r["delay"], f"{where}.delay")
+    delay = number(r["delay"], f"{where}.delay")
     if delay < 0:
         raise ScenarioError(f"{where}.delay: expected a delay >= 0 s, got {delay}")
     mask = 0b11111 if trunk else _mask(r.get("states", "all"), f"{where}.states")
@@ -166,7 +143,7 @@ def _reflex(r: object, *, where: str, trunk: bool, factor: float, minimum: float
     if not gains:
         raise ScenarioError(f"{where}: no gain given; expected one of {', '.join(_GAINS[kind])}")
     offsets = {k: par(k, r.get(k, v)) for k, v in _OFFSETS[kind].items()}
-    flags = {k: _flag(r.get(k, v), f"{where}.{k}") for k, v in _FLAGS[kind].items()}
+    flags = {k: flag(r.get(k, v), f"{where}.{k}") for k, v in _FLAGS[kind].items()}
     allow = {c: flags.get(f"allow_neg_{c}", True) for c in "FLV"}
     return ReflexSpec(kind=kind, target=target, source=source, delay=delay, mask=mask,
                       scope=scope, gains=gains, offsets=offsets, allow_neg=allow,
