@@ -25,7 +25,7 @@ from gaitopt.evaluation import (
     references,
     rmse_sd,
 )
-from gaitopt.reference import PERCENT, load_source
+from gaitopt.evaluation.reference import PERCENT, load_source
 from gaitopt.trajectory import Trajectory
 
 DOFS = ("pelvis_tx", "pelvis_ty", "pelvis_tz", "pelvis_tilt", "pelvis_list", "pelvis_rotation",

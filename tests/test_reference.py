@@ -1,4 +1,4 @@
-"""Tests of gaitopt.reference: packaged sources, defaults, user CSVs and their errors."""
+"""Tests of gaitopt.evaluation.reference: packaged sources, defaults, user CSVs and their errors."""
 
 from __future__ import annotations
 
@@ -7,7 +7,7 @@ import pytest
 
 from gaitopt.errors import DataError
 from gaitopt.evaluation import VARIABLES
-from gaitopt.reference import (
+from gaitopt.evaluation.reference import (
     BETWEEN_SUBJECT_SOURCES,
     DEFAULT_SOURCES,
     PACKAGED_SOURCES,

@@ -7,10 +7,10 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+from gaitopt.config import load_mapping
 from gaitopt.errors import ScenarioError
 from gaitopt.params import parse_param, read_par, write_par
 from gaitopt.problem import build_problem
-from gaitopt.config import load_mapping
 from gaitopt.scenario import load_scenario
 from tests.conftest import SCENARIO, SCONE_PAR, SHIPPED
 

@@ -7,20 +7,20 @@ variables in the reference convention (`extract_variables`), Pearson r and RMSE/
 """
 
 from gaitopt.evaluation.config import LEGS, EvaluationConfig
-from gaitopt.evaluation.core import (
-    EmgResult,
-    Evaluation,
-    VariableResult,
-    evaluate,
-    exptrack_cost,
-    references,
-)
 from gaitopt.evaluation.cycles import cycle_average, heel_strikes, normalise_cycles
 from gaitopt.evaluation.metrics import (
     mean_available,
     peak_normalise,
     pearson_r,
     rmse_sd,
+)
+from gaitopt.evaluation.scoring import (
+    EmgResult,
+    Evaluation,
+    VariableResult,
+    evaluate,
+    exptrack_cost,
+    references,
 )
 from gaitopt.evaluation.variables import (
     CATEGORIES,

@@ -9,8 +9,8 @@ from typing import Any
 
 from gaitopt.config import MSG_EXPECTED, at, setting, split_at, values
 from gaitopt.errors import ScenarioError, did_you_mean
+from gaitopt.evaluation.reference import PACKAGED_SOURCES
 from gaitopt.evaluation.variables import CATEGORIES, EMG_VARIABLES, VARIABLES
-from gaitopt.reference import PACKAGED_SOURCES
 
 __all__ = ["LEGS", "EvaluationConfig"]
 

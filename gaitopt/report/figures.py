@@ -14,7 +14,7 @@ import numpy as np
 from matplotlib.figure import Figure
 
 from gaitopt.evaluation import CATEGORIES, MUSCLES, UNITS
-from gaitopt.reference import PERCENT
+from gaitopt.evaluation.reference import PERCENT
 from gaitopt.report.results import RunResult
 
 __all__ = [

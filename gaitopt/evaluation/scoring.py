@@ -25,6 +25,7 @@ from gaitopt.evaluation.metrics import (
     pearson_r,
     rmse_sd,
 )
+from gaitopt.evaluation.reference import ReferenceCurve, load_source, reference_set
 from gaitopt.evaluation.variables import (
     CATEGORIES,
     EMG_ENVELOPES,
@@ -35,7 +36,6 @@ from gaitopt.evaluation.variables import (
     extract_variables,
     muscle_activations,
 )
-from gaitopt.reference import ReferenceCurve, load_source, reference_set
 from gaitopt.trajectory import Trajectory
 
 __all__ = [
