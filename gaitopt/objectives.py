@@ -10,7 +10,9 @@ Measure split). Criteria (the study's section 2.3; Veerkamp et al. 2021):
 - HeadStab: integral of |a_x| + |a_y| + |a_z| at the head centre / distance [m/s / m].
 - FGImpact: integral of the summed |dGRF/dt| of both feet, 3 axes, in body weights
   / distance [BW/m].
-- ExpTrack: mean RMSE/SD against the reference curves (gaitopt.evaluation).
+- ExpTrack: mean RMSE/SD against the reference curves. This module knows no reference
+  curves: the caller passes the criterion in (`exptrack`, e.g. gaitopt.evaluation's
+  `exptrack_cost` with the scenario's evaluation section, as gaitopt.problem does).
 
 Distance is the forward COM displacement while alive, at least `min_distance`
 (SCONE's EffortMeasure default 1 m), so a fall at the start cannot divide by ~0.
@@ -27,7 +29,6 @@ import numpy as np
 
 from gaitopt.config import build, setting, split_at, values
 from gaitopt.errors import ScenarioError, did_you_mean
-from gaitopt.evaluation import EvaluationConfig, exptrack_cost
 from gaitopt.model import Model, active_force, fibre_force_length
 from gaitopt.noise import AGGREGATES, NoiseSpec
 from gaitopt.trajectory import Trajectory
@@ -189,6 +190,7 @@ def foot_ground_impact(traj: Trajectory, *, min_distance: float = 1.0) -> np.nda
 
 
 CRITERIA = ("CoT", "MusAct", "HeadStab", "FGImpact", "ExpTrack")
+Criterion = Callable[[Trajectory], np.ndarray]  # traj -> raw cost (K,)
 # Trajectory channels each criterion reads; `fitness` itself reads qpos (the ankle) and
 # com_pos (distance). ExpTrack reads many (gait events, joint angles, moments): all.
 _CHANNELS = {"CoT": ("excitation", "activation", "fiber_length", "fiber_velocity"),
@@ -203,9 +205,13 @@ def fitness_channels(config: ObjectiveConfig) -> tuple[str, ...] | None:
     return tuple(dict.fromkeys(["qpos", "com_pos"] + [x for c in names for x in _CHANNELS[c]]))
 
 
+def _no_exptrack(traj: Trajectory) -> np.ndarray:
+    raise ValueError("criteria: ExpTrack is weighted but no `exptrack` criterion was given")
+
+
 def criteria(model: Model, traj: Trajectory, names: tuple[str, ...], *, config: ObjectiveConfig,
-             evaluation: EvaluationConfig) -> dict[str, np.ndarray]:
-    """Raw values of the named criteria (each (K,))."""
+             exptrack: Criterion = _no_exptrack) -> dict[str, np.ndarray]:
+    """Raw values of the named criteria (each (K,)); `exptrack(traj)` is ExpTrack's."""
     md = config.min_distance
     fns: dict[str, Callable[[], np.ndarray]] = {
         "CoT": lambda: cost_of_transport(model, traj, slow_twitch_ratio=config.slow_twitch_ratio,
@@ -213,7 +219,7 @@ def criteria(model: Model, traj: Trajectory, names: tuple[str, ...], *, config: 
         "MusAct": lambda: muscle_activity(traj, min_distance=md),
         "HeadStab": lambda: head_stability(traj, min_distance=md),
         "FGImpact": lambda: foot_ground_impact(traj, min_distance=md),
-        "ExpTrack": lambda: exptrack_cost(traj, config=evaluation),
+        "ExpTrack": lambda: exptrack(traj),
     }
     return {n: fns[n]() for n in names}
 
@@ -233,10 +239,13 @@ class Fitness:
 
 
 def fitness(model: Model, traj: Trajectory, *, config: ObjectiveConfig, duration: float,
-            evaluation: EvaluationConfig) -> Fitness:
-    """J = penalties + sum_i w_i criterion_i / normalisation_i, per world (K,)."""
+            exptrack: Criterion = _no_exptrack) -> Fitness:
+    """J = penalties + sum_i w_i criterion_i / normalisation_i, per world (K,).
+
+    exptrack: traj -> (K,), the ExpTrack criterion (needed only when it is weighted).
+    """
     names = tuple(c for c, w in config.weights.items() if w > 0)
-    raw = criteria(model, traj, names, config=config, evaluation=evaluation)
+    raw = criteria(model, traj, names, config=config, exptrack=exptrack)
     terms = {c: config.weights[c] * raw[c] / config.normalisation.get(c, 1.0) for c in names}
     dist = distance(traj, min_distance=0.0)
     speed = dist / np.maximum(traj.end_time, 1e-9)

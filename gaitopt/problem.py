@@ -10,12 +10,14 @@ the same batch, and the draws' fitness is aggregated (gaitopt.noise).
 from __future__ import annotations
 
 import dataclasses
+import functools
 
 import mujoco
 import numpy as np
 
 from gaitopt.controller import ReflexController, ReflexTable, build_table
 from gaitopt.errors import ScenarioError
+from gaitopt.evaluation import exptrack_cost
 from gaitopt.model import Model, load_model
 from gaitopt.noise import NoisyController, aggregate, initial_perturbation
 from gaitopt.objectives import Fitness, fitness, fitness_channels
@@ -95,7 +97,7 @@ class Problem:
     def fitness(self, traj: Trajectory) -> Fitness:
         scn = self.scenario
         return fitness(self.model, traj, config=scn.objective, duration=scn.simulation.duration,
-                       evaluation=scn.evaluation)
+                       exptrack=functools.partial(exptrack_cost, config=scn.evaluation))
 
     def draw_fitness(self, theta: np.ndarray) -> Fitness:
         """Fitness of every (candidate, draw) world: K x N worlds, candidate-major.

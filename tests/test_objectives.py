@@ -5,7 +5,6 @@ import dataclasses
 import numpy as np
 import pytest
 
-from gaitopt.evaluation import EvaluationConfig
 from gaitopt.objectives import (
     ObjectiveConfig,
     cost_of_transport,
@@ -95,10 +94,21 @@ def test_penalties_and_failed_simulations(model):
     tr.alive[1, 26:] = False
     tr.diverged[2] = True
     cfg = ObjectiveConfig(weights={"CoT": 1.0})
-    fit = fitness(model, tr, config=cfg, duration=1.0, evaluation=EvaluationConfig())
+    fit = fitness(model, tr, config=cfg, duration=1.0)
     assert fit.terms["fall"][1] == pytest.approx(100 * 0.75)
     assert fit.terms["fall"][0] == 0.0 and fit.terms["speed"][0] == 0.0
     assert fit.total[2] == cfg.failure_fitness  # penalised, not averaged away
     slow = synthetic(model, K=1, speed=0.5)
-    fit = fitness(model, slow, config=cfg, duration=1.0, evaluation=EvaluationConfig())
+    fit = fitness(model, slow, config=cfg, duration=1.0)
     assert fit.terms["speed"][0] == pytest.approx(100 * (1 - 0.5 / 0.75))
+
+
+def test_exptrack_is_passed_in(model):
+    """objectives knows no reference curves: ExpTrack is the caller's criterion."""
+    tr = synthetic(model, K=2)
+    cfg = ObjectiveConfig(weights={"ExpTrack": 2.0})
+    fit = fitness(model, tr, config=cfg, duration=1.0, exptrack=lambda t: np.array([1.5, 3.0]))
+    np.testing.assert_array_equal(fit.raw["ExpTrack"], [1.5, 3.0])
+    np.testing.assert_array_equal(fit.terms["ExpTrack"], [3.0, 6.0])
+    with pytest.raises(ValueError, match="ExpTrack is weighted but no `exptrack` criterion"):
+        fitness(model, tr, config=cfg, duration=1.0)
