@@ -19,6 +19,8 @@ from __future__ import annotations
 import mujoco
 import numpy as np
 
+from gaitopt.h1922 import GRAVITY as G
+
 __all__ = ["K_HC", "C_HC", "MU_S", "MU_D", "V_T", "hc_force", "hollars_mu", "hc_drop",
            "hollars_slip_speed", "hc_static_penetration", "sphere_xml", "load_test", "drop_test",
            "slip_test"]
@@ -27,7 +29,6 @@ K_HC, C_HC = 5503.2, 1.0  # N^(2/3)/m, s/m
 MU_S, MU_D, V_T = 0.9, 0.6, 0.15
 RADIUS = 0.03
 HALF_BW_MASS = 74.53 / 2  # kg: half the H1922 body mass
-G = 9.81
 
 
 def hc_force(d: float | np.ndarray, ddot: float | np.ndarray = 0.0) -> np.ndarray:

@@ -12,7 +12,7 @@ import dataclasses
 
 from gaitopt.config import flag, number, split_at, values
 from gaitopt.errors import ScenarioError, did_you_mean
-from gaitopt.model import MUSCLE_BASE_NAMES
+from gaitopt.h1922 import LUMBAR_DOFS, MUSCLE_BASE_NAMES
 from gaitopt.params import Param, parse_param
 
 __all__ = ["ReflexSpec", "ControllerSpec", "STATE_NAMES"]
@@ -27,9 +27,8 @@ _FLAGS = {"muscle": {"allow_neg_F": True, "allow_neg_L": True, "allow_neg_V": Fa
           "dof": {"mirror_left": False}, "body": {}}
 _COMMON = ("states", "type", "target", "source", "delay", "axis", "scope")
 SOURCE_BODIES = ("torso", "pelvis", "femur", "femur_o", "tibia", "tibia_o")
-TRUNK_DOFS = ("lumbar_extension", "lumbar_bending", "lumbar_rotation")
 SOURCE_DOFS = ("pelvis_tilt", "pelvis_list", "pelvis_rotation", "hip_flexion", "hip_adduction",
-               "hip_rotation", "knee_angle", "ankle_angle") + TRUNK_DOFS
+               "hip_rotation", "knee_angle", "ankle_angle") + LUMBAR_DOFS
 
 
 @dataclasses.dataclass(frozen=True)
@@ -115,7 +114,7 @@ def _reflex(r: object, *, where: str, trunk: bool, factor: float, minimum: float
     if "target" not in r:
         raise ScenarioError(f"{where}.target: missing; the muscle (or lumbar DOF) it drives")
     target = r["target"]
-    targets = TRUNK_DOFS if trunk else MUSCLE_BASE_NAMES
+    targets = LUMBAR_DOFS if trunk else MUSCLE_BASE_NAMES
     if target not in targets:
         what = "lumbar DOF" if trunk else "muscle"
         raise ScenarioError(f"{where}.target: unknown {what} '{target}'"

@@ -16,7 +16,8 @@ from __future__ import annotations
 import math
 import sys
 
-__all__ = ["MUSCLES", "build_xml", "GROUND_CONTACT", "TIMESTEP", "OPTIONS"]
+__all__ = ["MUSCLES", "MUSCLE_BASE_NAMES", "LUMBAR_DOFS", "GRAVITY", "build_xml", "GROUND_CONTACT",
+           "TIMESTEP", "OPTIONS"]
 
 # Engine settings, chosen by measurement (README "Model"): implicitfast at 2.5 ms gives two
 # physics substeps per 5 ms (200 Hz) control step.
@@ -68,6 +69,11 @@ LIMITS = {
 }
 LUMBAR_MAX_TORQUE = 1000.0  # Nm
 LUMBAR_DAMPING = 20.0  # Nm s/rad
+# The lumbar DOFs, each driven by a motor of the same name (the trunk reflexes' targets).
+LUMBAR_DOFS = ("lumbar_extension", "lumbar_bending", "lumbar_rotation")
+# Gravity [m/s^2] of every model in gaitopt: MuJoCo's default, which this MJCF keeps; the
+# planar USDEID model writes it into its MJCF (gaitopt.usdeid.model).
+GRAVITY = 9.81
 
 # muscle: Fmax N, l_opt m, l_slack m, pennation rad, path [(body, (x, y, z) in COM frame)]
 MUSCLES = {
@@ -101,6 +107,7 @@ MUSCLES = {
     "add_mag": (2268, 0.087, 0.06, 0.0873, [
         ("pelvis", (-0.0025, -0.1174, 0.0255)), ("femur", (-0.0045, 0.0489, 0.0339))]),
 }
+MUSCLE_BASE_NAMES = tuple(MUSCLES)  # base names (one muscle each side), in the MJCF's order
 # Hill curve shape (MuJoCo muscle): lmin/lmax put the half-force points of the active
 # force-length curve at 0.615 and 1.5 l_opt, and fpmax the passive force at 1.5 l_opt
 # at 0.45 Fmax, as Millard 2012 (Hyfydy's m2012fast) has them; vmax 10 l_opt/s.

@@ -17,6 +17,7 @@ import mujoco
 import numpy as np
 
 from gaitopt.errors import DataError, ModelError
+from gaitopt.h1922 import GRAVITY, LUMBAR_DOFS, MUSCLE_BASE_NAMES
 
 __all__ = [
     "Model", "load_model", "read_zml_state", "default_init_state", "model_facts",
@@ -25,10 +26,6 @@ __all__ = [
 ]
 
 SIDES = ("r", "l")
-MUSCLE_BASE_NAMES = ("hamstrings", "bifemsh", "glut_max", "iliopsoas", "rect_fem", "vasti",
-                     "gastroc", "soleus", "tib_ant", "glut_med", "add_mag")
-LUMBAR_DOFS = ("lumbar_extension", "lumbar_bending", "lumbar_rotation")
-GRAVITY = 9.81
 # sensors the simulator and controller read, by name (see gaitopt/h1922.py)
 SENSORS = ("grf_r", "grf_l", "head_acc", "com_pos", "com_vel", "pelvis_pos", "calcn_r_pos",
            "calcn_l_pos",

@@ -13,11 +13,12 @@ from collections.abc import Callable, Collection
 import numpy as np
 
 from gaitopt.errors import GaitoptError
+from gaitopt.h1922 import GRAVITY
 from gaitopt.model import Model
 
 __all__ = ["CHANNELS", "Recorder"]
 
-_G = np.array([0.0, 0.0, 9.81])
+_G = np.array([0.0, 0.0, GRAVITY])
 
 
 def _shapes(model: Model) -> dict[str, tuple[int, ...]]:

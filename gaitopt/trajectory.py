@@ -46,6 +46,7 @@ from pathlib import Path
 import numpy as np
 
 from gaitopt.errors import DataError
+from gaitopt.h1922 import GRAVITY
 
 __all__ = ["Trajectory", "Observation", "ARRAY_FIELDS"]
 
@@ -89,8 +90,8 @@ class Trajectory:
 
     @property
     def body_weight(self) -> float:
-        """Body weight [N] (mass times 9.81)."""
-        return self.body_mass * 9.81
+        """Body weight [N] (mass times g)."""
+        return self.body_mass * GRAVITY
 
     def dof(self, name: str) -> np.ndarray:
         """Coordinate ``name`` for all worlds, (K x T)."""

@@ -29,6 +29,7 @@ import mujoco
 import numpy as np
 
 from gaitopt.errors import ModelError
+from gaitopt.h1922 import GRAVITY
 
 __all__ = [
     "COORD_NAMES",
@@ -153,7 +154,7 @@ def build_mjcf(*, mass: float = REF_MASS, height: float = REF_HEIGHT) -> str:
      Hill data per muscle: Fmax_gait2dc Fmax_gerritsen Lce_opt SE_slack width PE_slack L0. -->
 <mujoco model="planar7">
   <compiler angle="radian" autolimits="true"/>
-  <option gravity="0 0 -9.81" timestep="0.001">
+  <option gravity="0 0 -{GRAVITY:g}" timestep="0.001">
     <flag contact="disable"/>
   </option>
   <default>

@@ -15,6 +15,7 @@ import dataclasses
 import mujoco
 import numpy as np
 
+from gaitopt.h1922 import GRAVITY as G
 from gaitopt.usdeid import dynamics, muscle
 from gaitopt.usdeid.fourier import make_basis, squared_force
 from gaitopt.usdeid.model import JOINT_NAMES, PlanarModel
@@ -23,7 +24,6 @@ from gaitopt.usdeid.scenario import Scenario
 
 __all__ = ["Problem", "Evaluation", "node_interval"]
 
-G = 9.81
 
 
 def node_interval(sc: Scenario, speed: float) -> float:

@@ -15,12 +15,12 @@ import mujoco
 import numpy as np
 
 from gaitopt.errors import ModelError
+from gaitopt.h1922 import GRAVITY as G
 from gaitopt.usdeid.dynamics import SITE_ORDER
 from gaitopt.usdeid.model import PlanarModel
 
 __all__ = ["inverse_dynamics_function", "skeleton_function"]
 
-G = 9.81
 
 
 def _roty(th: ca.SX, v: np.ndarray) -> ca.SX:
