@@ -30,10 +30,20 @@ from pathlib import Path
 
 __all__ = ["measure", "run_bench", "format_bench"]
 
-ROOT = Path(__file__).resolve().parents[1]
 SCENARIO = "scenarios/h1922_gait.yaml"
 GAIT = "results/h1922_gait/stage9_10s/best.par"
 METHOD = "walking-worlds-v2"
+
+
+def checkout(root: Path | None = None) -> Path:
+    """`root` or the working directory, which must be a gaitopt checkout: the shipped
+    scenario and gait that bench and `model --check` run are not in the installed package."""
+    root = Path.cwd() if root is None else Path(root)
+    if not (root / SCENARIO).is_file():
+        from gaitopt.errors import DataError
+        raise DataError(f"{root}: no {SCENARIO} here; run this in a gaitopt checkout (it uses "
+                        "the shipped scenarios and results)")
+    return root
 
 
 class _Timer:
@@ -73,7 +83,7 @@ def measure(K: int, *, seconds: float, nthread: int, overlap: bool = True,
     from gaitopt.problem import build_problem
     from gaitopt.scenario import load_scenario
 
-    root = root or ROOT
+    root = checkout(root)
     over = [] if muscles == "rigid" else [f"model={{name: h1922, muscles: {muscles}}}"]
     problem = build_problem(load_scenario(root / SCENARIO, over))
     par = read_par(root / GAIT)

@@ -15,7 +15,7 @@ import dataclasses
 
 import numpy as np
 
-from gaitopt.bench import GAIT, ROOT, SCENARIO, measure
+from gaitopt.bench import GAIT, SCENARIO, checkout, measure
 
 __all__ = ["SETTINGS", "physics_table", "format_physics"]
 
@@ -41,14 +41,14 @@ SETTINGS = {
 def _problem(**physics: object):  # noqa: ANN202
     from gaitopt.problem import build_problem
     from gaitopt.scenario import load_scenario
-    p = build_problem(load_scenario(ROOT / SCENARIO))
+    p = build_problem(load_scenario(checkout() / SCENARIO))
     sim = dataclasses.replace(p.scenario.simulation, **physics)
     return dataclasses.replace(p, scenario=dataclasses.replace(p.scenario, simulation=sim))
 
 
 def _theta(problem, K: int) -> np.ndarray:  # noqa: ANN001
     from gaitopt.params import read_par
-    par = read_par(ROOT / GAIT)
+    par = read_par(checkout() / GAIT)
     th = np.array([par.best.get(n, m) for n, m in zip(problem.params.names,
                                                         problem.params.mean)])
     noise = np.random.default_rng(K).standard_normal((K, len(th)))

@@ -281,6 +281,7 @@ def check_model(root: Path) -> list[str]:
 
 def run_check(args: object, emit: object) -> int:
     """The CLI's `model --check` (emit: cli._emit, which also handles --json)."""
-    lines = check_model(Path(__file__).resolve().parents[1])
+    from gaitopt.bench import checkout
+    lines = check_model(checkout())
     emit(args, "\n".join(lines), {"check": lines})
     return 0

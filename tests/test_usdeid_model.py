@@ -6,6 +6,7 @@ import pytest
 
 from gaitopt.usdeid import model as M
 from gaitopt.usdeid.dynamics import inverse_dynamics
+from tests.conftest import ROOT
 
 G = 9.81
 
@@ -16,7 +17,7 @@ def pm():
 
 
 def test_committed_model_equals_generator():
-    assert M.MODEL_PATH.read_text() == M.build_mjcf()
+    assert (ROOT / "models" / "planar7.xml").read_text() == M.build_mjcf()
 
 
 def test_mass_segments_and_names(pm):

@@ -37,14 +37,12 @@ __all__ = [
     "MUSCLE_GROUPS",
     "MUSCLE_NAMES",
     "DEPENDENT_GROUPS",
-    "MODEL_PATH",
     "PlanarModel",
     "build_mjcf",
     "load_model",
     "segment_table",
 ]
 
-MODEL_PATH = Path(__file__).resolve().parents[2] / "models" / "planar7.xml"
 REF_MASS, REF_HEIGHT = 75.0, 1.80
 
 JOINT_NAMES = ("hip_r", "knee_r", "ankle_r", "hip_l", "knee_l", "ankle_l")
@@ -229,7 +227,8 @@ class PlanarModel:
 
 def load_model(path: Path | None = None, *, fmax_source: str = "gait2dc",
                dependent: tuple = DEPENDENT_GROUPS) -> PlanarModel:
-    """Compile ``path`` (default ``models/planar7.xml``) and build the index tables.
+    """Compile ``path`` (default: ``build_mjcf()``, which ``models/planar7.xml`` equals) and
+    build the index tables.
 
     ``dependent`` names the three muscle groups (one per joint: hip, knee, ankle) whose forces
     are solved from the torque balance on both legs.
@@ -238,17 +237,18 @@ def load_model(path: Path | None = None, *, fmax_source: str = "gait2dc",
         ModelError: missing file, a model without the expected names, or a dependent set whose
             6 x 6 moment-arm block is singular.
     """
-    path = MODEL_PATH if path is None else Path(path)
+    where = "build_mjcf()" if path is None else path
     try:
-        m = mujoco.MjModel.from_xml_path(str(path))
+        m = (mujoco.MjModel.from_xml_string(build_mjcf()) if path is None
+             else mujoco.MjModel.from_xml_path(str(path)))
     except (ValueError, FileNotFoundError) as exc:
-        raise ModelError(f"{path}: cannot load the planar model: {exc}; "
+        raise ModelError(f"{where}: cannot load the planar model: {exc}; "
                          "regenerate it with gaitopt.usdeid.model.build_mjcf()") from exc
 
     def jid(name: str) -> int:
         i = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_JOINT, name)
         if i < 0:
-            raise ModelError(f"{path}: joint '{name}' missing; expected {COORD_NAMES}")
+            raise ModelError(f"{where}: joint '{name}' missing; expected {COORD_NAMES}")
         return int(m.jnt_dofadr[i])
 
     qadr = np.array([jid(n) for n in COORD_NAMES])
@@ -259,7 +259,7 @@ def load_model(path: Path | None = None, *, fmax_source: str = "gait2dc",
     for k, name in enumerate(MUSCLE_NAMES):
         t = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_TENDON, name)
         if t < 0:
-            raise ModelError(f"{path}: tendon '{name}' missing; expected {MUSCLE_NAMES}")
+            raise ModelError(f"{where}: tendon '{name}' missing; expected {MUSCLE_NAMES}")
         for w in range(m.tendon_adr[t], m.tendon_adr[t] + m.tendon_num[t]):
             dof = int(m.jnt_dofadr[m.wrap_objid[w]])
             arm[k, list(joint_adr).index(dof)] = -m.wrap_prm[w]
@@ -269,7 +269,7 @@ def load_model(path: Path | None = None, *, fmax_source: str = "gait2dc",
     shank, thigh = m.body("foot_r").pos, m.body("shank_r").pos
     dep = [MUSCLE_NAMES.index(f"{g}_{s}") for s in ("r", "l") for g in dependent]
     if abs(np.linalg.det(arm[dep])) < 1e-12:
-        raise ModelError(f"{path}: dependent muscles {list(dependent)}: their moment arms "
+        raise ModelError(f"{where}: dependent muscles {list(dependent)}: their moment arms "
                          "cannot balance every joint torque; choose one hip, one knee and one "
                          "ankle muscle, e.g. ['glutei', 'vasti', 'soleus']")
     return PlanarModel(

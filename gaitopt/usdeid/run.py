@@ -21,9 +21,7 @@ from gaitopt.usdeid.reference import emg_on_off, mse_percent
 from gaitopt.usdeid.scenario import Scenario, load_scenario
 from gaitopt.usdeid.solve import SolveResult, solve, violation
 
-__all__ = ["run", "solve_speed", "speed_metrics", "REPO_ROOT"]
-
-REPO_ROOT = Path(__file__).resolve().parents[2]
+__all__ = ["run", "solve_speed", "speed_metrics"]
 
 
 def _versions() -> dict:
@@ -198,13 +196,12 @@ def run(path: Path, *, overrides: list[str], out_dir: Path | None,
     """
     path = Path(path)
     sc, resolved = load_scenario(path, overrides=overrides)
-    model_path = Path(sc.model.path)
-    model_path = model_path if model_path.is_absolute() else REPO_ROOT / model_path
+    model_path = Path(sc.model.path)  # a relative path: in the working directory
     if not model_path.exists():
         raise ScenarioError(f"{path}: model.path: file {sc.model.path!r} not found; "
                             "use models/planar7.xml")
     pm = load_model(model_path, fmax_source=sc.model.fmax, dependent=sc.model.dependent)
-    out = _new_folder(REPO_ROOT / "results" / path.stem) if out_dir is None else Path(out_dir)
+    out = _new_folder(Path("results") / path.stem) if out_dir is None else Path(out_dir)
     if out_dir is not None:
         if out.exists() and any(out.iterdir()):
             raise ScenarioError(f"{path}: out_dir: {out} exists and is not empty; "
