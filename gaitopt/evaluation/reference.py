@@ -117,7 +117,7 @@ class ReferenceCurve:
         return self.sd_source in BETWEEN_SUBJECT_SOURCES
 
 
-def _number(text: str, *, file: str, line: int, col: str, allow_empty: bool) -> float:
+def _cell(text: str, *, file: str, line: int, col: str, allow_empty: bool) -> float:
     if allow_empty and text.strip() == "":
         return math.nan
     try:
@@ -184,7 +184,7 @@ def _parse(lines: list[str], *, file: str, name: str) -> dict[str, ReferenceCurv
         if units.setdefault(var, unit) != unit:
             raise DataError(MSG_MIXED_UNIT.format(file=file, var=var, a=units[var], b=unit))
         rows.setdefault(var, []).append(tuple(
-            _number(row[c] or "", file=file, line=line, col=c, allow_empty=(c == "sd"))
+            _cell(row[c] or "", file=file, line=line, col=c, allow_empty=(c == "sd"))
             for c in ("percent", "mean", "sd")))
     curves = {}
     for var, values in rows.items():
