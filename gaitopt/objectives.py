@@ -73,9 +73,10 @@ def _noise(v: object, where: str) -> NoiseSpec:
     if not isinstance(v, dict):
         raise ScenarioError(f"{where}: expected a mapping with keys motor, motor_base, "
                             "initial, seed")
-    if "draws" in v:  # objective.draws sets it
-        raise ScenarioError(f"{where}.draws: unknown key (valid: motor, motor_base, initial, "
-                            "seed)")
+    keys = ("motor", "motor_base", "initial", "seed")  # draws: objective.draws sets it
+    for k in v:
+        if k not in keys:
+            raise ScenarioError(f"{where}.{k}: unknown key{did_you_mean(str(k), keys)}")
     return build(NoiseSpec, v, **split_at(where))
 
 

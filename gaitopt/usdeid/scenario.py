@@ -9,7 +9,14 @@ from __future__ import annotations
 import dataclasses
 from pathlib import Path
 
-from gaitopt.config import MSG_UNKNOWN_VALUE, apply_overrides, build, load_mapping, setting
+from gaitopt.config import (
+    MSG_EXPECTED,
+    MSG_UNKNOWN_VALUE,
+    apply_overrides,
+    build,
+    load_mapping,
+    setting,
+)
 from gaitopt.errors import ScenarioError, did_you_mean
 from gaitopt.usdeid.ipopt import installed
 from gaitopt.usdeid.model import MUSCLE_GROUPS
@@ -30,7 +37,9 @@ _ROM = {"length": 2, "shape": "[min, max] in deg"}
 
 def _method(v: object, where: str) -> str:
     """optimizer.method; its error always names the solvers."""
-    if not isinstance(v, str) or v not in METHODS:
+    if not isinstance(v, str):
+        raise ScenarioError(MSG_EXPECTED.format(at=where, what="a string", value=v))
+    if v not in METHODS:
         hint = did_you_mean(str(v), METHODS)
         if "valid" not in hint:
             hint += "; valid: " + ", ".join(METHODS)
