@@ -48,3 +48,14 @@ def test_physics_table_measures_cost_and_deviation():
     assert same["max_dev_shipped_deg"] == 0.0 and same["gait_fitness_change"] == 0.0
     assert coarse["max_dev_shipped_deg"] > 0.0 and coarse["max_dev_ref_deg"] > 0.0
     assert same["us_per_world_step_cpu"] > 0 and coarse["timestep"] == 0.005
+
+
+def test_bench_needs_a_checkout_not_the_package_folder(tmp_path):
+    """The shipped scenario is found in the working directory (or the given root), never
+    next to the installed package."""
+    from gaitopt.bench import SCENARIO, checkout
+    assert checkout(ROOT) == ROOT
+    with pytest.raises(DataError) as e:
+        checkout(tmp_path)
+    assert str(e.value) == (f"{tmp_path}: no {SCENARIO} here; run this in a gaitopt checkout "
+                            "(it uses the shipped scenarios and results)")
