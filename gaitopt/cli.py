@@ -226,7 +226,7 @@ def cmd_run(args: argparse.Namespace) -> int:
             extra.append(f"optimizer.generations={args.generations}")
         if args.init:
             extra.append(f"optimizer.init_file={Path(args.init).resolve()}")
-        from gaitopt.scenario import load_mapping
+        from gaitopt.config import load_mapping
         method = scenario_method(load_mapping(args.scenario), where=args.scenario)
         summary = method.run(Path(args.scenario), RunOptions(
             overrides=tuple(_scenario_overrides(args, extra)),

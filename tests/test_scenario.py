@@ -7,10 +7,11 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+from gaitopt.config import load_mapping
 from gaitopt.errors import ScenarioError
 from gaitopt.params import parse_param, read_par, write_par
 from gaitopt.problem import build_problem
-from gaitopt.scenario import load_mapping, load_scenario
+from gaitopt.scenario import load_scenario
 from tests.conftest import SCENARIO, SCONE_PAR, SHIPPED
 
 

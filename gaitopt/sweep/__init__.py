@@ -29,9 +29,10 @@ from typing import Any
 
 import yaml
 
+from gaitopt.config import apply_overrides, load_mapping
 from gaitopt.errors import Interrupted, ScenarioError
 from gaitopt.runfolder import stored_overrides, write_text
-from gaitopt.scenario import Scenario, apply_overrides, load_mapping, scenario_from_mapping
+from gaitopt.scenario import Scenario, scenario_from_mapping
 from gaitopt.sweep.config import (
     RunSpec,
     SweepConfig,
