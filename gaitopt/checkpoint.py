@@ -14,7 +14,11 @@ A pickle names classes and functions and calls them when it is read, so a shared
   twin already holds there. The only objects the file may add are
   `GenerationLog` rows and `StopReason` members, built from checked numbers.
 - pycma's options (`CMAOptions`, whose strings pycma may `eval`) are never read:
-  the twin's, made from `init`, stay.
+  the twin's, made from `init`, stay. Objects of the `unstored` classes (pycma's
+  data logger, which holds the absolute path of a working directory) are stored by
+  class only.
+- Version 2 stores no state of `unstored` objects (version 1 did; it is read and
+  ignored) and may hold candidates asked and not yet told (`LockstepCMA.asked`).
 - `sha256` covers `version`, `init` and `state` and is checked before anything is
   decoded.
 
@@ -34,7 +38,8 @@ from typing import Any
 import numpy as np
 
 FORMAT = "gaitopt-checkpoint"
-VERSION = 1
+VERSION = 2
+READS = (1, 2)  # the versions this gaitopt reads
 MAX_BYTES = 1 << 30  # a checkpoint larger than this is refused unread
 MAX_PARAMS = 5000  # an optimiser with more parameters is refused (memory ~ P^2)
 
@@ -69,7 +74,8 @@ def _reduce_state(o: object) -> tuple[Any, list | None, list | None]:
 
 
 class _Encoder:
-    def __init__(self) -> None:
+    def __init__(self, unstored: tuple[type, ...]) -> None:
+        self.unstored = unstored
         self.ids: dict[int, int] = {}
         self.keep: list[object] = []  # keeps encoded objects alive, so ids stay unique
 
@@ -100,8 +106,10 @@ class _Encoder:
         if isinstance(o, np.ndarray):
             if o.dtype.kind not in "biuf":
                 raise TypeError(f"checkpoint: cannot store an array of {o.dtype}")
-            return {"$": "nd", "i": i, "d": o.dtype.str, "s": list(o.shape),
-                    "b": base64.b64encode(np.ascontiguousarray(o).tobytes()).decode()}
+            rec = {"$": "nd", "i": i, "d": o.dtype.str, "s": list(o.shape)}
+            if o.flags.f_contiguous and not o.flags.c_contiguous:  # kept: BLAS sums by it
+                rec["o"] = "F"
+            return {**rec, "b": base64.b64encode(o.tobytes(order=rec.get("o", "C"))).decode()}
         if isinstance(o, np.random.Generator):
             return {"$": "rng", "i": i, "state": self(o.bit_generator.state)}
         if type(o) in (set, frozenset):
@@ -113,6 +121,8 @@ class _Encoder:
                                                                            o.values()]}
         state, litems, ditems = _reduce_state(o)
         rec = {"$": "obj", "i": i, "c": _qualname(o), "a": self(state)}
+        if isinstance(o, self.unstored):  # numbered as in version 1, then left out
+            return {"$": "obj", "i": i, "c": rec["c"]}
         if litems is not None:
             rec["list"] = [self(v) for v in litems]
         if ditems is not None:
@@ -120,9 +130,10 @@ class _Encoder:
         return rec
 
 
-def encode(init: dict, obj: object) -> bytes:
-    """The checkpoint file's bytes for an optimiser `obj` built from `init`."""
-    body = {"version": VERSION, "init": init, "state": _Encoder()(obj)}
+def encode(init: dict, obj: object, *, unstored: tuple[type, ...] = ()) -> bytes:
+    """The checkpoint file's bytes for an optimiser `obj` built from `init`; objects of the
+    `unstored` classes (which the reader keeps as built) are stored by class only."""
+    body = {"version": VERSION, "init": init, "state": _Encoder(unstored)(obj)}
     digest = hashlib.sha256(_canonical(body)).hexdigest()
     return json.dumps({"format": FORMAT, **body, "sha256": digest},
                       separators=(",", ":")).encode() + b"\n"
@@ -132,8 +143,9 @@ def _canonical(body: dict) -> bytes:
     return json.dumps(body, sort_keys=True, separators=(",", ":")).encode()
 
 
-def read(data: bytes) -> tuple[dict, dict]:
-    """(init, state) of checkpoint bytes, after the format, version and checksum checks."""
+def read(data: bytes) -> tuple[int, dict, dict]:
+    """(version, init, state) of checkpoint bytes, after the format, version and checksum
+    checks."""
     if len(data) > MAX_BYTES:
         raise CheckpointFormatError(f"larger than {MAX_BYTES} bytes")
     if data[:1] == b"\x80":
@@ -144,15 +156,15 @@ def read(data: bytes) -> tuple[dict, dict]:
         raise CheckpointFormatError(f"not a gaitopt checkpoint ({type(e).__name__})") from None
     if not isinstance(d, dict) or d.get("format") != FORMAT:
         raise CheckpointFormatError("not a gaitopt checkpoint")
-    if d.get("version") != VERSION:
+    if d.get("version") not in READS or type(d.get("version")) is not int:
         raise CheckpointFormatError(f"format version {d.get('version')!r}; this gaitopt "
-                                    f"reads version {VERSION}")
+                                    f"reads versions {', '.join(map(str, READS))}")
     body = {k: d.get(k) for k in ("version", "init", "state")}
     if hashlib.sha256(_canonical(body)).hexdigest() != d.get("sha256"):
         raise CheckpointFormatError("checksum mismatch (the file was changed or damaged)")
     if not isinstance(body["init"], dict) or not isinstance(body["state"], dict):
         raise CheckpointFormatError("missing 'init' or 'state'")
-    return body["init"], body["state"]
+    return body["version"], body["init"], body["state"]
 
 
 def _array(rec: dict) -> np.ndarray:
@@ -163,7 +175,8 @@ def _array(rec: dict) -> np.ndarray:
     shape = tuple(int(n) for n in rec.get("s", ()))
     if any(n < 0 for n in shape) or int(np.prod(shape)) * dt.itemsize != len(raw):
         raise CheckpointFormatError("array size does not match its shape")
-    return np.frombuffer(raw, dt).reshape(shape).copy()
+    order = "F" if rec.get("o") == "F" else "C"
+    return np.frombuffer(raw, dt).reshape(shape, order=order).copy(order=order)
 
 
 def _plain_equal(a: list, b: list) -> bool:

@@ -1,22 +1,25 @@
 """S seeds of CMA-ES (pycma) advancing in lockstep over one batched evaluation.
 
-Each generation asks every running seed for lambda candidates, stacks them into
-one (S*lambda x P) array, evaluates it with one call of the `evaluate` callable
-passed in (so the optimiser never imports MuJoCo and can be tested on
-Rosenbrock), splits the costs and tells each seed. Each seed draws from its own
+`ask` gives the candidates of every running seed stacked into one (S*lambda x P)
+array; the caller evaluates them (the optimiser never imports MuJoCo and can be
+tested on Rosenbrock) and gives the costs to `tell`, which splits them and tells
+each seed; `step(cost)` is `tell(*cost(ask()))`. Each seed draws from its own
 `np.random.Generator` (pycma's `randn` option), so interleaved seeds give the same
 histories as separate runs. The whole state goes into a data-only checkpoint
-(`dumps`/`load`, see gaitopt.checkpoint); pickle is used only in memory.
+(`dumps`/`load`, see gaitopt.checkpoint).
 """
 
 from __future__ import annotations
 
+import contextlib
+import copy
 import dataclasses
 import enum
 import math
-import pickle
+import signal
+import threading
 import time
-from collections.abc import Callable
+from collections.abc import Callable, Iterator
 from pathlib import Path
 
 import cma
@@ -27,10 +30,10 @@ from cma.utilities.utils import ElapsedWCTime
 from gaitopt import checkpoint as ckpt
 from gaitopt.errors import ResumeError, ScenarioError, did_you_mean
 
-__all__ = ["OptimizerConfig", "StopReason", "GenerationLog", "LockstepCMA", "Evaluate"]
+__all__ = ["OptimizerConfig", "StopReason", "GenerationLog", "LockstepCMA", "Cost"]
 
-# evaluate(X (K x P)) -> (cost (K,), failed (K,) bool, extras dict of (K,) arrays)
-Evaluate = Callable[[np.ndarray], tuple[np.ndarray, np.ndarray, dict[str, np.ndarray]]]
+# cost(X (K x P)) -> (cost (K,), failed (K,) bool, extras dict of (K,) arrays)
+Cost = Callable[[np.ndarray], tuple[np.ndarray, np.ndarray, dict[str, np.ndarray]]]
 
 
 MAX_SEEDS = 100_000
@@ -122,6 +125,27 @@ class _Randn:
         return self.rng.standard_normal(shape)
 
 
+@contextlib.contextmanager
+def _interrupts_held() -> Iterator[None]:
+    """Ctrl-C and SIGTERM (where Python handles them) wait until the block is done, so
+    that pycma's ask and tell are never left half done; a no-op outside the main thread."""
+    if threading.current_thread() is not threading.main_thread():
+        yield
+        return
+    held: list[int] = []
+    old = {n: h for n in (signal.SIGINT, signal.SIGTERM)
+           if callable(h := signal.getsignal(n))}
+    for n in old:
+        signal.signal(n, lambda signum, frame: held.append(signum))
+    try:
+        yield
+    finally:
+        for n, h in old.items():
+            signal.signal(n, h)
+        for n in held[:1]:
+            old[n](n, None)
+
+
 def _bounds(v: np.ndarray) -> list[float | None]:
     return [None if not np.isfinite(x) else float(x) for x in v]
 
@@ -177,6 +201,12 @@ def _check_restored(opt: LockstepCMA, init: dict) -> None:
             raise bad(f"state.{table}: not one entry per seed")
     if type(opt.generation) is not int or not 0 <= opt.generation:
         raise bad("state.generation: expected a non-negative integer")
+    running = [s for s in opt.seeds if opt.stop_reason[s] is StopReason.RUNNING]
+    asked = getattr(opt, "asked", None)
+    if not isinstance(asked, dict) or not set(asked) <= set(running) or not all(
+            isinstance(x, np.ndarray) and x.dtype == float and x.shape == (opt.lam, len(
+                init["mean"])) and np.isfinite(x).all() for x in asked.values()):
+        raise bad("state.asked: expected finite candidates of running seeds")
     for s in opt.seeds:
         if (not all(isinstance(h, GenerationLog) for h in opt.history[s])
                 or not isinstance(opt.stop_reason[s], StopReason)
@@ -192,7 +222,13 @@ def _check_restored(opt: LockstepCMA, init: dict) -> None:
 
 
 class LockstepCMA:
-    """pycma ask/tell over several seeds whose candidates are evaluated together."""
+    """pycma ask/tell over several seeds whose candidates are evaluated together.
+
+    The loop, with the evaluation outside (as `step` runs it)::
+
+        while opt.running:
+            logs = opt.tell(*cost(opt.ask()))
+    """
 
     def __init__(self, mean: np.ndarray, std: np.ndarray, lower: np.ndarray, upper: np.ndarray,
                  *, config: OptimizerConfig) -> None:
@@ -216,10 +252,69 @@ class LockstepCMA:
         self.best_extras: dict[int, dict] = {s: {} for s in self.seeds}
         self.stop_reason = {s: StopReason.RUNNING for s in self.seeds}
         self.failed_total = 0
+        self.asked: dict[int, np.ndarray] = {}  # per seed: candidates asked, not yet told
 
     @property
     def running(self) -> list[int]:
         return [s for s in self.seeds if self.stop_reason[s] is StopReason.RUNNING]
+
+    @property
+    def best_seed(self) -> int:
+        return min(self.seeds, key=lambda s: self.best_f[s])
+
+    def ask(self) -> np.ndarray:
+        """This generation's candidates of every running seed, seed-major: (S*lambda x P).
+
+        Until `tell`, asking again gives the same candidates; a checkpoint written
+        between the two holds them, so a resumed run evaluates them again.
+        """
+        if not self.running:
+            raise RuntimeError("ask(): every seed has stopped")
+        with _interrupts_held():
+            for s in self.running:
+                if s not in self.asked:
+                    self.asked[s] = np.array(self.es[s].ask())
+        return np.concatenate([self.asked[s] for s in self.seeds if s in self.asked])
+
+    def tell(self, cost: np.ndarray, failed: np.ndarray, extras: dict[str, np.ndarray]
+             ) -> list[GenerationLog]:
+        """Finish the generation with what `ask`'s candidates scored, in its order.
+
+        cost (K,) finite (map failures to a penalty first), failed (K,) bool, extras:
+        (K,) arrays; the best candidate's extras are kept with each seed's best.
+        Returns the log of each seed told.
+        """
+        run = [s for s in self.seeds if s in self.asked]
+        cost = np.asarray(cost, float)
+        if cost.shape != (len(run) * self.lam,):
+            raise ValueError(f"tell(): expected {len(run) * self.lam} costs (the candidates "
+                             f"of the last ask), got shape {cost.shape}")
+        if not np.isfinite(cost).all():
+            raise ValueError("tell(): non-finite costs; map failures to a penalty")
+        with _interrupts_held():
+            self.generation += 1
+            logs = [self._tell_seed(s, slice(i * self.lam, (i + 1) * self.lam), cost,
+                                    np.asarray(failed), extras) for i, s in enumerate(run)]
+            self.asked = {}
+        return logs
+
+    def _tell_seed(self, s: int, sl: slice, cost: np.ndarray, failed: np.ndarray,
+                   extras: dict[str, np.ndarray]) -> GenerationLog:
+        X, f = self.asked[s], cost[sl]
+        self.es[s].tell(list(X), f.tolist())
+        j = int(np.argmin(f))
+        if f[j] < self.best_f[s]:
+            self.best_f[s], self.best_x[s] = float(f[j]), X[j].copy()
+            self.best_extras[s] = {k: v[sl][j].item() for k, v in extras.items()}
+        nfail = int(failed[sl].sum())
+        self.failed_total += nfail
+        log = GenerationLog(seed=s, generation=self.generation, best=float(f[j]),
+                            median=float(np.median(f)), best_so_far=self.best_f[s],
+                            sigma=float(self.es[s].sigma),
+                            evaluations=self.generation * self.lam, failed=nfail)
+        self.history[s].append(log)
+        self._check_stop(s)
+        return log
 
     def _check_stop(self, s: int) -> None:
         c, h = self.config, self.history[s]
@@ -232,38 +327,68 @@ class LockstepCMA:
         elif self.es[s].stop() and "maxiter" not in self.es[s].stop():
             self.stop_reason[s] = StopReason.CMA
 
-    def step(self, evaluate: Evaluate) -> list[GenerationLog]:
-        """One generation of every running seed; returns their logs."""
-        run = self.running
-        X = {s: np.array(self.es[s].ask()) for s in run}
-        cost, failed, extras = evaluate(np.concatenate([X[s] for s in run]))
-        cost = np.asarray(cost, float)
-        if not np.isfinite(cost).all():
-            raise ValueError("evaluate() returned non-finite costs; map failures to a penalty")
-        self.generation += 1
-        logs = []
-        for i, s in enumerate(run):
-            sl = slice(i * self.lam, (i + 1) * self.lam)
-            f = cost[sl]
-            self.es[s].tell(list(X[s]), f.tolist())
-            j = int(np.argmin(f))
-            if f[j] < self.best_f[s]:
-                self.best_f[s], self.best_x[s] = float(f[j]), X[s][j].copy()
-                self.best_extras[s] = {k: v[sl][j].item() for k, v in extras.items()}
-            nfail = int(np.asarray(failed)[sl].sum())
-            self.failed_total += nfail
-            log = GenerationLog(seed=s, generation=self.generation, best=float(f[j]),
-                                median=float(np.median(f)), best_so_far=self.best_f[s],
-                                sigma=float(self.es[s].sigma),
-                                evaluations=self.generation * self.lam, failed=nfail)
-            self.history[s].append(log)
-            logs.append(log)
-            self._check_stop(s)
-        return logs
+    def step(self, cost: Cost) -> list[GenerationLog]:
+        """One generation of every running seed: `tell(*cost(ask()))`."""
+        return self.tell(*cost(self.ask()))
 
-    @property
-    def best_seed(self) -> int:
-        return min(self.seeds, key=lambda s: self.best_f[s])
+    def extend(self, generations: int) -> None:
+        """A new generation limit: seeds stopped only by the old one run on; seeds at or
+        past the new one stop."""
+        self.config = dataclasses.replace(self.config, generations=generations)
+        for s in self.seeds:
+            self.es[s].opts["maxiter"] = generations
+            reason = self.stop_reason[s]
+            if reason is StopReason.MAX_GENERATIONS and self.generation < generations:
+                self.stop_reason[s] = StopReason.RUNNING
+            elif reason is StopReason.RUNNING and self.generation >= generations:
+                self.stop_reason[s] = StopReason.MAX_GENERATIONS
+                self.asked.pop(s, None)
+
+    @staticmethod
+    def merge(parts: list[LockstepCMA]) -> LockstepCMA:
+        """One optimiser holding the seeds of `parts`, in seed order (it takes over their
+        states): seed groups of one run (the same settings but for `seeds` and
+        `first_seed`) whose seeds together are contiguous, none between ask and tell."""
+        seeds = sorted(s for p in parts for s in p.seeds)
+        base = dataclasses.replace(parts[0].config, seeds=1, first_seed=0)
+        if any(dataclasses.replace(p.config, seeds=1, first_seed=0) != base for p in parts):
+            raise ValueError("merge(): the parts have different settings")
+        if seeds != list(range(seeds[0], seeds[0] + len(seeds))):
+            raise ValueError(f"merge(): seeds {seeds} overlap or leave gaps")
+        if any(p.asked for p in parts):
+            raise ValueError("merge(): a part is between ask and tell")
+        out = copy.copy(parts[0])
+        out.seeds = seeds
+        out.config = dataclasses.replace(base, first_seed=seeds[0], seeds=len(seeds))
+        owner = {s: p for p in parts for s in p.seeds}
+        for table in ("es", "history", "best_x", "best_f", "best_extras", "stop_reason"):
+            setattr(out, table, {s: getattr(owner[s], table)[s] for s in seeds})
+        out.failed_total = sum(p.failed_total for p in parts)
+        out.generation = max(p.generation for p in parts)
+        out.asked = {}
+        return out
+
+    def run(self, cost: Cost, *, on_generation: Callable[[list[GenerationLog], float], None]
+            | None = None, checkpoint: Callable[[bytes], None] | None = None) -> None:
+        """Step until every seed stopped; checkpoint every N generations and on Ctrl-C.
+
+        An interrupted run checkpoints its state as it is (`ask` and `tell` finish
+        first): its candidates asked and not told are evaluated again on resume, so
+        the resumed run ends as an uninterrupted one.
+        """
+        try:
+            while self.running:
+                t0 = time.perf_counter()
+                logs = self.step(cost)
+                if on_generation:
+                    on_generation(logs, time.perf_counter() - t0)
+                if checkpoint and (self.generation % self.config.checkpoint_every == 0
+                                   or not self.running):
+                    checkpoint(self.dumps())
+        except KeyboardInterrupt:
+            if checkpoint:
+                checkpoint(self.dumps())
+            raise
 
     def _init_record(self) -> dict:
         """What __init__ needs, as data: settings, initial means, stds and bounds."""
@@ -280,29 +405,18 @@ class LockstepCMA:
 
     def dumps(self) -> bytes:
         """The whole state (CMA states and RNGs) as a data-only checkpoint (gaitopt.checkpoint)."""
-        return ckpt.encode(self._init_record(), self)
-
-    def snapshot(self) -> bytes:
-        """The state as in-memory bytes for `from_snapshot`; never write them to a file."""
-        return pickle.dumps(self, protocol=pickle.HIGHEST_PROTOCOL)
-
-    @staticmethod
-    def from_snapshot(snap: bytes) -> LockstepCMA:
-        """The optimiser a `snapshot()` of this process holds (bytes we made, not a file's)."""
-        return pickle.loads(snap)  # noqa: S301 (our own bytes, in memory)
-
-    def copy(self) -> LockstepCMA:
-        """An independent copy."""
-        return LockstepCMA.from_snapshot(self.snapshot())
+        return ckpt.encode(self._init_record(), self, unstored=(CMADataLogger,))
 
     @staticmethod
     def loads(data: bytes, *, where: str | Path) -> LockstepCMA:
         """An optimiser from checkpoint bytes; ResumeError naming `where` if they are bad."""
         try:
-            init, state = ckpt.read(data)
+            version, init, state = ckpt.read(data)
             opt = _twin(init, where)
             ckpt.Decoder(data_classes=_DATA_CLASSES, enums=(StopReason,),
                          keep=(cma.CMAOptions, CMADataLogger))(opt, state)
+            if version == 1:  # written before ask/tell: always between generations
+                opt.asked = {}
             _check_restored(opt, init)
         except ckpt.CheckpointFormatError as e:
             raise ResumeError(f"{where}: unusable checkpoint: {e}") from None
@@ -326,26 +440,3 @@ class LockstepCMA:
             raise ResumeError(f"{path}: cannot read the checkpoint ({e.strerror})") from None
         return LockstepCMA.loads(data, where=path)
 
-    def run(self, evaluate: Evaluate, *, on_generation: Callable[[list[GenerationLog], float],
-                                                                  None] | None = None,
-            checkpoint: Callable[[bytes], None] | None = None) -> None:
-        """Step until every seed stopped; checkpoint every N generations and on Ctrl-C.
-
-        On an interrupt the checkpoint is the state at the start of the unfinished
-        generation, so a resumed run repeats that generation exactly.
-        """
-        snap = self.snapshot() if checkpoint else b""
-        try:
-            while self.running:
-                t0 = time.perf_counter()
-                logs = self.step(evaluate)
-                if on_generation:
-                    on_generation(logs, time.perf_counter() - t0)
-                if checkpoint:
-                    if self.generation % self.config.checkpoint_every == 0 or not self.running:
-                        checkpoint(self.dumps())
-                    snap = self.snapshot()
-        except KeyboardInterrupt:
-            if checkpoint:
-                checkpoint(LockstepCMA.from_snapshot(snap).dumps())
-            raise

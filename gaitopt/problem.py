@@ -2,9 +2,10 @@
 
 `build_problem` compiles the model and the reflex table once; `Problem.simulate`
 runs any (K x P) batch of parameter vectors in one lockstep simulation, and
-`Problem.evaluate` turns it into the fitness the optimiser minimises. With
+`Problem.score` turns the trajectory of K candidates into the cost the optimiser
+minimises; `Problem.cost` is the two in one, the optimiser's callable. With
 ``objective.draws`` > 1 every candidate is simulated once per noise draw, as extra worlds of
-the same batch, and the draws' fitness is aggregated (gaitopt.noise).
+the same batch (`simulate_draws`), and the draws' fitness is aggregated (gaitopt.noise).
 """
 
 from __future__ import annotations
@@ -97,27 +98,40 @@ class Problem:
         return fitness(self.model, traj, config=scn.objective, duration=scn.simulation.duration,
                        evaluation=scn.evaluation)
 
+    def simulate_draws(self, theta: np.ndarray, *, channels: tuple[str, ...] | None = None
+                       ) -> Trajectory:
+        """Every (candidate, draw) world of K candidates (K x P): K x N worlds,
+        candidate-major, N = ``objective.draws``. ``channels``: as for `simulate`."""
+        theta = np.atleast_2d(np.asarray(theta, float))
+        n = self.scenario.objective.draws
+        return self.simulate(np.repeat(theta, n, axis=0), draw=np.tile(np.arange(n), len(theta)),
+                             channels=channels)
+
     def draw_fitness(self, theta: np.ndarray) -> Fitness:
         """Fitness of every (candidate, draw) world: K x N worlds, candidate-major.
 
         Only the channels the objective reads are recorded.
         """
-        theta = np.atleast_2d(np.asarray(theta, float))
-        n = self.scenario.objective.draws
-        return self.fitness(self.simulate(np.repeat(theta, n, axis=0),
-                                          draw=np.tile(np.arange(n), len(theta)),
-                                          channels=fitness_channels(self.scenario.objective)))
+        return self.fitness(self.simulate_draws(
+            theta, channels=fitness_channels(self.scenario.objective)))
 
-    def evaluate(self, theta: np.ndarray) -> tuple[np.ndarray, np.ndarray, dict[str, np.ndarray]]:
-        """The optimiser's callable: (cost (K,), failed (K,), extras of (K,) arrays).
+    def cost(self, theta: np.ndarray) -> tuple[np.ndarray, np.ndarray, dict[str, np.ndarray]]:
+        """The optimiser's callable: `score` of the candidates' `simulate_draws`, recording
+        only the channels the objective reads."""
+        return self.score(self.simulate_draws(
+            theta, channels=fitness_channels(self.scenario.objective)))
 
-        With N draws the K candidates run as K x N worlds (candidate-major). The cost is
-        the scenario's aggregate of the draws; a candidate failed if every draw
-        diverged; the extras are means over the draws (``fell``: the fraction that fell).
+    def score(self, traj: Trajectory) -> tuple[np.ndarray, np.ndarray, dict[str, np.ndarray]]:
+        """(cost (K,), failed (K,), extras of (K,) arrays) of K candidates from their K x N
+        worlds (`simulate_draws`).
+
+        The cost is the scenario's aggregate of the draws; a candidate failed if every
+        draw diverged; the extras are means over the draws (``fell``: the fraction that
+        fell).
         """
         obj = self.scenario.objective
         n = obj.draws
-        fit = self.draw_fitness(theta)
+        fit = self.fitness(traj)
         extras = {"speed": fit.speed, "end_time": fit.end_time, "fell": fit.fell.astype(float),
                   **{f"J.{k}": v for k, v in fit.terms.items()}}
         if n == 1:  # unchanged layout and dtypes for the noise-free objective

@@ -10,18 +10,17 @@ from __future__ import annotations
 import dataclasses
 import json
 import math
-import time
 from collections.abc import Callable
 from pathlib import Path
 
-import numpy as np
 import yaml
 
 from gaitopt.errors import GaitoptError, Interrupted, ResumeError
 from gaitopt.noise import aggregate
-from gaitopt.optimiser import GenerationLog, LockstepCMA, StopReason
+from gaitopt.optimiser import LockstepCMA
 from gaitopt.params import write_par
 from gaitopt.problem import Problem, build_problem
+from gaitopt.progress import Progress
 from gaitopt.results import (
     CHECKPOINT,
     clean_temporaries,
@@ -35,39 +34,7 @@ from gaitopt.results import (
 )
 from gaitopt.scenario import Scenario, load_scenario, scenario_from_mapping
 
-__all__ = ["run_scenario", "resume_run", "finish", "Progress"]
-
-
-class Progress:
-    """Reporter: one status line per generation to `log` and to run.log."""
-
-    def __init__(self, opt: LockstepCMA, folder: Path, log: Callable[[str], None],
-                 sim_seconds: float) -> None:
-        self.opt, self.log, self.sim_seconds = opt, log, sim_seconds
-        self.file = open(folder / "run.log", "a")  # noqa: SIM115 (closed in close())
-        self.t_start = time.perf_counter()
-        self.gen0 = opt.generation
-
-    def __call__(self, logs: list[GenerationLog], wall: float) -> None:
-        o = self.opt
-        best = min(o.best_f.values())
-        med = float(np.median([g.median for g in logs]))
-        nev = len(logs) * o.lam
-        fails = sum(g.failed for g in logs)
-        done = o.generation - self.gen0
-        per_gen = (time.perf_counter() - self.t_start) / max(done, 1)
-        left = (o.config.generations - o.generation) * per_gen
-        line = (f"gen {o.generation:5d}/{o.config.generations}  best {best:10.4f}  "
-                f"median {med:10.4f}  sigma {np.mean([g.sigma for g in logs]):.3g}  "
-                f"seeds {len(o.running):2d}/{len(o.seeds)}  {nev / wall:6.1f} ev/s  "
-                f"<= {nev * self.sim_seconds / wall:5.0f}x real-time  "
-                f"fail {fails}  left <= {left / 60:.1f} min")
-        self.log(line)
-        self.file.write(line + "\n")
-        self.file.flush()
-
-    def close(self) -> None:
-        self.file.close()
+__all__ = ["run_scenario", "resume_run", "finish"]
 
 
 def _start(problem: Problem, scenario: Scenario) -> LockstepCMA:
@@ -121,7 +88,7 @@ def finish(problem: Problem, opt: LockstepCMA, folder: Path) -> dict:
 
 def _optimise(problem: Problem, opt: LockstepCMA, folder: Path, log: Callable[[str], None]
               ) -> dict:
-    progress = Progress(opt, folder, log, problem.scenario.simulation.duration)
+    progress = Progress(opt, folder / "run.log", log, problem.scenario.simulation.duration)
     had_checkpoint = (folder / CHECKPOINT).is_file()
     written: list[int] = []
 
@@ -131,7 +98,7 @@ def _optimise(problem: Problem, opt: LockstepCMA, folder: Path, log: Callable[[s
 
     try:
         try:
-            opt.run(problem.evaluate, on_generation=progress, checkpoint=save)
+            opt.run(problem.cost, on_generation=progress, checkpoint=save)
         finally:
             write_seed_files(folder, opt, problem.params)
             progress.close()
@@ -220,16 +187,7 @@ def resume_run(folder: Path, *, log: Callable[[str], None] = print,
         ov = folder / "overrides.txt"
         old = ov.read_text() if ov.is_file() else ""
         write_text(ov, old + f"optimizer.generations={generations}\n")
-        cfg = dataclasses.replace(opt.config, generations=generations)
-        opt.config = cfg
-        for s in opt.seeds:
-            opt.es[s].opts["maxiter"] = generations
-        for s in opt.seeds:  # seeds stopped only by the old limit run on, and vice versa
-            reason = opt.stop_reason[s]
-            if reason is StopReason.MAX_GENERATIONS and opt.generation < generations:
-                opt.stop_reason[s] = StopReason.RUNNING
-            elif reason is StopReason.RUNNING and opt.generation >= generations:
-                opt.stop_reason[s] = StopReason.MAX_GENERATIONS
+        opt.extend(generations)
     problem = build_problem(scenario, use_init=False)
     log(f"resuming {folder} at generation {opt.generation}")
     return _optimise(problem, opt, folder, log)

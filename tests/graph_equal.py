@@ -2,7 +2,9 @@
 
 Numbers must have the same type and bits, arrays the same dtype, shape and bytes,
 objects the same class and state; a shared (aliased) mutable value in one graph
-must be shared at the same places in the other.
+must be shared at the same places in the other. Arrays must also have the same
+memory order, C or Fortran (BLAS sums by it). The state of pycma's data logger, which checkpoints
+do not store (gaitopt never logs with it), is not compared.
 """
 
 import copyreg
@@ -16,6 +18,10 @@ import numpy as np
 def _code(o):
     return isinstance(o, type | types.FunctionType | types.BuiltinFunctionType
                       | types.MethodType) or type(o).__name__ == "_ArrayFunctionDispatcher"
+
+
+def _fortran(a):
+    return a.flags.f_contiguous and not a.flags.c_contiguous
 
 
 def graph_diff(a, b, path="", pairs=None):
@@ -38,7 +44,8 @@ def graph_diff(a, b, path="", pairs=None):
         return None if pairs[id(a)][1] is b else f"{path}: aliasing differs"
     pairs[id(a)] = (a, b)  # both kept alive, so that no id is reused
     if isinstance(a, np.ndarray):
-        ok = a.dtype == b.dtype and a.shape == b.shape and a.tobytes() == b.tobytes()
+        ok = (a.dtype == b.dtype and a.shape == b.shape and a.tobytes() == b.tobytes()
+              and _fortran(a) == _fortran(b))
         return None if ok else f"{path}: arrays differ"
     if isinstance(a, np.random.Generator):
         return graph_diff(a.bit_generator.state, b.bit_generator.state, path + ".rng", pairs)
@@ -57,6 +64,8 @@ def graph_diff(a, b, path="", pairs=None):
             d = graph_diff(a[k], b[k], f"{path}[{k!r}]", pairs)
             if d:
                 return d
+        return None
+    if type(a).__qualname__ == "CMADataLogger":
         return None
     ra, rb = a.__reduce_ex__(4), b.__reduce_ex__(4)
     assert ra[0] is copyreg.__newobj__, path

@@ -60,11 +60,11 @@ def test_draws_are_extra_worlds_and_reproduce():
         "objective.noise={motor: 0.05, initial: 0.002, seed: 1}"]))
     par = read_par(SHIPPED / "best.par")
     theta = np.array([par.best[n] for n in plain.params.names])[None]
-    cost0 = plain.evaluate(theta)[0]
+    cost0 = plain.cost(theta)[0]
     # the three draws, each simulated alone, and the aggregate over them
     single = [noisy.fitness(noisy.simulate(theta, draw=np.array([d]))).total[0]
               for d in range(3)]
-    cost, failed, extras = noisy.evaluate(np.repeat(theta, 2, axis=0))
+    cost, failed, extras = noisy.cost(np.repeat(theta, 2, axis=0))
     # alone or in a batch of 6 worlds: equal to rounding (the batch size changes the last
     # bits, 1e-14, as it did before draws existed)
     np.testing.assert_allclose(cost, [max(single)] * 2, rtol=1e-12)

@@ -111,7 +111,7 @@ def _set_attr(d, name, value):
     (lambda d: d["init"].update(mean=[0.0] * 10**4), "init.mean: 10000 parameters"),
     (lambda d: next(_records(d["state"], "enum")).update(v="exec"), "no member 'exec'"),
     (lambda d: next(_records(d["state"], "nd")).update(d="|O"), "array of object"),
-    (lambda d: d.update(version=2), "format version 2"),
+    (lambda d: d.update(version=3), "format version 3"),
 ])
 def test_crafted_checkpoints_with_a_valid_checksum_hold_only_data(tmp_path, change, message):
     with pytest.raises(ResumeError, match="unusable checkpoint") as e:
@@ -149,16 +149,23 @@ def test_convert_checkpoint_needs_trust_and_keeps_the_state(tmp_path, capsys):
 
 @pytest.mark.parametrize("stage", STAGES, ids=[s.name for s in STAGES])
 def test_shipped_checkpoints_read_back_exactly(stage):
-    data = (stage / "checkpoint.json").read_bytes()
+    old = json.loads((stage / "checkpoint.json").read_bytes())
+    assert old["version"] == 1
     opt = LockstepCMA.load(stage / "checkpoint.json")
-    # every value and every shared object, as stored; except the directory of pycma's data
-    # logger, an absolute path of the working directory that gaitopt never reads back (the
-    # shipped files were written in another checkout), and so the checksum over it
-    def norm(b: bytes) -> bytes:
-        b = re.sub(rb'"/[^"]*/outcmaes/"', b'"LOGDIR"', b)
-        return re.sub(rb'"sha256":"[0-9a-f]{64}"', b'"sha256":""', b)
-    same = norm(opt.dumps()) == norm(data)
-    assert same
+    new = json.loads(opt.dumps())
+    # every value and every shared object, as stored, in the version 2 layout: without the
+    # state of pycma's data logger (it held the absolute path of the working directory it
+    # was made in), with no candidates between ask and tell, and so another checksum
+    last = max(r["i"] for kind in ("obj", "dict", "list", "tuple", "nd", "rng", "set")
+               for r in _records(old["state"], kind))
+    for rec in _records(old["state"], "obj"):
+        if rec["c"] == "cma.logger.CMADataLogger":
+            del rec["a"]
+    old["state"]["a"]["k"].append("asked")
+    old["state"]["a"]["v"].append({"$": "dict", "i": last + 1, "k": [], "v": []})
+    old["version"], old["sha256"], new["sha256"] = 2, "", ""
+    assert new == old
+    assert not re.search(rb'"/[^"]*outcmaes', opt.dumps())
     assert not (stage / "checkpoint.pkl").exists()
     for s in opt.seeds:  # the histories are the folder's own, to the printed digits
         rows = list(csv.DictReader((stage / "seeds" / f"{s:03d}" / "history.csv").open()))

@@ -40,12 +40,12 @@ from gaitopt.sweep.config import (
     sweep_config_from_mapping,
 )
 from gaitopt.sweep.engine import RunJob, check_folder, is_finished, run_group
-from gaitopt.sweep.seeds import merge_seed_groups, run_seed_groups
+from gaitopt.sweep.seeds import run_seed_groups
 from gaitopt.sweep.table import format_table, select, table_rows, write_table
 
 __all__ = ["SweepConfig", "RunSpec", "SweepPlan", "load_sweep_config",
            "sweep_config_from_mapping", "enumerate_runs", "run_id", "plan_sweep", "run_sweep",
-           "rebuild_table", "cli_sweep", "run_seed_groups", "merge_seed_groups", "EXECUTORS"]
+           "rebuild_table", "cli_sweep", "run_seed_groups", "EXECUTORS"]
 
 EXECUTORS = ("local", "dask")
 

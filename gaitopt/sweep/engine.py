@@ -1,12 +1,11 @@
 """Shared-batch executor: the CMA-ES of several runs advance in lockstep on one batch.
 
 All runs of a weight sweep share the model, the controller and the parameters; only
-``objective.weights`` differ. Each generation, every active run's `LockstepCMA` gives
-its (S*lambda x P) candidates, they are stacked into one (sum S*lambda x P) batch and
-simulated by one `Problem.simulate` call, and each run scores its own slice with its
-own objective. The candidates are read from a copy of each optimiser (pycma's ask is
-deterministic given the pickled state, RNGs included), then the real optimiser steps
-on the precomputed costs, so a run gives bit-identical results alone or in a batch.
+``objective.weights`` differ. Each generation, every active run's `LockstepCMA` is
+asked for its (S*lambda x P) candidates, they are stacked into one (sum S*lambda x P)
+batch and simulated by one `Problem.simulate_draws` call, and each run scores its own
+slice with its own objective and tells its optimiser: the same ask, cost and tell as
+`gaitopt run`, so a run gives bit-identical results alone or in a batch.
 
 Each run keeps a `gaitopt run` folder (scenario.yaml, overrides.txt, checkpoint.json,
 seeds/, run.log and, when finished, summary.json, best.par, trajectory.npz, ...), so
@@ -27,6 +26,7 @@ import yaml
 from gaitopt.errors import ScenarioError
 from gaitopt.optimiser import LockstepCMA
 from gaitopt.problem import Problem
+from gaitopt.progress import Progress
 from gaitopt.results import (
     CHECKPOINT,
     clean_temporaries,
@@ -34,7 +34,7 @@ from gaitopt.results import (
     write_seed_files,
     write_text,
 )
-from gaitopt.run import Progress, finish
+from gaitopt.run import finish
 from gaitopt.scenario import Scenario
 from gaitopt.trajectory import ARRAY_FIELDS, Trajectory
 
@@ -61,11 +61,6 @@ class _Active:
     problem: Problem
     opt: LockstepCMA
     progress: Progress
-    snap: bytes  # the last complete state (in-memory snapshot), written on an interrupt
-
-
-class _Probed(Exception):
-    """Raised inside a probe's evaluate to stop its step once the candidates are known."""
 
 
 def is_finished(folder: Path) -> bool:
@@ -103,54 +98,22 @@ def _open(base: Problem, job: RunJob, folder: Path, log: Callable[[str], None]) 
         spec = problem.params
         opt = LockstepCMA(spec.mean, spec.std, spec.lower, spec.upper,
                           config=job.scenario.optimizer)
-    progress = Progress(opt, folder, lambda m: None, job.scenario.simulation.duration)
-    return _Active(job, folder, problem, opt, progress, opt.snapshot())
-
-
-def _candidates(snap: bytes) -> np.ndarray:
-    """The (S*lambda x P) candidates the optimiser in ``snap`` will ask for next."""
-    probe = LockstepCMA.from_snapshot(snap)
-    seen: list[np.ndarray] = []
-
-    def grab(x: np.ndarray) -> tuple:
-        seen.append(np.array(x))
-        raise _Probed
-
-    try:
-        probe.step(grab)
-    except _Probed:
-        pass
-    return seen[0]
-
-
-def _replay(x_expected: np.ndarray, result: tuple) -> Callable[[np.ndarray], tuple]:
-    def evaluate(x: np.ndarray) -> tuple:
-        if not np.array_equal(x, x_expected):
-            raise RuntimeError("shared batch: the optimiser asked for other candidates than "
-                               "its probe; its state does not pickle reproducibly")
-        return result
-    return evaluate
-
-
-def _score(problem: Problem, traj: Trajectory) -> tuple:
-    """(cost, failed, extras) of one run's slice, as `Problem.evaluate` gives them."""
-    fit = problem.fitness(traj)
-    extras = {"speed": fit.speed, "end_time": fit.end_time, "fell": fit.fell,
-              **{f"J.{k}": v for k, v in fit.terms.items()}}
-    return fit.total, fit.diverged, extras
+    progress = Progress(opt, folder / "run.log", lambda m: None,
+                        job.scenario.simulation.duration)
+    return _Active(job, folder, problem, opt, progress)
 
 
 def _generation(base: Problem, active: list[_Active]) -> tuple[int, float]:
     """One generation of every active run over one simulation batch: (worlds, wall s)."""
     t0 = time.perf_counter()
-    xs = [_candidates(a.snap) for a in active]
-    traj = base.simulate(np.concatenate(xs))
+    xs = [a.opt.ask() for a in active]
+    traj = base.simulate_draws(np.concatenate(xs))
+    n = base.scenario.objective.draws
     start = 0
     for a, x in zip(active, xs, strict=True):
-        part = slice_worlds(traj, start, start + len(x))
-        start += len(x)
-        logs = a.opt.step(_replay(x, _score(a.problem, part)))
-        a.snap = a.opt.snapshot()
+        part = slice_worlds(traj, start, start + len(x) * n)
+        start += len(x) * n
+        logs = a.opt.tell(*a.problem.score(part))
         if a.opt.generation % a.opt.config.checkpoint_every == 0 or not a.opt.running:
             write_text(a.folder / CHECKPOINT, a.opt.dumps())
         a.progress(logs, time.perf_counter() - t0)
@@ -201,9 +164,9 @@ def run_group(base: Problem, jobs: list[RunJob], *, root: Path, max_parallel: in
                 log(f"{a.job.run_id}: finished, fitness {summary['fitness']:.4f}"
                     f"{' (fell)' if summary['fell'] else ''}")
                 on_finished(a.job, a.folder)
-    except KeyboardInterrupt:
+    except KeyboardInterrupt:  # each run as it is: at a generation's end or asked, not told
         for a in active:
-            write_text(a.folder / CHECKPOINT, LockstepCMA.from_snapshot(a.snap).dumps())
+            write_text(a.folder / CHECKPOINT, a.opt.dumps())
         raise
     finally:
         for a in active:

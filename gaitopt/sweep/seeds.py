@@ -12,7 +12,6 @@ more ``--generations`` continues it). Each group checkpoints like a single run, 
 from __future__ import annotations
 
 import contextlib
-import dataclasses
 from collections.abc import Callable, Iterator
 from pathlib import Path
 
@@ -21,22 +20,7 @@ from gaitopt.optimiser import LockstepCMA
 from gaitopt.results import CHECKPOINT, clean_temporaries, write_run_header, write_text
 from gaitopt.scenario import load_scenario
 
-__all__ = ["merge_seed_groups", "run_seed_groups"]
-
-
-def merge_seed_groups(parts: list[LockstepCMA]) -> LockstepCMA:
-    """One optimiser holding the seeds of ``parts`` (disjoint seed sets), in seed order."""
-    merged = parts[0].copy()
-    for p in parts[1:]:
-        for table in ("es", "history", "best_x", "best_f", "best_extras", "stop_reason"):
-            getattr(merged, table).update(getattr(p, table))
-        merged.seeds += p.seeds
-        merged.failed_total += p.failed_total
-        merged.generation = max(merged.generation, p.generation)
-    merged.seeds.sort()
-    merged.config = dataclasses.replace(merged.config, first_seed=merged.seeds[0],
-                                        seeds=len(merged.seeds))
-    return merged
+__all__ = ["run_seed_groups"]
 
 
 def group_folder(out_dir: Path, overrides: list[str]) -> Path:
@@ -50,7 +34,7 @@ def _seed_group_task(path: str, overrides: list[str], folder: str) -> bytes:
     """Worker side: optimise one seed group in its run folder, from its checkpoint if it
     has one (a lost worker's group resumes there); the final checkpoint's bytes."""
     from gaitopt.problem import build_problem
-    from gaitopt.run import Progress
+    from gaitopt.progress import Progress
     from gaitopt.sweep.engine import RunJob, check_folder
     d = Path(folder)
     scenario = load_scenario(Path(path), overrides)
@@ -66,10 +50,10 @@ def _seed_group_task(path: str, overrides: list[str], folder: str) -> bytes:
         spec = problem.params
         opt = LockstepCMA(spec.mean, spec.std, spec.lower, spec.upper, config=scenario.optimizer)
         note = f"starting {d}"
-    progress = Progress(opt, d, lambda m: None, scenario.simulation.duration)
+    progress = Progress(opt, d / "run.log", lambda m: None, scenario.simulation.duration)
     progress.file.write(note + "\n")
     try:
-        opt.run(problem.evaluate, on_generation=progress,
+        opt.run(problem.cost, on_generation=progress,
                 checkpoint=lambda b: write_text(d / CHECKPOINT, b))
     finally:
         progress.close()
@@ -125,7 +109,7 @@ def run_seed_groups(path: Path, *, overrides: list[str], out_dir: Path, group_si
                    for g, f in zip(groups, folders)]
         parts = [LockstepCMA.loads(fut.result(), where=f / CHECKPOINT)
                  for fut, f in zip(futures, folders)]
-    merged = merge_seed_groups(parts)
+    merged = LockstepCMA.merge(parts)
     out_dir.mkdir(parents=True, exist_ok=True)
     write_run_header(out_dir, scenario.mapping, list(overrides))
     write_text(out_dir / CHECKPOINT, merged.dumps())
