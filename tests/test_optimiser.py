@@ -1,6 +1,8 @@
 """Lockstep CMA-ES on analytic functions; checkpoints; a tiny real run end to end."""
 
 import json
+import os
+import signal
 import subprocess
 import sys
 
@@ -39,6 +41,78 @@ def test_seeds_are_reproducible_and_independent_of_interleaving():
     alone.run(rosenbrock)
     assert [h.best for h in alone.history[2]] == [h.best for h in a.history[2]]
     assert a.history[1][-1].best != a.history[2][-1].best
+
+
+def test_hand_driven_ask_tell_equals_step():
+    """pycma's loop with the evaluation outside: ask, cost, tell is `step`, bit for bit."""
+    kw = {"seeds": 3, "generations": 40, "stop_window": 5, "min_progress": 1e-2}
+    a, b = _opt(**kw), _opt(**kw)
+    a.run(rosenbrock)
+    while b.running:
+        X = b.ask()
+        assert X.shape == (len(b.running) * b.lam, 5)
+        np.testing.assert_array_equal(b.ask(), X)  # until tell, the same candidates
+        b.tell(*rosenbrock(X))
+    assert len({len(h) for h in a.history.values()}) > 1  # seeds stopped at different times
+    assert b.generation == a.generation and b.failed_total == a.failed_total
+    for s in a.seeds:
+        assert b.history[s] == a.history[s] and b.stop_reason[s] is a.stop_reason[s]
+        assert b.best_f[s] == a.best_f[s] and b.best_extras[s] == a.best_extras[s]
+        np.testing.assert_array_equal(b.best_x[s], a.best_x[s])
+        np.testing.assert_array_equal(b.es[s].mean, a.es[s].mean)
+        np.testing.assert_array_equal(b.es[s].sm.C, a.es[s].sm.C)
+        assert b.es[s].sigma == a.es[s].sigma
+    c = _opt(seeds=2)
+    c.ask()
+    with pytest.raises(ValueError, match=r"^tell\(\): expected 16 costs \(the candidates of the "
+                       r"last ask\), got shape \(15,\)$"):
+        c.tell(np.ones(15), np.zeros(15, bool), {})
+
+
+def test_ctrl_c_during_ask_waits_until_ask_is_done(tmp_path):
+    """A signal in the middle of pycma's ask is raised after it; the checkpoint then holds
+    the asked candidates, and the resumed run ends as an uninterrupted one."""
+    opt, full = _opt(seeds=2, generations=6), _opt(seeds=2, generations=6)
+    full.run(rosenbrock)
+    for _ in range(2):
+        opt.step(rosenbrock)
+    ask = opt.es[1].ask
+
+    def ask_with_ctrl_c(*args, **kw):
+        os.kill(os.getpid(), signal.SIGINT)
+        return ask(*args, **kw)
+
+    opt.es[1].ask = ask_with_ctrl_c
+    with pytest.raises(KeyboardInterrupt):
+        opt.ask()
+    del opt.es[1].ask
+    assert sorted(opt.asked) == [1, 2] and opt.generation == 2  # both seeds asked
+    resumed = LockstepCMA.loads(opt.dumps(), where="c.json")
+    resumed.run(rosenbrock)
+    for s in full.seeds:
+        assert resumed.history[s] == full.history[s]
+
+
+def test_merge_and_extend_equal_one_longer_lockstep_run():
+    full = _opt(seeds=3, generations=9)
+    full.run(rosenbrock)
+    parts = [_opt(seeds=1, first_seed=1, generations=6), _opt(seeds=2, first_seed=2,
+                                                              generations=6)]
+    for p in parts:
+        p.run(rosenbrock)
+    with pytest.raises(ValueError, match="overlap or leave gaps"):
+        LockstepCMA.merge([parts[1], parts[1]])
+    merged = LockstepCMA.merge(parts)
+    assert merged.seeds == [1, 2, 3] and merged.config == _opt(seeds=3, generations=6).config
+    merged.extend(9)
+    assert merged.running == [1, 2, 3]
+    merged = LockstepCMA.loads(merged.dumps(), where="m.json")
+    merged.run(rosenbrock)
+    for s in full.seeds:
+        assert merged.history[s] == full.history[s]
+        np.testing.assert_array_equal(merged.best_x[s], full.best_x[s])
+    merged.extend(5)
+    assert not merged.running
 
 
 def test_resume_3_plus_3_equals_6(tmp_path):
