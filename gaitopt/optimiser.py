@@ -285,6 +285,8 @@ class LockstepCMA:
         Returns the log of each seed told.
         """
         run = [s for s in self.seeds if s in self.asked]
+        if not run:
+            raise RuntimeError("tell(): nothing was asked")
         cost = np.asarray(cost, float)
         if cost.shape != (len(run) * self.lam,):
             raise ValueError(f"tell(): expected {len(run) * self.lam} costs (the candidates "

@@ -30,7 +30,7 @@ __all__ = ["Problem", "build_problem"]
 
 @dataclasses.dataclass(frozen=True, eq=False)
 class Problem:
-    """Everything needed to evaluate parameter vectors of one scenario."""
+    """Everything needed to simulate and score parameter vectors of one scenario."""
 
     scenario: Scenario
     model: Model

@@ -63,6 +63,8 @@ def test_hand_driven_ask_tell_equals_step():
         np.testing.assert_array_equal(b.es[s].sm.C, a.es[s].sm.C)
         assert b.es[s].sigma == a.es[s].sigma
     c = _opt(seeds=2)
+    with pytest.raises(RuntimeError, match=r"^tell\(\): nothing was asked$"):
+        c.tell(np.ones(0), np.zeros(0, bool), {})
     c.ask()
     with pytest.raises(ValueError, match=r"^tell\(\): expected 16 costs \(the candidates of the "
                        r"last ask\), got shape \(15,\)$"):
