@@ -232,7 +232,8 @@ class LockstepCMA:
 
     def __init__(self, mean: np.ndarray, std: np.ndarray, lower: np.ndarray, upper: np.ndarray,
                  *, config: OptimizerConfig) -> None:
-        self.config = config
+        # init_file only set `mean` and `std` (a path of this machine): not kept, not stored
+        self.config = config = dataclasses.replace(config, init_file="")
         P = len(mean)
         self.lam = config.lam(P)
         self.seeds = list(range(config.first_seed, config.first_seed + config.seeds))
@@ -420,6 +421,7 @@ class LockstepCMA:
             if version == 1:  # written before ask/tell: always between generations
                 opt.asked = {}
             _check_restored(opt, init)
+            opt.config = dataclasses.replace(opt.config, init_file="")  # version 1 kept it
         except ckpt.CheckpointFormatError as e:
             raise ResumeError(f"{where}: unusable checkpoint: {e}") from None
         except RecursionError:

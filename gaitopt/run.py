@@ -169,7 +169,8 @@ def resume_run(folder: Path, *, log: Callable[[str], None] = print,
     except GaitoptError as e:
         raise ResumeError(str(e)) from None
     scenario = scenario_from_mapping(mapping, path=source)
-    ours = dataclasses.replace(scenario.optimizer, generations=opt.config.generations)
+    ours = dataclasses.replace(scenario.optimizer, generations=opt.config.generations,
+                               init_file=opt.config.init_file)  # unused on resume; moves
     if ours != opt.config:
         key = next(f.name for f in dataclasses.fields(ours)
                    if getattr(ours, f.name) != getattr(opt.config, f.name))

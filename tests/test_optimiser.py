@@ -206,6 +206,8 @@ def test_tiny_run_end_to_end_reproduces_and_resumes(tmp_path):
     for f in ("summary.json", "best.par", "trajectory.npz", "coordinates.sto", "model.xml",
               "scenario.yaml", "checkpoint.json", "run.log", "seeds/002/best.par"):
         assert (tmp_path / "a" / f).is_file(), f
+    ckpt = (tmp_path / "a" / "checkpoint.json").read_text()  # no path of this machine
+    assert str(tmp_path) not in ckpt and str(SCONE_PAR.parent) not in ckpt
     # resume the finished run with a higher generation limit: 2 + 1 = 3 generations
     r3 = subprocess.run([sys.executable, "-m", "gaitopt.cli", "run", "--resume", "a",
                          "--generations", "3", "--json"], capture_output=True, text=True,

@@ -11,7 +11,6 @@ import hashlib
 import json
 import os
 import pickle
-import re
 import shutil
 import subprocess
 import sys
@@ -86,6 +85,19 @@ def _records(rec, kind):
             yield from _records(v, kind)
 
 
+def _strings(rec):
+    """All strings of a checkpoint's JSON but array bytes (base64), depth first."""
+    if isinstance(rec, str):
+        yield rec
+    elif isinstance(rec, dict):
+        for k, v in rec.items():
+            if k != "b":
+                yield from _strings(v)
+    elif isinstance(rec, list):
+        for v in rec:
+            yield from _strings(v)
+
+
 def _crafted(change):
     d = json.loads((STAGE / "checkpoint.json").read_bytes())
     change(d)
@@ -155,17 +167,22 @@ def test_shipped_checkpoints_read_back_exactly(stage):
     new = json.loads(opt.dumps())
     # every value and every shared object, as stored, in the version 2 layout: without the
     # state of pycma's data logger (it held the absolute path of the working directory it
-    # was made in), with no candidates between ask and tell, and so another checksum
+    # was made in) and the init file's path, with no candidates between ask and tell, and
+    # so another checksum
     last = max(r["i"] for kind in ("obj", "dict", "list", "tuple", "nd", "rng", "set")
                for r in _records(old["state"], kind))
     for rec in _records(old["state"], "obj"):
         if rec["c"] == "cma.logger.CMADataLogger":
             del rec["a"]
+        if rec["c"] == "gaitopt.optimiser.OptimizerConfig":
+            a = rec["a"]
+            a["v"][a["k"].index("init_file")] = ""
+    old["init"]["config"]["init_file"] = ""
     old["state"]["a"]["k"].append("asked")
     old["state"]["a"]["v"].append({"$": "dict", "i": last + 1, "k": [], "v": []})
     old["version"], old["sha256"], new["sha256"] = 2, "", ""
     assert new == old
-    assert not re.search(rb'"/[^"]*outcmaes', opt.dumps())
+    assert not [v for v in _strings(new) if v.startswith("/")]  # no absolute paths
     assert not (stage / "checkpoint.pkl").exists()
     for s in opt.seeds:  # the histories are the folder's own, to the printed digits
         rows = list(csv.DictReader((stage / "seeds" / f"{s:03d}" / "history.csv").open()))
