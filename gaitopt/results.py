@@ -10,7 +10,8 @@ from pathlib import Path
 import numpy as np
 
 from gaitopt.errors import ResumeError
-from gaitopt.optimiser import LEGACY_CHECKPOINT, LockstepCMA
+from gaitopt.optimiser import LockstepCMA
+from gaitopt.optimiser_state import LEGACY_CHECKPOINT
 from gaitopt.params import ParamSpec, write_par
 from gaitopt.runfolder import RunFolder, write_text
 from gaitopt.trajectory import Trajectory
