@@ -3,7 +3,7 @@
 A pickle names classes and functions and calls them when it is read, so a shared
 `checkpoint.pkl` could run code. This format names nothing that is ever called:
 
-- `init` holds what `LockstepCMA.__init__` needs (the optimizer settings, the initial
+- `init` holds what `LockstepCMA.__init__` needs (the optimiser settings, the initial
   means, stds and bounds), validated like a scenario. Loading builds a fresh
   optimiser from it, the *twin*: every object (pycma's strategy, sampler, step-size
   adaptation, ...) is made by our own code, never by the file.

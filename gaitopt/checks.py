@@ -280,7 +280,7 @@ def check_model(root: Path) -> list[str]:
 
 
 def run_check(args: object, emit: object) -> int:
-    """The CLI's `model --check` (emit: cli._emit, which also handles --json)."""
+    """The CLI's `model --check` (emit: commands.emit, which also handles --json)."""
     from gaitopt.bench import checkout
     lines = check_model(checkout())
     emit(args, "\n".join(lines), {"check": lines})

@@ -1,4 +1,6 @@
-"""The `gaitopt` command line: the only module that prints, exits or reads argv.
+"""The `gaitopt` command line: the parser and `main`, the only code that exits or reads argv.
+
+The commands themselves are in gaitopt.commands.
 
 User errors (GaitoptError, and argparse's) print one line and exit 2; an interrupt
 exits 130 and says what was saved; anything else is a bug and shows its traceback
@@ -8,294 +10,27 @@ exits 130 and says what was saved; anything else is a bug and shows its tracebac
 from __future__ import annotations
 
 import argparse
-import json
 import math
 import os
 import signal
 import sys
-from pathlib import Path
 from typing import NoReturn
 
-import numpy as np
-
+from gaitopt.commands import (
+    cmd_bench,
+    cmd_convert_checkpoint,
+    cmd_model,
+    cmd_report,
+    cmd_robustness,
+    cmd_run,
+    cmd_simulate,
+    cmd_sweep,
+    cmd_view,
+    err,
+)
 from gaitopt.errors import GaitoptError
 
 __all__ = ["main"]
-
-
-def _err(msg: str) -> None:
-    print(msg, file=sys.stderr, flush=True)
-
-
-def _emit(args: argparse.Namespace, human: str, data: dict) -> None:
-    if not getattr(args, "quiet", False) or not args.json:
-        print(human)
-    if args.json:
-        print(json.dumps(data, default=_jsonable))
-
-
-def _jsonable(o: object) -> object:
-    if isinstance(o, np.ndarray):
-        return o.tolist()
-    if isinstance(o, np.generic):
-        return o.item()
-    if isinstance(o, Path):
-        return str(o)
-    raise TypeError(f"not JSON serialisable: {type(o).__name__}")
-
-
-def _scenario_overrides(args: argparse.Namespace, extra: list[str]) -> list[str]:
-    return list(getattr(args, "set", None) or []) + extra
-
-
-# ---------------------------------------------------------------- model
-def cmd_model(args: argparse.Namespace) -> int:
-    if args.check:
-        from gaitopt.checks import run_check
-        return run_check(args, _emit)
-    from gaitopt.model import default_init_state, load_model, model_facts, read_zml_state
-    model = load_model(args.model)
-    pos, _ = read_zml_state(args.init) if args.init else default_init_state()
-    facts = model_facts(model, pos)
-    lines = [f"model {facts['model']}: {facts['ndof']} DOF, {facts['nmuscle']} muscles, "
-             f"mass {facts['body_mass']:.2f} kg, leg length {facts['leg_length']:.3f} m", "",
-             "DOF                 type    limit-spring range [rad or m]"]
-    for d in facts["dofs"]:
-        rng = d["limit_spring_range"]
-        rng = f"[{rng[0]:.3f}, {rng[-1]:.3f}]" if rng else "free (or spring about 0)"
-        lines.append(f"  {d['name']:<18}{d['type']:<8}{rng}")
-    lines += ["", "muscle           Fmax[N]  lopt[m] lslack[m] pen[rad]  L/lopt  "
-              "moment arms at the initial pose [m]"]
-    for m in facts["muscles"]:
-        arms = ", ".join(f"{k} {v:+.4f}" for k, v in m["moment_arms"].items())
-        lines.append(f"  {m['name']:<14}{m['fmax']:8.0f} {m['lopt']:8.4f} {m['lslack']:8.4f} "
-                     f"{m['pennation']:8.4f} {m['fiber_length_norm']:7.3f}  {arms}")
-    _emit(args, "\n".join(lines), facts)
-    return 0
-
-
-# ---------------------------------------------------------------- simulate
-def _state_sequence(states: np.ndarray) -> list[str]:
-    from gaitopt.controller import GaitState
-    seq: list[int] = []
-    for s in states:
-        if s >= 0 and (not seq or seq[-1] != s):
-            seq.append(int(s))
-    return [GaitState(s).name for s in seq]
-
-
-def simulation_summary(traj, fit) -> dict:  # noqa: ANN001 (Trajectory, Fitness)
-    """Summary of world 0: time, fall, distance, speed, steps, gait states."""
-    alive = traj.alive[0]
-    gs = traj.gait_state[0, alive]
-    legs = {leg: _state_sequence(gs[:, j]) for j, leg in enumerate(("right", "left"))}
-    steps = sum(seq.count("EARLY_STANCE") for seq in legs.values())
-    return {"simulated_time": float(traj.end_time[0]), "fell": bool(traj.fell[0]),
-            "fall_time": float(traj.end_time[0]) if traj.fell[0] else None,
-            "diverged": bool(traj.diverged[0]), "distance": float(fit.distance[0]),
-            "speed": float(fit.speed[0]), "steps": steps, "fitness": float(fit.total[0]),
-            "terms": {k: float(v[0]) for k, v in fit.terms.items()}, "gait_states": legs}
-
-
-def _theta(problem, path: str | None) -> tuple[np.ndarray, list[str]]:  # noqa: ANN001 (Problem)
-    """A .par file's best values as the parameter vector (means where it has none)."""
-    from gaitopt.params import read_par
-    theta = problem.params.mean.copy()
-    if not path:
-        return theta, []
-    par = read_par(path)
-    names = problem.params.names
-    for i, n in enumerate(names):
-        if n in par.best:
-            theta[i] = par.best[n]
-    skipped = [n for n in par.names if n not in names]
-    missing = [n for n in names if n not in par.best]
-    if skipped:
-        _err(f"{path}: skipped {len(skipped)} unknown parameters: {', '.join(skipped)}")
-    if missing:
-        _err(f"{path}: {len(missing)} scenario parameters not in the file use their "
-             f"means: {', '.join(missing)}")
-    return theta, skipped
-
-
-def cmd_simulate(args: argparse.Namespace) -> int:
-    from gaitopt.problem import build_problem
-    from gaitopt.results import write_channels_csv, write_sto
-    from gaitopt.runfolder import RunFolder
-    from gaitopt.scenario import load_scenario
-    scn = load_scenario(args.scenario, _scenario_overrides(args, []))
-    problem = build_problem(scn)
-    theta, skipped = _theta(problem, args.params)
-    traj = problem.simulate(theta[None], duration=args.duration)
-    fit = problem.fitness(traj)
-    s = simulation_summary(traj, fit)
-    s["skipped_parameters"] = skipped
-    obj = scn.objective
-    if obj.draws > 1 and args.duration is None:  # the optimiser's fitness: all the draws
-        from gaitopt.noise import aggregate
-        fd = problem.draw_fitness(theta[None])
-        s["draws"] = {"n": obj.draws, "aggregate": obj.aggregate, "fitness": fd.total.tolist(),
-                      "end_time": fd.end_time.tolist(), "fell": fd.fell.tolist(),
-                      "objective": float(aggregate(fd.total, obj.draws, obj.aggregate,
-                                                   q=obj.quantile)[0])}
-    if args.out:
-        out = RunFolder.open_new(Path(args.out))
-        write_channels_csv(out / out.CHANNELS, traj)
-        write_sto(out / out.COORDINATES, traj)
-        out.write_trajectory(traj)
-        out.write_summary(s)
-        s["out"] = str(out.path)
-    fall = f"fell at {s['fall_time']:.2f} s" if s["fell"] else "did not fall"
-    lines = [f"simulated {s['simulated_time']:.2f} s: {fall}; distance {s['distance']:.2f} m, "
-             f"mean speed {s['speed']:.2f} m/s, {s['steps']} steps, fitness {s['fitness']:.3f}"]
-    for leg, seq in s["gait_states"].items():
-        lines.append(f"  {leg:5} leg states: {' > '.join(seq)}")
-    if "draws" in s:
-        d = s["draws"]
-        lines.append(f"  the trajectory is draw 0 of {d['n']}; objective over the draws "
-                     f"({d['aggregate']}): {d['objective']:.3f}, {sum(d['fell'])} fell")
-    if args.out:
-        lines.append(f"  wrote channels.csv, coordinates.sto, trajectory.npz to {args.out}")
-    _emit(args, "\n".join(lines), s)
-    return 0
-
-
-def cmd_robustness(args: argparse.Namespace) -> int:
-    from gaitopt.problem import build_problem
-    from gaitopt.robustness import standard_checks
-    from gaitopt.scenario import load_scenario
-    for key in ("long", "noisy", "perturbed", "level"):
-        v = getattr(args, key)
-        if not (np.isfinite(v) and (v > 0 or key == "level" and v == 0)):
-            raise GaitoptError(f"gaitopt robustness: --{key}: expected a positive number, "
-                               f"got {v}")
-    if args.draws < 1:
-        raise GaitoptError(f"gaitopt robustness: --draws: expected an integer >= 1, "
-                           f"got {args.draws}")
-    problem = build_problem(load_scenario(args.scenario, _scenario_overrides(args, [])))
-    theta, _ = _theta(problem, args.params)
-    res = standard_checks(problem, theta, long=args.long, noisy=args.noisy,
-                          perturbed=args.perturbed, draws=args.draws, level=args.level,
-                          seed=args.seed)
-    pct = f"{100 * args.level:g} %"
-    lr = res["long"]
-    lines = [f"long run, no noise: {'walked' if lr.walked[0] else 'fell at'} "
-             f"{lr.end_time[0]:.2f} of {lr.duration:g} s at {lr.speed[0]:.2f} m/s"]
-    for key, what in (("motor_noise", "motor noise"), ("param_noise", "parameter noise")):
-        r = res[key]
-        lines.append(f"{what} {pct}: {int(r.walked.sum())} of {len(r.walked)} draws walked "
-                     f"{r.duration:g} s (median end {np.median(r.end_time):.2f} s, seed {r.seed})")
-    _emit(args, "\n".join(lines), {k: r.summary() for k, r in res.items()})
-    return 0
-
-
-# ---------------------------------------------------------------- run
-def _refuse_on_resume(args: argparse.Namespace) -> None:
-    """--resume continues a run as it was: only --generations may change (docs/reliability.md)."""
-    given = [flag for flag, v in (("SCENARIO", args.scenario), ("--set", args.set),
-                                  ("--seeds", args.seeds), ("--init", args.init),
-                                  ("--out", args.out), ("--executor dask",
-                                                        args.executor == "dask"),
-                                  ("--scheduler", args.scheduler), ("--security",
-                                                                    args.security))
-             if v]
-    if given:
-        raise GaitoptError(f"gaitopt run --resume {args.resume}: {', '.join(given)} cannot "
-                           "change a run being resumed (its scenario.yaml and checkpoint fix "
-                           "it); only --generations may be given; start a new run instead")
-
-
-def cmd_run(args: argparse.Namespace) -> int:
-    from gaitopt.methods import RunOptions, result_method, scenario_method
-    log = (lambda m: None) if args.quiet else _err
-    if args.resume:
-        _refuse_on_resume(args)
-        method = result_method(Path(args.resume))
-        summary = method.resume(Path(args.resume), log=log, generations=args.generations)
-    else:
-        if not args.scenario:
-            raise GaitoptError("gaitopt run: give a SCENARIO or --resume DIR")
-        if (args.scheduler or args.security) and args.executor != "dask":
-            raise GaitoptError("--scheduler and --security: only with --executor dask")
-        if args.security and not args.scheduler:
-            raise GaitoptError("--security: only with --scheduler")
-        extra = []
-        if args.seeds is not None:
-            extra.append(f"optimizer.seeds={args.seeds}")
-        if args.generations is not None:
-            extra.append(f"optimizer.generations={args.generations}")
-        if args.init:
-            extra.append(f"optimizer.init_file={Path(args.init).resolve()}")
-        from gaitopt.config import load_mapping
-        method = scenario_method(load_mapping(args.scenario), where=args.scenario)
-        summary = method.run(Path(args.scenario), RunOptions(
-            overrides=tuple(_scenario_overrides(args, extra)),
-            out_dir=Path(args.out) if args.out else None, log=log, executor=args.executor,
-            scheduler=args.scheduler, security=args.security, seed_group=args.seed_group))
-    _emit(args, method.headline(summary), summary)
-    return 0
-
-
-# ---------------------------------------------------------------- bench, report
-def cmd_bench(args: argparse.Namespace) -> int:
-    from gaitopt.bench import format_bench, run_bench
-    if args.physics:
-        from gaitopt.bench_physics import format_physics, physics_table
-        res = physics_table(worlds=args.worlds[0], seconds=args.seconds)
-        _emit(args, format_physics(res), res)
-        return 0
-    res = run_bench(worlds=args.worlds, seconds=args.seconds, nthreads=args.threads,
-                    baseline=args.baseline, muscles=tuple(args.muscles))
-    _emit(args, format_bench(res), res)
-    return 0
-
-
-def _check_npz_files(paths: list[Path]) -> None:
-    """Every .npz a report reads opens and passes its CRC check (else one line naming it)."""
-    import zipfile
-    import zlib
-    for p in paths:
-        for f in sorted({*p.glob("*.npz"), *p.glob("runs/*/*.npz")}):
-            try:
-                with zipfile.ZipFile(f) as z:
-                    bad = z.testzip()
-            except (zipfile.BadZipFile, zlib.error, EOFError, OSError) as e:
-                raise GaitoptError(f"{f}: truncated or damaged .npz file ({e})") from None
-            if bad is not None:
-                raise GaitoptError(f"{f}: damaged .npz file (bad CRC in {bad})")
-
-
-def cmd_report(args: argparse.Namespace) -> int:
-    from gaitopt.methods import results_method
-    paths = [Path(p) for p in args.results]
-    _check_npz_files(paths)
-    out = Path(args.out) if args.out else paths[0] / "report"
-    res = results_method(paths).report(paths, out_dir=out, log=_err, video=not args.no_video)
-    files = res.get("files", [])
-    _emit(args, f"report: {len(files)} files in {out}", res)
-    return 0
-
-
-def cmd_sweep(args: argparse.Namespace) -> int:
-    from gaitopt.sweep import cli_sweep
-    res, human = cli_sweep(args, log=(lambda m: None) if args.quiet else _err)
-    _emit(args, human, res)
-    return 0
-
-
-def cmd_view(args: argparse.Namespace) -> int:
-    from gaitopt.view import view
-    return view(Path(args.target), scenario=Path(args.scenario) if args.scenario else None,
-                speed=args.speed, close_after=args.close_after,
-                log=(lambda m: None) if args.quiet else _err)
-
-
-# ---------------------------------------------------------------- parser
-def cmd_convert_checkpoint(args: argparse.Namespace) -> int:
-    from gaitopt.results import convert_legacy_checkpoint
-    done = [str(convert_legacy_checkpoint(Path(f))) for f in args.folders]
-    _emit(args, "\n".join(f"wrote {p}" for p in done), {"converted": done})
-    return 0
 
 
 def _positive_int(text: str) -> int:
@@ -452,14 +187,14 @@ def main(argv: list[str] | None = None) -> int:
     except GaitoptError as e:
         if debug:
             raise
-        _err("gaitopt: " + " ".join(ln.strip() for ln in str(e).splitlines()))  # one line
+        err("gaitopt: " + " ".join(ln.strip() for ln in str(e).splitlines()))  # one line
         return 2
     except KeyboardInterrupt as e:
         saved = getattr(e, "saved", None)
         if saved is None:  # stopped before anything was checkpointed
             saved = ("no checkpoint was written (nothing to resume; start the run again)"
                      if args.command == "run" else "nothing was saved")
-        _err(f"gaitopt: interrupted; {saved}")
+        err(f"gaitopt: interrupted; {saved}")
         if argv is None:  # the command itself: leave now, with everything on disk, as
             sys.stdout.flush()  # interpreter shutdown after an interrupted MuJoCo batch
             os._exit(130)  # can crash (1 in 6 SIGTERMs ended in SIGSEGV instead of 130)

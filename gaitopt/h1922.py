@@ -114,7 +114,7 @@ MUSCLE_BASE_NAMES = tuple(MUSCLES)  # base names (one muscle each side), in the 
 # force-length curve at 0.615 and 1.5 l_opt, and fpmax the passive force at 1.5 l_opt
 # at 0.45 Fmax, as Millard 2012 (Hyfydy's m2012fast) has them; vmax 10 l_opt/s.
 MUSCLE_SHAPE = {"lmin": 0.23, "lmax": 2.0, "fpmax": 0.9, "fvmax": 1.5, "vmax": 10.0}
-FIBER_DAMPING = 0.1  # Hyfydy xi: damping force = xi * Fmax * v / (vmax l_opt)
+FIBRE_DAMPING = 0.1  # Hyfydy xi: damping force = xi * Fmax * v / (vmax l_opt)
 OPERATING_RANGE = (0.5, 1.5)  # MuJoCo `range`: only maps lengthrange to l_opt, l_slack
 # Knee-extensor wrap: a cylinder about the knee axis (radius m) keeps the patellar
 # path in front of the knee centre when the knee flexes (straight via points cross
@@ -204,7 +204,7 @@ def _leg(side: str, ind: str) -> str:
 def _compliant_muscle(name: str, fmax: float, lopt: float, lslack: float, pen: float,
                       activation: str) -> str:
     from gaitopt.muscle import MAGIC
-    prm = (fmax, lopt, lslack, pen, MUSCLE_SHAPE["vmax"], *ACTIVATION[activation], FIBER_DAMPING,
+    prm = (fmax, lopt, lslack, pen, MUSCLE_SHAPE["vmax"], *ACTIVATION[activation], FIBRE_DAMPING,
            MIN_EXCITATION, MAGIC)
     return (f'  <general name="{name}" tendon="{name}" dyntype="user" actdim="2" gaintype="fixed" '
             f'gainprm="0" biastype="user" dynprm="{" ".join(f"{x:.10g}" for x in prm)}" '
@@ -218,7 +218,7 @@ def _tendons_and_muscles(compliant: bool = False, activation: str = "opensim"
     r0, r1 = OPERATING_RANGE
     for s in ("r", "l"):
         for m, (fmax, lopt, lslack, pen, path) in MUSCLES.items():
-            damping = FIBER_DAMPING * fmax * math.cos(pen) / (sh["vmax"] * lopt)
+            damping = FIBRE_DAMPING * fmax * math.cos(pen) / (sh["vmax"] * lopt)
             els = []
             for i, pt in enumerate(path):
                 if pt == "knee_wrap":

@@ -239,7 +239,7 @@ def model_facts(model: Model, positions: dict[str, float]) -> dict:
         muscles.append({"name": model.muscle_names[i], "fmax": float(model.fmax[i]),
                         "lopt": float(model.lopt[i]), "lslack": float(model.lslack[i]),
                         "pennation": float(model.pennation[i]),
-                        "fiber_length_norm": float(lnorm), "moment_arms": crossed})
+                        "fibre_length_norm": float(lnorm), "moment_arms": crossed})
     return {"model": model.source, "ndof": m.nv, "nmuscle": model.nmuscle,
             "body_mass": model.body_mass, "leg_length": model.leg_length,
             "dofs": dofs, "muscles": muscles}

@@ -10,10 +10,11 @@ from pathlib import Path
 import numpy as np
 
 from gaitopt.errors import ResumeError
+from gaitopt.files import write_text
 from gaitopt.optimiser import LockstepCMA
 from gaitopt.optimiser_state import LEGACY_CHECKPOINT
 from gaitopt.params import ParamSpec, write_par
-from gaitopt.runfolder import RunFolder, write_text
+from gaitopt.runfolder import RunFolder
 from gaitopt.trajectory import Trajectory
 
 __all__ = ["write_seed_files", "write_sto", "write_channels_csv", "open_resume",

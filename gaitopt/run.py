@@ -13,13 +13,14 @@ from collections.abc import Callable
 from pathlib import Path
 
 from gaitopt.errors import GaitoptError, Interrupted, ResumeError
+from gaitopt.files import clean_temporaries, write_text
 from gaitopt.noise import aggregate
 from gaitopt.optimiser import LockstepCMA
 from gaitopt.params import write_par
 from gaitopt.problem import Problem, build_problem
 from gaitopt.progress import Progress
 from gaitopt.results import open_resume, write_seed_files, write_sto
-from gaitopt.runfolder import RunFolder, clean_temporaries, write_text
+from gaitopt.runfolder import RunFolder
 from gaitopt.scenario import Scenario, load_scenario, scenario_from_mapping
 
 __all__ = ["run_scenario", "resume_run", "finish"]

@@ -20,32 +20,34 @@ still resumes and reports; `read_scenario` gives them back as absolute paths.
 
 from __future__ import annotations
 
-import copy
 import dataclasses
 import datetime
 import enum
 import json
 import os
-import platform
-from collections.abc import Callable
-from importlib import metadata
 from pathlib import Path
 from typing import TYPE_CHECKING, Any, ClassVar
 
 import yaml
 
 from gaitopt.errors import DataError, ResumeError
+from gaitopt.files import (
+    absolute_path,
+    map_paths,
+    relative_path,
+    stored_overrides,
+    versions,
+    write_npz,
+    write_text,
+)
 
 if TYPE_CHECKING:
     from gaitopt.evaluation import Evaluation, EvaluationConfig
     from gaitopt.trajectory import Trajectory
 
-__all__ = ["RunFolder", "Status", "EVALUATOR", "write_text", "write_npz", "clean_temporaries",
-           "versions", "stored_overrides"]
+__all__ = ["RunFolder", "Status", "EVALUATOR"]
 
 EVALUATOR = 2  # scoring-rule version of a cached evaluation (2: heel strikes need min_swing_s)
-TMP_SUFFIX = ".tmp"
-BUILTIN_MODEL = "h1922"
 MSG_EXISTS = "{path}: holds a finished run (summary.json); give a new --out folder"
 MSG_BAD_JSON = "{file}: not valid JSON ({err}); rerun `gaitopt run` to rewrite it"
 
@@ -57,116 +59,6 @@ class Status(enum.StrEnum):
     STARTED = "started"  # a folder, no checkpoint yet
     INTERRUPTED = "interrupted"  # a checkpoint, no summary
     DONE = "done"  # summary.json written
-
-
-def _tmp(path: Path) -> Path:
-    return path.with_name(path.name + TMP_SUFFIX)
-
-
-def _fsync_replace(tmp: Path, path: Path) -> None:
-    with open(tmp, "rb+") as f:
-        os.fsync(f.fileno())
-    os.replace(tmp, path)
-
-
-def write_text(path: Path, text: str | bytes) -> None:
-    """Write a file atomically: a temporary `<name>.tmp`, flushed to disk, then renamed."""
-    tmp = _tmp(path)
-    if isinstance(text, bytes):
-        tmp.write_bytes(text)
-    else:
-        tmp.write_text(text)
-    _fsync_replace(tmp, path)
-
-
-def write_npz(path: Path, traj: Trajectory) -> None:
-    """`Trajectory.save`, atomically (np.savez writes to an open file, then rename)."""
-    tmp = _tmp(path)
-    with open(tmp, "wb") as f:
-        traj.save(f)
-    _fsync_replace(tmp, path)
-
-
-def clean_temporaries(folder: Path) -> list[Path]:
-    """Remove the `*.tmp` files a killed run left in its folder; returns them."""
-    left = [p for p in folder.rglob("*" + TMP_SUFFIX) if p.is_file()]
-    for p in left:
-        p.unlink()
-    return left
-
-
-def versions() -> dict[str, str]:
-    out = {"python": platform.python_version()}
-    for pkg in ("gaitopt", "mujoco", "cma", "numpy"):
-        try:
-            out[pkg] = metadata.version(pkg)
-        except metadata.PackageNotFoundError:
-            out[pkg] = "unknown"
-    return out
-
-
-# ------------------------------------------------------------------ stored paths
-def _is_path(key: tuple[str, ...], value: object) -> bool:
-    """Whether a scenario value at ``key`` is a file path (not a built-in or packaged name)."""
-    if not isinstance(value, str) or not value:
-        return False
-    if key in (("model",), ("model", "name")):
-        return value != BUILTIN_MODEL
-    if key == ("optimizer", "init_file"):
-        return True
-    return key[0] == "evaluation" and value.endswith(".csv") and (
-        key[1:] == ("reference_csv",) or len(key) == 3 and key[1] in ("sources", "sd_sources"))
-
-
-def _map_paths(d: dict, fn: Callable[[str], str]) -> dict:
-    """A copy of a scenario mapping with ``fn`` applied to every stored file path."""
-    d = copy.deepcopy(d)
-    for section in ("model", "optimizer", "evaluation"):
-        node = d.get(section)
-        if _is_path((section,), node):
-            d[section] = fn(node)
-        if not isinstance(node, dict):
-            continue
-        for k, v in node.items():
-            if _is_path((section, k), v):
-                node[k] = fn(v)
-            elif isinstance(v, dict):
-                for var, src in v.items():
-                    if _is_path((section, k, var), src):
-                        v[var] = fn(src)
-    return d
-
-
-def _relative(path: str | Path, base: Path) -> str:
-    """``path`` relative to the folder ``base`` (relative paths are kept as they are)."""
-    if not Path(path).is_absolute():
-        return str(path)
-    return os.path.relpath(Path(path).resolve(), base.resolve())
-
-
-def _absolute(path: str, base: Path) -> str:
-    return path if Path(path).is_absolute() else str((base / path).resolve())
-
-
-def stored_overrides(overrides: list[str], scenario: Path) -> list[str]:
-    """Overrides as stored: file paths relative to the folder of the scenario they apply to."""
-    base = Path(scenario).resolve().parent
-    return [_override(o, base) for o in overrides]
-
-
-def _override(o: str, base: Path) -> str:
-    """An override `key=value` with an absolute file path made relative to ``base``."""
-    key, sep, val = o.partition("=")
-    if not sep:
-        return o
-    try:
-        value = yaml.safe_load(val)
-    except yaml.YAMLError:
-        return o
-    parts = tuple(key.split("."))
-    if _is_path(parts, value) and Path(value).is_absolute():
-        return f"{key}={_relative(value, base)}"
-    return o
 
 
 # ------------------------------------------------------------------ the folder
@@ -262,14 +154,14 @@ class RunFolder:
         """The resolved scenario, the source scenario's path, the overrides and versions."""
         self.write_scenario(mapping)
         if source is not None:
-            write_text(self / self.SOURCE, _relative(Path(source).resolve(), self.path) + "\n")
+            write_text(self / self.SOURCE, relative_path(Path(source).resolve(), self.path) + "\n")
         stored = stored_overrides(overrides, source or self.scenario_file)
         write_text(self / self.OVERRIDES, "".join(o + "\n" for o in stored))
         write_text(self / self.VERSIONS, json.dumps(versions(), indent=2) + "\n")
 
     def write_scenario(self, mapping: dict) -> None:
         """scenario.yaml, its file paths relative to this folder."""
-        rel = _map_paths(mapping, lambda p: _relative(p, self.path))
+        rel = map_paths(mapping, lambda p: relative_path(p, self.path))
         write_text(self.scenario_file, yaml.safe_dump(rel, sort_keys=False, width=100))
 
     def add_override(self, override: str) -> None:
@@ -292,7 +184,7 @@ class RunFolder:
             raise ResumeError(f"{path}: expected a mapping of sections, got {type(d).__name__}")
         if "include" in d:
             raise ResumeError(f"{path}: include: a saved scenario is resolved and has no includes")
-        return _map_paths(d, lambda p: _absolute(p, self.path))
+        return map_paths(d, lambda p: absolute_path(p, self.path))
 
     def source(self) -> Path:
         """The scenario file the run came from (it only names the run); scenario.yaml if none."""

@@ -125,7 +125,8 @@ def _stage_scenarios(mapping: dict, source: Path, stages: tuple[Stage, ...]) -> 
 def run_stages(scenario, *, overrides: list[str], out_dir: Path,  # noqa: ANN001 (Scenario)
                log: Callable[[str], None] = print) -> dict:
     """Run a staged scenario into the new folder ``out_dir``; returns the final summary."""
-    from gaitopt.runfolder import RunFolder, write_text
+    from gaitopt.files import write_text
+    from gaitopt.runfolder import RunFolder
     _stage_scenarios(scenario.mapping, scenario.path, scenario.stages)  # fail before running
     RunFolder.open_new(out_dir).write_header(scenario.mapping, overrides, source=scenario.path)
     write_text(out_dir / STAGES_FILE, json.dumps({
@@ -155,8 +156,9 @@ def resume_stages(folder: Path, *, log: Callable[[str], None] = print) -> dict:
 def _continue(folder: Path, mapping: dict, source: Path, stages: tuple[Stage, ...],
               log: Callable[[str], None]) -> dict:
     from gaitopt.config import apply_overrides
+    from gaitopt.files import write_text
     from gaitopt.run import resume_run, run_loaded
-    from gaitopt.runfolder import RunFolder, write_text
+    from gaitopt.runfolder import RunFolder
     from gaitopt.scenario import scenario_from_mapping
     _stage_scenarios(mapping, source, stages)
     base = {k: v for k, v in mapping.items() if k != "stages"}

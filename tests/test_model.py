@@ -68,7 +68,7 @@ def test_left_right_mirror_symmetry(model):
     arms = {m["name"]: m for m in facts["muscles"]}
     for base in MUSCLE_BASE_NAMES:
         right, left = arms[f"{base}_r"], arms[f"{base}_l"]
-        assert right["fiber_length_norm"] == pytest.approx(left["fiber_length_norm"], abs=1e-9)
+        assert right["fibre_length_norm"] == pytest.approx(left["fibre_length_norm"], abs=1e-9)
         assert {k[:-2]: v for k, v in right["moment_arms"].items()} == pytest.approx(
             {k[:-2]: v for k, v in left["moment_arms"].items()}, abs=1e-9)
 
@@ -91,7 +91,7 @@ def test_knee_extensor_wrap_keeps_moment_arm_in_flexion(model):
 def test_fibre_lengths_at_initial_pose(model):
     facts = model_facts(model, default_init_state()[0])
     for m in facts["muscles"]:
-        assert 0.5 <= m["fiber_length_norm"] <= 1.6, m["name"]
+        assert 0.5 <= m["fibre_length_norm"] <= 1.6, m["name"]
 
 
 def test_muscle_force_against_hand_computation(model):

@@ -174,7 +174,7 @@ def test_resume_removes_half_written_files(capsys, tiny_run, tmp_path):
 
 
 def test_trajectory_npz_is_replaced_whole(tiny_run, tmp_path, monkeypatch):
-    from gaitopt.runfolder import write_npz
+    from gaitopt.files import write_npz
     from gaitopt.trajectory import Trajectory
     path = tmp_path / "trajectory.npz"
     shutil.copy(tiny_run / "trajectory.npz", path)

@@ -31,7 +31,7 @@ import yaml
 
 from gaitopt.config import apply_overrides, load_mapping
 from gaitopt.errors import Interrupted, ScenarioError
-from gaitopt.runfolder import stored_overrides, write_text
+from gaitopt.files import stored_overrides, write_text
 from gaitopt.scenario import Scenario, scenario_from_mapping
 from gaitopt.sweep.config import (
     RunSpec,

@@ -24,12 +24,13 @@ import numpy as np
 import yaml
 
 from gaitopt.errors import ScenarioError
+from gaitopt.files import clean_temporaries, write_text
 from gaitopt.optimiser import LockstepCMA
 from gaitopt.problem import Problem
 from gaitopt.progress import Progress
 from gaitopt.results import write_seed_files
 from gaitopt.run import finish
-from gaitopt.runfolder import RunFolder, clean_temporaries, write_text
+from gaitopt.runfolder import RunFolder
 from gaitopt.scenario import Scenario
 from gaitopt.trajectory import ARRAY_FIELDS, Trajectory
 

@@ -16,8 +16,9 @@ from collections.abc import Callable, Iterator
 from pathlib import Path
 
 from gaitopt.errors import Interrupted, ScenarioError
+from gaitopt.files import clean_temporaries, write_text
 from gaitopt.optimiser import LockstepCMA
-from gaitopt.runfolder import RunFolder, clean_temporaries, write_text
+from gaitopt.runfolder import RunFolder
 from gaitopt.scenario import load_scenario
 
 __all__ = ["run_seed_groups"]

@@ -20,7 +20,8 @@ from pathlib import Path
 from typing import Any
 
 from gaitopt.evaluation import EvaluationConfig
-from gaitopt.runfolder import RunFolder, Status, write_text
+from gaitopt.files import write_text
+from gaitopt.runfolder import RunFolder, Status
 from gaitopt.sweep.config import RunSpec
 
 __all__ = ["R_DECIMALS", "table_rows", "select", "write_table", "format_table", "read_table"]
