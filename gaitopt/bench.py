@@ -32,6 +32,15 @@ __all__ = ["measure", "run_bench", "format_bench"]
 
 SCENARIO = "scenarios/h1922_rigid.yaml"  # the shipped gait's model
 GAIT = "results/h1922_gait/stage9_10s/best.par"
+# the models `--muscles` measures: (scenario, its walking gait, overrides)
+MODELS = {
+    "rigid": (SCENARIO, GAIT, []),
+    # the same gait and contact with compliant-tendon muscles (the muscles' own cost)
+    "compliant": (SCENARIO, GAIT, ["model={name: h1922, muscles: compliant, contact: mujoco}"]),
+    # the default model (compliant + hunt_crossley) on its own 10 s walk
+    "default": ("scenarios/h1922.yaml", "results/h1922_compliant/curriculum/03_wide/best.par",
+                []),
+}
 METHOD = "walking-worlds-v2"
 
 
@@ -72,8 +81,9 @@ def measure(K: int, *, seconds: float, nthread: int, overlap: bool = True,
     """Simulate K jittered copies of the shipped gait for `seconds`; the timings.
 
     overlap: world groups side by side (SimConfig.overlap; older checkouts have only a
-    thread pool). muscles: the model's muscle option (rigid | compliant; the shipped
-    gait was made with rigid ones). physics: SimConfig engine settings.
+    thread pool). muscles: which of MODELS (rigid: the shipped gait's; compliant: the same
+    with compliant tendons; default: the default model on its own gait). physics:
+    SimConfig engine settings.
     """
     import mujoco.batch
     import numpy as np
@@ -84,10 +94,9 @@ def measure(K: int, *, seconds: float, nthread: int, overlap: bool = True,
     from gaitopt.scenario import load_scenario
 
     root = checkout(root)
-    over = [] if muscles == "rigid" else [  # the same contact, other muscles
-        f"model={{name: h1922, muscles: {muscles}, contact: mujoco}}"]
-    problem = build_problem(load_scenario(root / SCENARIO, over))
-    par = read_par(root / GAIT)
+    scenario, gait, over = MODELS[muscles]
+    problem = build_problem(load_scenario(root / scenario, over))
+    par = read_par(root / gait)
     spec = problem.params
     theta0 = np.array([par.best.get(n, m) for n, m in zip(spec.names, spec.mean)])
     noise = np.random.default_rng(K).standard_normal((K, len(theta0)))
@@ -230,7 +239,7 @@ def run_bench(*, worlds: list[int], seconds: float = 1.0, nthreads: list[int] = 
 
 def _mode(r: dict) -> str:
     m = r.get("muscles", "rigid")
-    return r.get("mode", "pool") if m == "rigid" else m[:6]
+    return r.get("mode", "pool") if m == "rigid" else {"compliant": "compl", "default": "dflt"}[m]
 
 
 def _table(rows: list[dict]) -> list[str]:
