@@ -24,7 +24,8 @@ from gaitopt.noise import NoisyController, aggregate, initial_perturbation
 from gaitopt.objectives import Fitness, fitness, fitness_channels
 from gaitopt.params import ParamSpec, read_par
 from gaitopt.scenario import Scenario, check_dof_names
-from gaitopt.simulation import SimConfig, initial_state, run_groups, simulate, world_groups
+from gaitopt.simulation import initial_state, run_groups, simulate, world_groups
+from gaitopt.simulation_config import SimConfig
 from gaitopt.trajectory import Trajectory
 
 __all__ = ["Problem", "build_problem"]

@@ -21,7 +21,7 @@ from gaitopt.evaluation import EvaluationConfig
 from gaitopt.objectives import ObjectiveConfig
 from gaitopt.optimiser import OptimizerConfig
 from gaitopt.params import Param, parse_param
-from gaitopt.simulation import SimConfig
+from gaitopt.simulation_config import SimConfig
 from gaitopt.stages import Stage, parse_stages
 
 __all__ = ["Scenario", "InitialState", "load_scenario", "scenario_from_mapping",

@@ -11,7 +11,8 @@ import numpy as np
 import pytest
 
 from gaitopt.model import default_init_state
-from gaitopt.simulation import QVEL_LIMIT, ConstantController, SimConfig, initial_state, simulate
+from gaitopt.simulation import QVEL_LIMIT, ConstantController, initial_state, simulate
+from gaitopt.simulation_config import SimConfig
 
 _CFG = SimConfig(duration=0.1)
 

@@ -6,7 +6,8 @@ import numpy as np
 import pytest
 
 from gaitopt.evaluation import VARIABLES, extract_variables
-from gaitopt.simulation import ConstantController, SimConfig, initial_state, simulate
+from gaitopt.simulation import ConstantController, initial_state, simulate
+from gaitopt.simulation_config import SimConfig
 
 
 def _posed(model, pose):

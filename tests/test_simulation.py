@@ -7,7 +7,8 @@ import pytest
 
 from gaitopt.errors import GaitoptError
 from gaitopt.model import default_init_state
-from gaitopt.simulation import ConstantController, SimConfig, initial_state, simulate
+from gaitopt.simulation import ConstantController, initial_state, simulate
+from gaitopt.simulation_config import SimConfig
 
 
 def _stiff_joints(model):
