@@ -12,7 +12,7 @@ from gaitopt.errors import ScenarioError
 from gaitopt.params import parse_param, read_par, write_par
 from gaitopt.problem import build_problem
 from gaitopt.scenario import load_scenario
-from tests.conftest import SCENARIO, SCONE_PAR, SHIPPED
+from tests.conftest import ROOT, SCENARIO, SCONE_PAR
 
 
 @pytest.fixture(scope="module")
@@ -140,7 +140,9 @@ def test_every_shipped_scenario_and_sweep_config_loads():
             if s.optimizer.init_file:
                 assert Path(s.optimizer.init_file).is_file(), path
     quick = load_scenario(root / "quickstart.yaml")
-    assert Path(quick.optimizer.init_file).samefile(SHIPPED / "best.par")
+    assert Path(quick.optimizer.init_file).samefile(
+        ROOT / "results" / "h1922_compliant" / "curriculum" / "03_wide" / "best.par")
+    assert quick.model == "h1922"  # the default model
     assert quick.optimizer.init_use_best and quick.optimizer.generations == 4
     assert staged == {"h1922_compliant": 6, "h1922_curriculum": 6, "h1922": 0, "h1922_gait": 3,
                       "h1922_rigid": 0, "h1922_robust": 2, "h1922_robust_compliant": 2,
