@@ -1,12 +1,14 @@
 """`gaitopt bench --physics`: engine settings by cost against error, on walking worlds.
 
-For each setting (SimConfig engine keys over the shipped scenario's): the engine's CPU
+For each setting (SimConfig engine keys over the model's own): the engine's CPU
 time per world-step (K walking worlds, one thread, `bench.measure`), the joint-angle
 deviation over `seconds` of closed-loop walking from a tight reference (tolerance
 1e-12, 1000 iterations, timestep 0.625 ms) and from the shipped settings, and the
 shipped gait's 10 s objective and whether it still walks. The gait is a chaotic limit
 cycle (perturbations grow about 2.7x per second), so deviations are read against the
-shipped settings' own deviation from the reference: docs/performance.md.
+shipped settings' own deviation from the reference: docs/performance.md. `model` picks
+one of `bench.MODELS`: the rigid model on the stage-9 gait (default), or the default model
+on its own walk.
 """
 
 from __future__ import annotations
@@ -15,7 +17,7 @@ import dataclasses
 
 import numpy as np
 
-from gaitopt.bench import GAIT, SCENARIO, checkout, measure
+from gaitopt.bench import MODELS, checkout, measure
 
 __all__ = ["SETTINGS", "physics_table", "format_physics"]
 
@@ -38,17 +40,18 @@ SETTINGS = {
 }
 
 
-def _problem(**physics: object):  # noqa: ANN202
+def _problem(model: str = "rigid", **physics: object):  # noqa: ANN202
     from gaitopt.problem import build_problem
     from gaitopt.scenario import load_scenario
-    p = build_problem(load_scenario(checkout() / SCENARIO))
+    scenario, _, over = MODELS[model]
+    p = build_problem(load_scenario(checkout() / scenario, over))
     sim = dataclasses.replace(p.scenario.simulation, **physics)
     return dataclasses.replace(p, scenario=dataclasses.replace(p.scenario, simulation=sim))
 
 
-def _theta(problem, K: int) -> np.ndarray:  # noqa: ANN001
+def _theta(problem, K: int, model: str = "rigid") -> np.ndarray:  # noqa: ANN001
     from gaitopt.params import read_par
-    par = read_par(checkout() / GAIT)
+    par = read_par(checkout() / MODELS[model][1])
     th = np.array([par.best.get(n, m) for n, m in zip(problem.params.names,
                                                         problem.params.mean)])
     noise = np.random.default_rng(K).standard_normal((K, len(th)))
@@ -56,9 +59,10 @@ def _theta(problem, K: int) -> np.ndarray:  # noqa: ANN001
     return th + 1e-3 * np.asarray(problem.params.std) * noise
 
 
-def _angles(physics: dict, theta: np.ndarray, seconds: float) -> np.ndarray:
+def _angles(physics: dict, theta: np.ndarray, seconds: float, model: str = "rigid"
+            ) -> np.ndarray:
     """Hinge angles (K x T x nhinge) over `seconds` of walking, sampled at 200 Hz."""
-    p = _problem(**physics)
+    p = _problem(model, **physics)
     tr = p.simulate(theta, duration=seconds, channels=("qpos",))
     hinge = [i for i, n in enumerate(p.model.dof_names) if not n.startswith("pelvis_t")]
     return tr.qpos[:, :, hinge]
@@ -66,21 +70,22 @@ def _angles(physics: dict, theta: np.ndarray, seconds: float) -> np.ndarray:
 
 def physics_table(*, worlds: int = 17, seconds: float = 1.0,
                   settings: dict[str, dict] | None = None,
-                  gait_duration: float | None = None) -> dict:
+                  gait_duration: float | None = None, model: str = "rigid") -> dict:
     """Cost and error of each setting (see the module docstring).
 
-    gait_duration: how long the shipped gait is simulated (default: the scenario's 10 s).
+    gait_duration: how long the gait is simulated (default: the scenario's 10 s).
     """
     settings = SETTINGS if settings is None else settings
-    theta = _theta(_problem(), worlds)
-    ref, base = _angles(REFERENCE, theta, seconds), _angles(SHIPPED, theta, seconds)
-    shipped = _problem()
+    theta = _theta(_problem(model), worlds, model)
+    ref = _angles(REFERENCE, theta, seconds, model)
+    base = _angles(SHIPPED, theta, seconds, model)
+    shipped = _problem(model)
     gait = theta[:1]
     rows = []
     for name, phys in settings.items():
-        cost = measure(worlds, seconds=seconds, nthread=1, **phys)
-        q = _angles(phys, theta, seconds)
-        p = _problem(**phys)
+        cost = measure(worlds, seconds=seconds, nthread=1, muscles=model, **phys)
+        q = _angles(phys, theta, seconds, model)
+        p = _problem(model, **phys)
         fit = p.fitness(p.simulate(gait, duration=gait_duration))
         rows.append({
             "setting": name, **{k: phys.get(k) for k in (
@@ -96,12 +101,13 @@ def physics_table(*, worlds: int = 17, seconds: float = 1.0,
     f0 = shipped.fitness(shipped.simulate(gait, duration=gait_duration)).total[0]
     for r in rows:
         r["gait_fitness_change"] = r["gait_fitness"] - float(f0)
-    return {"method": "physics-v1", "worlds": worlds, "seconds": seconds,
+    return {"method": "physics-v1", "model": model, "worlds": worlds, "seconds": seconds,
             "reference": REFERENCE, "rows": rows}
 
 
 def format_physics(res: dict) -> str:
-    lines = [f"engine settings: {res['worlds']} walking worlds, {res['seconds']:g} s; "
+    lines = [f"engine settings ({res.get('model', 'rigid')} model): {res['worlds']} walking "
+             f"worlds, {res['seconds']:g} s; "
              f"deviation of hinge angles from the reference {res['reference']}",
              f"  {'setting':55s} us/ctrl-step  max dev ref  rms dev ref  max dev shipped"
              "  gait J (change)  walks [s]  load"]

@@ -133,7 +133,8 @@ def _parser() -> argparse.ArgumentParser:
                     "compliant: the same with compliant tendons; default: the default model "
                     "on its own walk; other than rigid: this checkout, 1 thread)")
     sp.add_argument("--physics", action="store_true", help="engine settings by cost against "
-                    "error instead (the first --worlds value, e.g. --worlds 17)")
+                    "error instead (the first --worlds value, e.g. --worlds 17, and the "
+                    "first --muscles model)")
 
     sp = add("report", cmd_report, "Evaluate results against experimental data: tables, "
              "figures, index page, video.")

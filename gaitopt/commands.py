@@ -238,7 +238,8 @@ def cmd_bench(args: argparse.Namespace) -> int:
     from gaitopt.bench import format_bench, run_bench
     if args.physics:
         from gaitopt.bench_physics import format_physics, physics_table
-        res = physics_table(worlds=args.worlds[0], seconds=args.seconds)
+        res = physics_table(worlds=args.worlds[0], seconds=args.seconds,
+                            model=args.muscles[0])
         emit(args, format_physics(res), res)
         return 0
     res = run_bench(worlds=args.worlds, seconds=args.seconds, nthreads=args.threads,

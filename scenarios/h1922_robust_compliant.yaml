@@ -1,19 +1,18 @@
-# Robust walking on the default physics (compliant tendons, Hunt-Crossley-fitted contact).
-# Starts from the best of a first noisy stage (results/h1922_robust/compliant/01_noise05:
-# the compliant curriculum's 10 s walk, 150 generations under 0.5 % motor noise) and
-# optimises under SCONE's 1 % motor noise. Each candidate runs in 4 noise draws, common to
-# all candidates; the fitness is the draws' mean. One seed with a doubled population (34):
-# a larger population is CMA-ES's remedy for a rugged objective (pycma's IPOP restarts grow
-# it the same way), and fall times under noise make this one rugged.
+# Robust walking on the default physics (compliant tendons, Hunt-Crossley-fitted contact):
+# the compliant curriculum's 10 s walk (results/h1922_compliant/curriculum/03_wide)
+# re-optimised under SCONE's 1 % motor noise. Each candidate runs in 12 noise draws,
+# common to all candidates; the fitness is the draws' mean. With 4 draws (the earlier
+# attempts in results/h1922_robust/README.md) the mean rewarded surviving those 4 noise
+# sequences: fresh draws fell as early as before. 12 draws make the mean a measure of
+# how often and how late a gait falls under noise, at 3x the cost per candidate.
 include: h1922_compliant.yaml
 objective:
-  draws: 4
+  draws: 12
   aggregate: mean
   noise: {motor: 0.01, seed: 0}
 optimizer:
   seeds: 1
-  popsize: 34
-  init_file: ../results/h1922_robust/compliant/01_noise05/best.par
+  init_file: ../results/h1922_compliant/curriculum/03_wide/best.par
   init_use_best: true
   sigma: 0.15
   stop_window: 150
