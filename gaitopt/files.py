@@ -83,8 +83,10 @@ def _is_path(key: tuple[str, ...], value: object) -> bool:
         return value != BUILTIN_MODEL
     if key == ("optimizer", "init_file"):
         return True
-    return key[0] == "evaluation" and value.endswith(".csv") and (
-        key[1:] == ("reference_csv",) or len(key) == 3 and key[1] in ("sources", "sd_sources"))
+    if key[0] != "evaluation":
+        return False
+    return key[1:] == ("reference_csv",) or (  # a source is a packaged name or a CSV file
+        len(key) == 3 and key[1] in ("sources", "sd_sources") and value.endswith(".csv"))
 
 
 def map_paths(d: dict, fn: Callable[[str], str]) -> dict:

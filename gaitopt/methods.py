@@ -110,7 +110,7 @@ METHODS: dict[str, Method] = {
 def scenario_method(mapping: dict, *, where: str | Path) -> Method:
     """The method a loaded scenario mapping names (``method:``, default reflex)."""
     name = mapping.get("method", DEFAULT) if isinstance(mapping, dict) else DEFAULT
-    if name not in METHODS:
+    if not isinstance(name, str) or name not in METHODS:
         raise ScenarioError(MSG_UNKNOWN.format(where=where, name=name,
                                                hint=did_you_mean(str(name), METHODS)))
     return METHODS[name]

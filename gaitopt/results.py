@@ -4,6 +4,7 @@ histories and .par files, .sto and channel CSVs; reading a folder back to resume
 from __future__ import annotations
 
 import csv
+import dataclasses
 import io
 from pathlib import Path
 
@@ -111,6 +112,11 @@ def convert_legacy_checkpoint(folder: Path) -> Path:
         raise ResumeError(f"{old}: unreadable pickle ({type(e).__name__}: {e})") from None
     if not isinstance(opt, LockstepCMA):
         raise ResumeError(f"{old}: not a gaitopt checkpoint")
+    # written before ask/tell (always between generations) and before run folders kept no
+    # machine paths: as `optimiser_state.loads` reads a version-1 checkpoint
+    if not hasattr(opt, "asked"):
+        opt.asked = {}
+    opt.config = dataclasses.replace(opt.config, init_file="")
     data = opt.dumps()
     if LockstepCMA.loads(data, where=new).dumps() != data:
         raise ResumeError(f"{old}: the converted checkpoint does not read back identically")

@@ -133,7 +133,6 @@ def run_loaded(scenario: Scenario, *, overrides: list[str], out_dir: Path,
     return _optimise(problem, opt, out_dir, log)
 
 
-RESUME_KEYS = ("generations",)  # what `--resume` may change (docs/reliability.md)
 
 
 def resume_run(folder: Path, *, log: Callable[[str], None] = print,

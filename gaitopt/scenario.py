@@ -9,7 +9,6 @@ built-in model's timestep here, so a bad rate fails when the scenario loads.
 
 from __future__ import annotations
 
-import copy
 import dataclasses
 from pathlib import Path
 
@@ -18,6 +17,7 @@ from gaitopt.config import apply_overrides, build, check_finite, load_mapping
 from gaitopt.controller_spec import ControllerSpec
 from gaitopt.errors import ScenarioError, did_you_mean
 from gaitopt.evaluation import EvaluationConfig
+from gaitopt.files import map_paths
 from gaitopt.objectives import ObjectiveConfig
 from gaitopt.optimiser import OptimizerConfig
 from gaitopt.params import Param, parse_param
@@ -79,6 +79,8 @@ def _initial_state(d: dict, where: str) -> InitialState:
                 isinstance(v, int | float) and not isinstance(v, bool) for v in vals.values()):
             raise ScenarioError(f"{where}.{name}: expected a mapping of DOF names to numbers")
     dofs = d.get("offset_dofs", [k for k in pos if k not in TRANSLATIONS])
+    if not isinstance(dofs, list) or not all(isinstance(k, str) for k in dofs):
+        raise ScenarioError(f"{where}.offset_dofs: expected a list of DOF names, got {dofs!r}")
     off = d.get("offset", 0.0)
     offsets = {k: parse_param(off, f"{k}.offset", where=f"{where}.offset") for k in dofs}
     return InitialState({k: float(v) for k, v in pos.items()},
@@ -108,21 +110,9 @@ def _model_name(model: object) -> str:
 
 
 def _resolve_paths(d: dict, base: Path) -> dict:
-    """Make the mapping's file references absolute, so a saved copy stands alone."""
-    d = copy.deepcopy(d)
-    model = d.get("model", "h1922")
-    if isinstance(model, dict):  # {name: h1922, muscles: ..., contact: ...} (gaitopt.model)
-        if str(model.get("name", "h1922")) != "h1922":
-            model["name"] = str((base / str(model["name"])).resolve())
-    elif model != "h1922":
-        d["model"] = str((base / str(d["model"])).resolve())
-    opt = d.get("optimizer")
-    if isinstance(opt, dict) and opt.get("init_file"):
-        opt["init_file"] = str((base / str(opt["init_file"])).resolve())
-    ev = d.get("evaluation")
-    if isinstance(ev, dict) and isinstance(ev.get("reference_csv"), str):
-        ev["reference_csv"] = str((base / ev["reference_csv"]).resolve())
-    return d
+    """Make the mapping's file references absolute, so a saved copy stands alone (the
+    same list of path keys that run folders store relative: gaitopt.files)."""
+    return map_paths(d, lambda p: str((base / p).resolve()))
 
 
 def scenario_from_mapping(d: dict, *, path: Path) -> Scenario:

@@ -1,4 +1,4 @@
-"""Shared fixtures: the built-in model and the shipped scenario, loaded once."""
+"""Shared fixtures: the rigid model and the shipped gait (paths: tests/shared.py)."""
 
 from pathlib import Path
 
@@ -6,13 +6,7 @@ import pytest
 
 from gaitopt.h1922 import RIGID
 from gaitopt.model import load_model
-
-ROOT = Path(__file__).resolve().parents[1]
-# the shipped stage-9 gait's scenario: rigid tendons (the default model is compliant)
-SCENARIO = ROOT / "scenarios" / "h1922_rigid.yaml"
-SCONE_PAR = ROOT / "scenarios" / "init" / "H1922GaitRS2Hfd5.par"
-# the shipped walking result (README.md, scenarios/quickstart.yaml)
-SHIPPED = ROOT / "results" / "h1922_gait" / "stage9_10s"
+from tests.shared import SHIPPED
 
 
 @pytest.fixture(scope="session")

@@ -6,7 +6,7 @@ import pytest
 
 from gaitopt.bench import run_bench
 from gaitopt.errors import DataError
-from tests.conftest import ROOT
+from tests.shared import ROOT
 
 
 def test_bench_times_walking_worlds_and_compares_a_checkout(tmp_path):

@@ -180,7 +180,7 @@ def test_compiled_loops_match_the_numpy_forms_bit_for_bit(model):
     # reflex terms and their sum into targets, against the numpy form and `y @ route`
     from gaitopt.problem import build_problem
     from gaitopt.scenario import load_scenario
-    from tests.conftest import SCENARIO
+    from tests.shared import SCENARIO
     t = build_problem(load_scenario(SCENARIO)).table
     K, T = 17, len(t.target)
     buf = rng.standard_normal((int(t.delay.max()) + 1, K, t.nsignal))

@@ -14,7 +14,7 @@ import psutil
 import pytest
 
 from gaitopt.sweep.distributed import local_cluster
-from tests.conftest import SCENARIO
+from tests.shared import SCENARIO
 
 OV = ["simulation.duration=0.3", "optimizer.seeds=2", "optimizer.popsize=4",
       "optimizer.generations=12", "optimizer.checkpoint_every=1", "objective.weights={CoT: 1}"]

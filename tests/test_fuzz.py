@@ -25,7 +25,7 @@ from hypothesis import strategies as st
 
 from gaitopt import checkpoint as ckpt
 from gaitopt.cli import main
-from tests.conftest import ROOT
+from tests.shared import ROOT
 
 EXAMPLES = int(os.environ.get("GAITOPT_FUZZ_EXAMPLES", "12"))
 FUZZ = settings(max_examples=EXAMPLES, deadline=None, derandomize=EXAMPLES <= 12,

@@ -10,7 +10,7 @@ import pytest
 from gaitopt.cli import main
 from gaitopt.errors import ScenarioError
 from gaitopt.methods import METHODS, results_method, scenario_method
-from tests.conftest import ROOT, SCENARIO, SHIPPED
+from tests.shared import ROOT, SCENARIO, SHIPPED
 
 # a reflex `gaitopt run`, then the modules it imported (USDEID's would be gaitopt.usdeid.*,
 # casadi; scipy.optimize and matplotlib.pyplot come with `import cma` itself)

@@ -12,7 +12,7 @@ import pytest
 from gaitopt import h1922
 from gaitopt.errors import ModelError
 from gaitopt.model import MUSCLE_BASE_NAMES, default_init_state, load_model, model_facts
-from tests.conftest import ROOT
+from tests.shared import ROOT
 
 
 def test_structure(model):

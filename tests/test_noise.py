@@ -51,7 +51,7 @@ def test_draws_are_extra_worlds_and_reproduce():
     from gaitopt.params import read_par
     from gaitopt.problem import build_problem
     from gaitopt.scenario import load_scenario
-    from tests.conftest import SCENARIO, SHIPPED
+    from tests.shared import SCENARIO, SHIPPED
 
     over = ["simulation.duration=2.0"]
     plain = build_problem(load_scenario(SCENARIO, over))
@@ -77,7 +77,7 @@ def test_run_with_draws_books_the_draws_and_reproduces(tmp_path):
     import subprocess
     import sys
 
-    from tests.conftest import SCENARIO, SHIPPED
+    from tests.shared import SCENARIO, SHIPPED
     r = subprocess.run(
         [sys.executable, "-m", "gaitopt.cli", "run", str(SCENARIO), "--seeds", "1",
          "--generations", "2", "--init", str(SHIPPED / "best.par"),
@@ -106,7 +106,7 @@ def test_robustness_command_counts_walking_draws(capsys):
     import json
 
     from gaitopt.cli import main
-    from tests.conftest import SCENARIO, SHIPPED
+    from tests.shared import SCENARIO, SHIPPED
     common = ["robustness", str(SCENARIO), "--params", str(SHIPPED / "best.par"), "--long", "2",
               "--noisy", "2", "--perturbed", "2", "--draws", "3", "--json"]
     assert main([*common, "--level", "0"]) == 0
@@ -127,7 +127,7 @@ def test_initial_perturbation_moves_the_hinges_only():
     from gaitopt.params import read_par
     from gaitopt.problem import build_problem
     from gaitopt.scenario import load_scenario
-    from tests.conftest import SCENARIO, SHIPPED
+    from tests.shared import SCENARIO, SHIPPED
 
     plain = build_problem(load_scenario(SCENARIO))
     noisy = build_problem(load_scenario(SCENARIO, [

@@ -193,7 +193,7 @@ def _run(tmp_path, *args):
 
 
 def test_tiny_run_end_to_end_reproduces_and_resumes(tmp_path):
-    from tests.conftest import SCENARIO, SCONE_PAR
+    from tests.shared import SCENARIO, SCONE_PAR
     common = [str(SCENARIO), "--seeds", "2", "--generations", "2", "--init", str(SCONE_PAR),
               "--set", "simulation.duration=1.0", "--set", "optimizer.popsize=6"]
     r1 = _run(tmp_path, *common, "--out", "a")
@@ -223,7 +223,7 @@ def test_tiny_run_end_to_end_reproduces_and_resumes(tmp_path):
 def test_sigterm_writes_the_checkpoint_and_exits_130(tmp_path):
     import signal
 
-    from tests.conftest import SCENARIO
+    from tests.shared import SCENARIO
     p = subprocess.Popen([sys.executable, "-m", "gaitopt.cli", "run", str(SCENARIO), "--seeds", "1",
                           "--generations", "1000", "--set", "simulation.duration=0.3",
                           "--set", "optimizer.popsize=4", "--out", "r"], cwd=tmp_path,

@@ -7,56 +7,12 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-from test_evaluation import DOFS, synthetic_walk
 
 from gaitopt.errors import DataError
 from gaitopt.report import report
 from gaitopt.report.video import render_video
-from tests.conftest import SHIPPED
-
-SLIDES = {"pelvis_tx": "1 0 0", "pelvis_ty": "0 0 1", "pelvis_tz": "0 -1 0"}
-AXES = ("0 1 0", "1 0 0", "0 0 1")  # flexion/tilt, adduction/list, rotation
-
-
-def tiny_model_xml() -> str:
-    """19 scalar joints in the trajectory's order: pelvis, two legs, lumbar; capsule bodies."""
-    def j(name: str, axis: str, kind: str = "hinge") -> str:
-        return f'<joint name="{name}" type="{kind}" axis="{axis}"/>'
-
-    def leg(s: str, y: float) -> str:
-        hips = "".join(j(f"hip_{n}_{s}", a) for n, a in
-                       zip(("flexion", "adduction", "rotation"), AXES, strict=True))
-        cap = "<geom type='capsule' fromto='0 0 0 0 0 -.45' size='.05'/>"
-        knee = j(f"knee_angle_{s}", "0 -1 0")
-        return (f"<body pos='0 {y} 0'>{hips}{cap}<body pos='0 0 -.45'>{knee}{cap}"
-                f"<body pos='0 0 -.45'>{j(f'ankle_angle_{s}', '0 1 0')}"
-                "<geom type='box' pos='.05 0 0' size='.1 .04 .02'/></body></body></body>")
-
-    pelvis = "".join(j(n, a, "slide") for n, a in SLIDES.items())
-    pelvis += "".join(j(n, a) for n, a in zip(DOFS[3:6], AXES, strict=True))
-    lumbar = "".join(j(n, a) for n, a in zip(DOFS[16:], AXES, strict=True))
-    return ("<mujoco><worldbody><light pos='0 0 4' directional='true'/>"
-            "<geom type='plane' size='0 0 .1'/><body name='pelvis' pos='0 0 1'>" + pelvis
-            + "<geom type='box' size='.1 .15 .08'/>" + leg("r", -0.1) + leg("l", 0.1)
-            + "<body pos='0 0 .1'>" + lumbar
-            + "<geom type='capsule' fromto='0 0 0 0 0 .6' size='.1'/></body>"
-            "</body></worldbody></mujoco>")
-
-
-def make_run(folder: Path, *, duration: float = 10.0, knee_error: float = 0.0,
-             model: bool = True) -> Path:
-    """A run folder holding `synthetic_walk`, its right knee off by a 3.3 Hz wobble [rad]."""
-    folder.mkdir(parents=True)
-    tr = synthetic_walk(duration=duration)
-    tr.qpos[0, :, DOFS.index("knee_angle_r")] += knee_error * np.sin(2 * np.pi * 3.3 * tr.time)
-    tr.save(folder / "trajectory.npz")
-    (folder / "summary.json").write_text(json.dumps(
-        {"scenario": "walk", "best_seed": 3, "fitness": 1.5, "speed": 1.2, "fell": False}))
-    (folder / "scenario.yaml").write_text("evaluation:\n  threshold_bw: 0.02\n")
-    if model:
-        (folder / "model.xml").write_text(tiny_model_xml())
-    return folder
-
+from tests.shared import SHIPPED
+from tests.walks import make_run
 
 EXPECTED = {"metrics.csv", "metrics.md", "metrics.json", "index.md", "index.html",
             "waveforms_kinematics.png", "waveforms_grf.png", "waveforms_moments.png",

@@ -11,7 +11,7 @@ import yaml
 from gaitopt.cli import main
 from gaitopt.errors import ResumeError
 from gaitopt.runfolder import RunFolder, Status
-from tests.conftest import ROOT, SCENARIO, SCONE_PAR, SHIPPED
+from tests.shared import ROOT, SCENARIO, SCONE_PAR, SHIPPED
 
 TINY = ["--seeds", "1", "--set", "simulation.duration=0.1", "--set", "optimizer.popsize=4",
         "--quiet", "--json"]
@@ -105,3 +105,22 @@ def test_moved_run_folders_resume_and_report(tmp_path, capsys):
                         str(away / "staged" / "02_second" / "scenario.yaml"), "--json"],
                        capture_output=True, text=True, timeout=120)
     assert r.returncode == 0, r.stderr
+
+
+def test_a_relative_reference_csv_is_found_from_the_run_folder(tmp_path, capsys):
+    """`evaluation.sources` may name a CSV next to the scenario: the run folder stores it
+    relative to itself and reads it back as the same file (resume and report)."""
+    (tmp_path / "lab.csv").write_text("variable,unit,percent,mean,sd\n" + "".join(
+        f"knee_flexion,deg,{p},{p / 2},2\n" for p in range(0, 101, 10)))
+    (tmp_path / "s.yaml").write_text(
+        f"include: {SCENARIO}\nevaluation: {{sources: {{knee_flexion: lab.csv}}}}\n")
+    run = tmp_path / "runs" / "r"
+    assert main(["run", str(tmp_path / "s.yaml"), "--generations", "1", *TINY,
+                 "--out", str(run)]) == 0
+    saved = yaml.safe_load((run / "scenario.yaml").read_text())
+    assert saved["evaluation"]["sources"]["knee_flexion"] == "../../lab.csv"
+    assert RunFolder(run).read_scenario()["evaluation"]["sources"]["knee_flexion"] == str(
+        tmp_path / "lab.csv")
+    assert main(["run", "--resume", str(run), "--generations", "2", "--quiet"]) == 0
+    capsys.readouterr()
+    assert main(["report", str(run), "--no-video", "--quiet", "--json"]) == 0

@@ -12,7 +12,7 @@ from gaitopt.errors import ScenarioError
 from gaitopt.params import parse_param, read_par, write_par
 from gaitopt.problem import build_problem
 from gaitopt.scenario import load_scenario
-from tests.conftest import ROOT, SCENARIO, SCONE_PAR
+from tests.shared import ROOT, SCENARIO, SCONE_PAR
 
 
 @pytest.fixture(scope="module")

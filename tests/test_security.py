@@ -6,7 +6,9 @@ can only hold data: naming a function or class is refused. The shipped checkpoin
 read back exactly.
 """
 
+import copy
 import csv
+import dataclasses
 import hashlib
 import json
 import os
@@ -22,8 +24,8 @@ from gaitopt import checkpoint as ckpt
 from gaitopt.cli import main
 from gaitopt.errors import ResumeError
 from gaitopt.optimiser import LockstepCMA, OptimizerConfig
-from tests.conftest import ROOT
 from tests.graph_equal import graph_diff
+from tests.shared import ROOT
 
 STAGES = sorted((ROOT / "results" / "h1922_gait").glob("stage*"))
 STAGE = ROOT / "results" / "h1922_gait" / "stage1_4s"
@@ -142,7 +144,10 @@ def test_convert_checkpoint_needs_trust_and_keeps_the_state(tmp_path, capsys):
     for _ in range(3):
         opt.step(rosenbrock)
     d = _folder(tmp_path)
-    (d / "checkpoint.pkl").write_bytes(pickle.dumps(opt))
+    legacy = copy.deepcopy(opt)  # as the earlier gaitopt pickled it: before ask/tell, with
+    del legacy.asked  # no candidates between ask and tell, and an absolute init file
+    legacy.config = dataclasses.replace(opt.config, init_file=str(tmp_path / "init.par"))
+    (d / "checkpoint.pkl").write_bytes(pickle.dumps(legacy))
     with pytest.raises(ResumeError, match="convert-checkpoint --trusted"):
         LockstepCMA.load(d / "checkpoint.json")
     with pytest.raises(SystemExit) as e:

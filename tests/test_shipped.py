@@ -6,7 +6,7 @@ from pathlib import Path
 import pytest
 
 from gaitopt.cli import main
-from tests.conftest import ROOT, SHIPPED
+from tests.shared import ROOT, SHIPPED
 
 
 def _simulate(scenario: Path, capsys) -> dict:

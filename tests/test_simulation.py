@@ -117,7 +117,7 @@ def test_bad_rates_fail_when_the_scenario_loads(overrides, message):
     the loader, before any model is compiled, and the error names the file."""
     from gaitopt.errors import ScenarioError
     from gaitopt.scenario import load_scenario
-    from tests.conftest import SCENARIO
+    from tests.shared import SCENARIO
     with pytest.raises(ScenarioError) as e:
         load_scenario(SCENARIO, overrides)
     assert str(e.value) == f"{SCENARIO}: {message}"
@@ -150,7 +150,7 @@ def test_selected_channels_match_a_full_recording(model):
 def test_engine_settings_apply_to_a_copy_and_are_checked(model):
     from gaitopt.errors import ScenarioError
     from gaitopt.scenario import load_scenario
-    from tests.conftest import SCENARIO
+    from tests.shared import SCENARIO
     cfg = SimConfig(solver_tolerance=1e-5, solver_iterations=10, integrator="euler",
                     cone="elliptic", timestep=0.005)
     mj = cfg.engine_model(model.mj)
@@ -176,7 +176,7 @@ def test_world_groups_side_by_side_change_no_number():
     from gaitopt.problem import build_problem
     from gaitopt.scenario import load_scenario
     from gaitopt.simulation import world_groups
-    from tests.conftest import SCENARIO
+    from tests.shared import SCENARIO
     assert [len(g) for g in world_groups(5, SimConfig(nthread=2))] == [3, 2]
     assert len(world_groups(3, SimConfig(nthread=2))) == 1  # 2 + 1 would leave one alone
     assert len(world_groups(8, SimConfig(nthread=2, overlap=False))) == 1
@@ -197,7 +197,7 @@ def test_dropping_fallen_worlds_from_the_controller_changes_no_number(monkeypatc
     from gaitopt.params import read_par
     from gaitopt.problem import build_problem
     from gaitopt.scenario import load_scenario
-    from tests.conftest import SCENARIO, SHIPPED
+    from tests.shared import SCENARIO, SHIPPED
     p = build_problem(load_scenario(SCENARIO, ["simulation.duration=1.2",
                                                "simulation.overlap=false"]))
     par = read_par(SHIPPED / "best.par")
@@ -221,7 +221,7 @@ def test_pyramidal_cone_is_refused_with_hunt_crossley_contact():
     from gaitopt.errors import ScenarioError
     from gaitopt.problem import build_problem
     from gaitopt.scenario import load_scenario
-    from tests.conftest import ROOT, SCENARIO
+    from tests.shared import ROOT, SCENARIO
 
     default = load_scenario(ROOT / "scenarios" / "h1922.yaml", ["simulation.cone=pyramidal"])
     with pytest.raises(ScenarioError, match="^simulation.cone: pyramidal drops the contact "

@@ -9,7 +9,7 @@ import pytest
 import yaml
 
 from gaitopt.cli import main
-from tests.conftest import SCENARIO, SHIPPED
+from tests.shared import SCENARIO, SHIPPED
 
 STAGED = f"""include: {SCENARIO}
 simulation: {{duration: 0.5}}

@@ -249,9 +249,8 @@ def test_seed_groups_of_one_run_on_dask_equal_the_lockstep_run(cluster_address, 
 
 # ---------------------------------------------------------------- report
 def test_report_of_a_weight_sweep_draws_the_studys_figures(tmp_path):
-    from test_report import make_run
-
     from gaitopt.report import report
+    from tests.walks import make_run
     sw = tmp_path / "sw"
     ids = {"CoT1": ("single", "CoT", 0.0), "MusAct1": ("single", "MusAct", 0.2),
            "CoT1+MusAct1": ("combination", "CoT+MusAct", 0.1),

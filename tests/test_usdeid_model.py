@@ -6,7 +6,7 @@ import pytest
 
 from gaitopt.usdeid import model as M
 from gaitopt.usdeid.dynamics import inverse_dynamics
-from tests.conftest import ROOT
+from tests.shared import ROOT
 
 G = 9.81
 

@@ -6,7 +6,7 @@ import shutil
 import pytest
 
 from gaitopt.cli import main
-from tests.conftest import ROOT, SCENARIO, SCONE_PAR
+from tests.shared import ROOT, SCENARIO, SCONE_PAR
 
 STAGE = ROOT / "results" / "h1922_gait" / "stage1_4s"
 
@@ -67,6 +67,9 @@ def test_binary_and_nan_par_files(capsys, tmp_path):
      ["controller.reflexes[7].allow_neg_V: expected true or false"]),
     ("optimizer.init_use_best=''", ["optimizer.init_use_best: expected bool"]),
     ("optimizer.popsize=1", ["optimizer.popsize: expected 0 (automatic) or >= 2"]),
+    ("initial_state.offset_dofs=5", ["initial_state.offset_dofs: expected a list of DOF names"]),
+    ("initial_state.offset_dofs=[5]",
+     ["initial_state.offset_dofs: expected a list of DOF names, got [5]"]),
 ])
 def test_bad_values_name_the_file_and_key(capsys, override, needles):
     _fails(capsys, ["simulate", SCENARIO, "--set", override], SCENARIO, *needles)
@@ -201,3 +204,10 @@ def test_an_interrupt_during_start_up_says_nothing_was_written(capsys, tmp_path,
     assert err == ("gaitopt: interrupted; no checkpoint was written (nothing to resume; start "
                    "the run again)")
     assert not (tmp_path / "r" / "checkpoint.json").exists()
+
+
+def test_a_method_that_is_not_a_name(capsys, tmp_path):
+    bad = tmp_path / "m.yaml"
+    bad.write_text(f"include: {SCENARIO}\nmethod: [reflex]\n")
+    _fails(capsys, ["run", bad, "--out", tmp_path / "r"], bad, "method: unknown method ['reflex']")
+    assert not (tmp_path / "r").exists()

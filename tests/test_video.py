@@ -17,7 +17,7 @@ from gaitopt.report.results import load_run
 from gaitopt.report.stills import BAR, stacked_filmstrips
 from gaitopt.report.video import FPS, HEIGHT, WIDTH, render_gait
 from gaitopt.trajectory import Trajectory
-from tests.conftest import ROOT, SHIPPED
+from tests.shared import ROOT, SHIPPED
 
 MODEL, TRAJ = SHIPPED / "model.xml", SHIPPED / "trajectory.npz"
 
@@ -146,9 +146,8 @@ def test_trajectory_that_does_not_fit_the_model_is_refused():
 
 
 def test_index_opens_with_the_filmstrip_beside_the_joint_angles(tmp_path):
-    from test_report import make_run
-
     from gaitopt.report.index import write_index
+    from tests.walks import make_run
     run = load_run(make_run(tmp_path / "walk", model=False))
     names = ["waveforms_grf.png", "waveforms_kinematics.png", "filmstrip.png", "gait.mp4"]
     figs = [(n.split(".")[0], tmp_path / n) for n in names]

@@ -13,7 +13,7 @@ import pytest
 from PIL import Image, ImageGrab
 
 from gaitopt.cli import main
-from tests.conftest import ROOT, SHIPPED
+from tests.shared import ROOT, SHIPPED
 
 
 def _run(capsys, *argv: str) -> tuple[int, list[str]]:
