@@ -10,11 +10,11 @@ import pytest
 
 from gaitopt import cli
 from gaitopt.errors import ScenarioError
-from gaitopt.usdeid import run
 from gaitopt.usdeid import scenario as S
 from gaitopt.usdeid.model import load_model
 from gaitopt.usdeid.nlp import build_nlp, parameters
 from gaitopt.usdeid.problem import Problem
+from gaitopt.usdeid.run import run
 from gaitopt.usdeid.scenario import load_scenario
 from gaitopt.usdeid.symbolic import inverse_dynamics_function
 

@@ -7,9 +7,10 @@ import numpy as np
 import pytest
 
 from gaitopt.methods import METHODS, result_method
-from gaitopt.usdeid import report, run
 from gaitopt.usdeid.model import load_model
 from gaitopt.usdeid.problem import Problem
+from gaitopt.usdeid.report import report
+from gaitopt.usdeid.run import run
 from gaitopt.usdeid.scenario import load_scenario
 from gaitopt.usdeid.solve import jacobian, violation
 
