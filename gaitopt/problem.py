@@ -160,9 +160,9 @@ def build_problem(scenario: Scenario, *, init_file: str | None = None,
     sim: SimConfig = scenario.simulation
     sim.substeps(sim.engine_model(model.mj).opt.timestep)
     if sim.cone == "pyramidal" and (model.mj.pair_solreffriction != 0).any():
-        raise ScenarioError("simulation.cone: pyramidal drops the contact pairs' fitted "
-                            "friction creep (solreffriction acts on elliptic cones only); "
-                            "use elliptic, or model contact: mujoco")
+        raise ScenarioError(f"{scenario.path}: simulation.cone: pyramidal drops the contact "
+                            "pairs' fitted friction creep (solreffriction acts on elliptic "
+                            "cones only); use elliptic, or model contact: mujoco")
     table = build_table(model, scenario.controller, control_rate=sim.control_rate,
                         initial_offsets=scenario.initial_state.offsets)
     spec, skipped = table.params, []

@@ -224,8 +224,8 @@ def test_pyramidal_cone_is_refused_with_hunt_crossley_contact():
     from tests.shared import ROOT, SCENARIO
 
     default = load_scenario(ROOT / "scenarios" / "h1922.yaml", ["simulation.cone=pyramidal"])
-    with pytest.raises(ScenarioError, match="^simulation.cone: pyramidal drops the contact "
-                                            "pairs' fitted friction creep"):
+    with pytest.raises(ScenarioError, match="h1922.yaml: simulation.cone: pyramidal drops the "
+                                            "contact pairs' fitted friction creep"):
         build_problem(default)
     rigid = build_problem(load_scenario(SCENARIO, ["simulation.cone=pyramidal"]))
     assert rigid.model.mj.npair == 0
