@@ -4,7 +4,6 @@ from __future__ import annotations
 
 import dataclasses
 import os
-import platform
 import time
 from collections.abc import Callable
 from pathlib import Path
@@ -12,6 +11,7 @@ from pathlib import Path
 import numpy as np
 
 from gaitopt.errors import ScenarioError
+from gaitopt.files import versions
 from gaitopt.runfolder import RunFolder
 from gaitopt.usdeid.model import JOINT_NAMES, MUSCLE_GROUPS, MUSCLE_NAMES, PlanarModel, load_model
 from gaitopt.usdeid.problem import Problem, node_interval
@@ -23,14 +23,11 @@ __all__ = ["run", "solve_speed", "speed_metrics"]
 
 
 def _versions() -> dict:
+    """The run folder's package versions, plus the solvers USDEID uses."""
     import casadi
-    import cma
-    import mujoco
     import scipy
 
-    return {"python": platform.python_version(), "numpy": np.__version__,
-            "scipy": scipy.__version__, "mujoco": mujoco.__version__, "cma": cma.__version__,
-            "casadi": casadi.__version__}
+    return {**versions(), "scipy": scipy.__version__, "casadi": casadi.__version__}
 
 
 def speed_metrics(problem: Problem, res: SolveResult, *, emg_threshold: float) -> dict:
