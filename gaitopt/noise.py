@@ -17,8 +17,14 @@ aggregate the draws' fitness into one value per candidate.
   equal terms, and a candidate's fitness is a deterministic function of its parameters:
   the best candidate's ``.par`` reproduces its fitness in ``gaitopt simulate``.
 
-The draws are fixed for a whole optimisation. The robustness check draws fresh seeds
-(another ``noise_seed``), so a gait cannot pass it by fitting to its training draws.
+By default (``reseed: never``) the draws are fixed for a whole optimisation. With
+``reseed: generation`` every generation meets new draws: its noise seed is derived from
+``seed`` and the generation number (`NoiseSpec.for_generation`), so a candidate cannot be
+selected for surviving the same few noise sequences, at the price of a noisier ranking.
+The run is still reproducible, and the best candidate's fitness is reproduced by a
+scenario with the derived seed and ``reseed: never`` (run.py records it). The robustness
+check draws fresh seeds (another ``noise_seed``), so a gait cannot pass it by fitting to
+its training draws.
 """
 
 from __future__ import annotations
@@ -35,6 +41,8 @@ __all__ = ["AGGREGATES", "NoiseSpec", "NoisyController", "aggregate", "initial_p
 
 AGGREGATES = ("mean", "worst", "quantile")
 _MOTOR, _INITIAL = 0, 1  # spawn-key streams
+_GENERATION = 2**31 - 1  # spawn key of the per-generation seeds (no draw index reaches it)
+RESEED = ("never", "generation")
 EXCITATION_RANGE = (0.01, 1.0)  # SCONE's clamp of a muscle input
 
 
@@ -47,6 +55,7 @@ class NoiseSpec:
       motor_base: excitation-independent motor-noise SD [-].
       initial: SD of the initial hinge-coordinate perturbation [rad].
       seed: the base seed of every draw.
+      reseed: ``never`` (the same draws in every generation) or ``generation``.
       draws: simulations per candidate (>= 1).
     """
 
@@ -54,11 +63,25 @@ class NoiseSpec:
     motor_base: float = setting(0.0, lo=0, what="a number >= 0")
     initial: float = setting(0.0, lo=0, what="a number >= 0")
     seed: int = setting(0, lo=0, what="an integer >= 0")
+    reseed: str = setting("never", choices=RESEED)  # never | generation (new draws each)
     draws: int = 1  # objective.draws, not a key of `noise:`
 
     @property
     def active(self) -> bool:
         return self.motor > 0 or self.motor_base > 0 or self.initial > 0
+
+    def for_generation(self, generation: int) -> NoiseSpec:
+        """The noise that generation ``generation`` (0-based) meets: itself unless
+        ``reseed: generation``, else fixed draws with a seed derived from (seed, generation).
+
+        >>> a = NoiseSpec(motor=0.01, reseed="generation")
+        >>> a.for_generation(3) == a.for_generation(3), a.for_generation(3).seed == a.seed
+        (True, False)
+        """
+        if self.reseed == "never":
+            return self
+        seq = np.random.SeedSequence(self.seed, spawn_key=(_GENERATION, generation))
+        return dataclasses.replace(self, seed=int(seq.generate_state(1)[0]), reseed="never")
 
     def rng(self, draw: int, stream: int) -> np.random.Generator:
         return np.random.default_rng(np.random.SeedSequence(self.seed, spawn_key=(draw, stream)))

@@ -72,8 +72,8 @@ def _aggregate(v: object, where: str) -> str:
 def _noise(v: object, where: str) -> NoiseSpec:
     if not isinstance(v, dict):
         raise ScenarioError(f"{where}: expected a mapping with keys motor, motor_base, "
-                            "initial, seed")
-    keys = ("motor", "motor_base", "initial", "seed")  # draws: objective.draws sets it
+                            "initial, seed, reseed")
+    keys = ("motor", "motor_base", "initial", "seed", "reseed")  # draws: objective.draws
     for k in v:
         if k not in keys:
             raise ScenarioError(f"{where}.{k}: unknown key{did_you_mean(str(k), keys)}")
@@ -101,7 +101,7 @@ class ObjectiveConfig:
     aggregate: str = setting("mean", parse=_aggregate)
     # the quantile of `aggregate: quantile`
     quantile: float = setting(0.75, lo=0, hi=1, what="a number between 0 and 1")
-    # `noise: {motor, motor_base, initial, seed}`
+    # `noise: {motor, motor_base, initial, seed, reseed}`
     noise: NoiseSpec = setting(NoiseSpec(), parse=_noise)
 
     @classmethod

@@ -12,6 +12,8 @@ from __future__ import annotations
 
 import dataclasses
 import functools
+from collections.abc import Callable
+from typing import TYPE_CHECKING
 
 import mujoco
 import numpy as np
@@ -20,13 +22,16 @@ from gaitopt.controller import ReflexController, ReflexTable, build_table
 from gaitopt.errors import ScenarioError
 from gaitopt.evaluation import exptrack_cost
 from gaitopt.model import Model, load_model
-from gaitopt.noise import NoisyController, aggregate, initial_perturbation
+from gaitopt.noise import NoiseSpec, NoisyController, aggregate, initial_perturbation
 from gaitopt.objectives import Fitness, fitness, fitness_channels
 from gaitopt.params import ParamSpec, read_par
 from gaitopt.scenario import Scenario, check_dof_names
 from gaitopt.simulation import initial_state, run_groups, simulate, world_groups
 from gaitopt.simulation_config import SimConfig
 from gaitopt.trajectory import Trajectory
+
+if TYPE_CHECKING:
+    from gaitopt.optimiser import Cost
 
 __all__ = ["Problem", "build_problem"]
 
@@ -118,11 +123,31 @@ class Problem:
         return self.fitness(self.simulate_draws(
             theta, channels=fitness_channels(self.scenario.objective)))
 
-    def cost(self, theta: np.ndarray) -> tuple[np.ndarray, np.ndarray, dict[str, np.ndarray]]:
+    def cost(self, theta: np.ndarray, *, generation: int = 0
+             ) -> tuple[np.ndarray, np.ndarray, dict[str, np.ndarray]]:
         """The optimiser's callable: `score` of the candidates' `simulate_draws`, recording
-        only the channels the objective reads."""
-        return self.score(self.simulate_draws(
+        only the channels the objective reads. ``generation`` (0-based) picks the noise of
+        an objective with ``noise.reseed: generation``, whose extras then carry
+        ``noise_seed``, the seed that reproduces the cost with fixed draws."""
+        noise = self.scenario.objective.noise
+        prob = self.with_noise(noise.for_generation(generation))
+        cost, failed, extras = prob.score(prob.simulate_draws(
             theta, channels=fitness_channels(self.scenario.objective)))
+        if noise.reseed != "never":
+            extras["noise_seed"] = np.full(len(cost), float(prob.scenario.objective.noise.seed))
+        return cost, failed, extras
+
+    def generation_cost(self, generation: Callable[[], int]) -> Cost:
+        """`cost` as the optimiser calls it, ``generation()`` giving the generation asked."""
+        return lambda theta: self.cost(theta, generation=generation())
+
+    def with_noise(self, noise: NoiseSpec) -> Problem:
+        """The same problem whose objective has the noise ``noise``."""
+        scn = self.scenario
+        if noise == scn.objective.noise:
+            return self
+        objective = dataclasses.replace(scn.objective, noise=noise)
+        return dataclasses.replace(self, scenario=dataclasses.replace(scn, objective=objective))
 
     def score(self, traj: Trajectory) -> tuple[np.ndarray, np.ndarray, dict[str, np.ndarray]]:
         """(cost (K,), failed (K,), extras of (K,) arrays) of K candidates from their K x N

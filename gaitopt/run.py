@@ -39,6 +39,11 @@ def finish(problem: Problem, opt: LockstepCMA, folder: Path) -> dict:
     s = opt.best_seed
     x = opt.best_x[s]
     write_par(rf.best_par, spec, x)
+    reseed = problem.scenario.objective.noise.reseed != "never"
+    if reseed:  # the fixed draws of the generation that found the best
+        problem = problem.with_noise(dataclasses.replace(
+            problem.scenario.objective.noise, seed=int(opt.best_extras[s]["noise_seed"]),
+            reseed="never"))
     traj = problem.simulate(x[None])
     fit = problem.fitness(traj)
     rf.write_trajectory(traj)
@@ -60,6 +65,8 @@ def finish(problem: Problem, opt: LockstepCMA, folder: Path) -> dict:
         "skipped_init_names": list(problem.skipped),
         "out_dir": str(folder),
     }
+    if reseed:  # with `reseed: never` and this seed, `simulate` reproduces the fitness
+        summary["noise_seed"] = problem.scenario.objective.noise.seed
     obj = problem.scenario.objective
     if obj.draws > 1:  # the optimiser's fitness aggregates the draws; the trajectory is draw 0
         fd = problem.draw_fitness(x[None])
@@ -87,7 +94,8 @@ def _optimise(problem: Problem, opt: LockstepCMA, folder: Path, log: Callable[[s
 
     try:
         try:
-            opt.run(problem.cost, on_generation=progress, checkpoint=save)
+            opt.run(problem.generation_cost(lambda: opt.generation), on_generation=progress,
+                    checkpoint=save)
         finally:
             write_seed_files(folder, opt, problem.params)
             progress.close()

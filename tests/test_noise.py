@@ -143,3 +143,70 @@ def test_initial_perturbation_moves_the_hinges_only():
     assert 0.005 < d[:, hinges].std() < 0.02  # SD 0.01 rad over 16 hinges
     np.testing.assert_array_equal(d[0], d[2])
     assert (d[0, hinges] != d[1, hinges]).all()
+
+
+def test_reseed_by_generation_derives_new_fixed_draws():
+    from gaitopt.params import read_par
+    from gaitopt.problem import build_problem
+    from gaitopt.scenario import load_scenario
+    from tests.shared import SCENARIO, SHIPPED
+
+    over = ["simulation.duration=1.0", "objective.draws=2"]
+    fixed = build_problem(load_scenario(SCENARIO, [
+        *over, "objective.noise={motor: 0.05, seed: 4}"]))
+    reseed = build_problem(load_scenario(SCENARIO, [
+        *over, "objective.noise={motor: 0.05, seed: 4, reseed: generation}"]))
+    par = read_par(SHIPPED / "best.par")
+    theta = np.array([par.best[n] for n in fixed.params.names])[None]
+    c0, _, e0 = reseed.cost(theta, generation=0)
+    c1, _, e1 = reseed.cost(theta, generation=1)
+    assert c0[0] != c1[0] and e0["noise_seed"][0] != e1["noise_seed"][0]
+    assert reseed.cost(theta, generation=1)[0][0] == c1[0]  # reproducible
+    # fixed draws: the generation changes nothing, and no seed is booked
+    f0, _, fe = fixed.cost(theta, generation=0)
+    assert fixed.cost(theta, generation=7)[0][0] == f0[0] and "noise_seed" not in fe
+    assert f0[0] not in (c0[0], c1[0])
+    # the booked seed with fixed draws reproduces generation 1's cost
+    again = build_problem(load_scenario(SCENARIO, [
+        *over, f"objective.noise={{motor: 0.05, seed: {int(e1['noise_seed'][0])}}}"]))
+    assert again.cost(theta)[0][0] == c1[0]
+
+
+def test_reseed_is_checked_and_refused_by_a_sweep(tmp_path):
+    from gaitopt.errors import ScenarioError
+    from gaitopt.problem import build_problem
+    from gaitopt.scenario import load_scenario
+    from gaitopt.sweep.engine import run_group
+    from tests.shared import SCENARIO
+
+    with pytest.raises(ScenarioError, match=r"objective\.noise\.reseed.*'sometimes'"):
+        load_scenario(SCENARIO, ["objective.noise={motor: 0.01, reseed: sometimes}"])
+    base = build_problem(load_scenario(SCENARIO, [
+        "objective.noise={motor: 0.01, reseed: generation}"]))
+    with pytest.raises(ScenarioError, match="a sweep simulates its runs' draws together"):
+        run_group(base, [], root=tmp_path, max_parallel=1)
+
+
+def test_run_with_reseed_books_the_best_generations_seed(tmp_path):
+    import json
+    import subprocess
+    import sys
+
+    from tests.shared import SCENARIO, SHIPPED
+    r = subprocess.run(
+        [sys.executable, "-m", "gaitopt.cli", "run", str(SCENARIO), "--seeds", "1",
+         "--generations", "3", "--init", str(SHIPPED / "best.par"),
+         "--set", "simulation.duration=1.0", "--set", "optimizer.popsize=4",
+         "--set", "optimizer.sigma=0.03", "--set", "optimizer.init_use_best=true",
+         "--set", "objective.draws=2",
+         "--set", "objective.noise={motor: 0.05, reseed: generation}",
+         "--out", "a", "--json"], capture_output=True, text=True, cwd=tmp_path, timeout=300)
+    assert r.returncode == 0, r.stderr
+    s = json.loads(r.stdout.splitlines()[-1])
+    assert "note" not in s and s["noise_seed"] > 0  # the best's draws re-simulated
+    r = subprocess.run([sys.executable, "-m", "gaitopt.cli", "simulate", "a/scenario.yaml",
+                        "--params", "a/best.par", "--json", "--set",
+                        f"objective.noise={{motor: 0.05, seed: {s['noise_seed']}}}"],
+                       capture_output=True, text=True, cwd=tmp_path, timeout=300)
+    assert r.returncode == 0, r.stderr
+    assert json.loads(r.stdout.splitlines()[-1])["draws"]["objective"] == s["fitness"]

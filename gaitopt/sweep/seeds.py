@@ -54,7 +54,7 @@ def _seed_group_task(path: str, overrides: list[str], folder: str) -> bytes:
     progress = Progress(opt, rf.log_file, lambda m: None, scenario.simulation.duration)
     progress.file.write(note + "\n")
     try:
-        opt.run(problem.cost, on_generation=progress,
+        opt.run(problem.generation_cost(lambda: opt.generation), on_generation=progress,
                 checkpoint=lambda b: write_text(rf.checkpoint_file, b))
     finally:
         progress.close()
