@@ -28,7 +28,7 @@ from gaitopt.commands import (
     cmd_view,
     err,
 )
-from gaitopt.errors import GaitoptError
+from gaitopt.errors import GaitoptError, is_interrupt
 
 __all__ = ["main"]
 
@@ -192,7 +192,9 @@ def main(argv: list[str] | None = None) -> int:
             raise
         err("gaitopt: " + " ".join(ln.strip() for ln in str(e).splitlines()))  # one line
         return 2
-    except KeyboardInterrupt as e:
+    except (KeyboardInterrupt, SystemError) as e:
+        if not is_interrupt(e):
+            raise
         saved = getattr(e, "saved", None)
         if saved is None:  # stopped before anything was checkpointed
             saved = ("no checkpoint was written (nothing to resume; start the run again)"

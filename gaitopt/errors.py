@@ -13,6 +13,7 @@ __all__ = [
     "ResumeError",
     "Interrupted",
     "did_you_mean",
+    "is_interrupt",
     "is_file",
 ]
 
@@ -70,3 +71,25 @@ def did_you_mean(name: str, choices: Iterable[str]) -> str:
     if len(choices) <= 12:
         return " (valid: " + ", ".join(choices) + ")"
     return ""
+
+
+def is_interrupt(e: BaseException) -> bool:
+    """Ctrl-C or SIGTERM: a KeyboardInterrupt, or the SystemError that numba makes of one
+    raised while a compiled function was calling back into Python.
+
+    >>> try:
+    ...     raise SystemError("returned a result with an exception set") from KeyboardInterrupt()
+    ... except SystemError as err:
+    ...     is_interrupt(err), is_interrupt(SystemError("other"))
+    (True, False)
+    """
+    seen: set[int] = set()
+    while e is not None and id(e) not in seen:
+        if isinstance(e, KeyboardInterrupt):
+            return True
+        if not isinstance(e, SystemError):
+            return False
+        seen.add(id(e))
+        e = e.__cause__ or e.__context__
+    return False
+

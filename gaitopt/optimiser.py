@@ -28,7 +28,7 @@ from cma.logger import CMADataLogger
 
 from gaitopt import checkpoint as ckpt
 from gaitopt.config import build, check, setting, split_at
-from gaitopt.errors import ScenarioError
+from gaitopt.errors import ScenarioError, is_interrupt
 
 __all__ = ["OptimizerConfig", "StopReason", "GenerationLog", "LockstepCMA", "Cost"]
 
@@ -298,10 +298,14 @@ class LockstepCMA:
                 if checkpoint and (self.generation % self.config.checkpoint_every == 0
                                    or not self.running):
                     checkpoint(self.dumps())
-        except KeyboardInterrupt:
+        except (KeyboardInterrupt, SystemError) as e:
+            if not is_interrupt(e):
+                raise
             if checkpoint:
                 checkpoint(self.dumps())
-            raise
+            if isinstance(e, KeyboardInterrupt):
+                raise
+            raise KeyboardInterrupt from e
 
     def dumps(self) -> bytes:
         """The whole state (CMA states and RNGs) as a data-only checkpoint (gaitopt.checkpoint)."""

@@ -12,7 +12,7 @@ import math
 from collections.abc import Callable
 from pathlib import Path
 
-from gaitopt.errors import GaitoptError, Interrupted, ResumeError
+from gaitopt.errors import GaitoptError, Interrupted, ResumeError, is_interrupt
 from gaitopt.files import clean_temporaries, write_text
 from gaitopt.noise import aggregate
 from gaitopt.optimiser import LockstepCMA
@@ -110,7 +110,9 @@ def _optimise(problem: Problem, opt: LockstepCMA, folder: Path, log: Callable[[s
                           "the run again)") from None
     try:
         return finish(problem, opt, folder)
-    except KeyboardInterrupt:
+    except (KeyboardInterrupt, SystemError) as e:
+        if not is_interrupt(e):
+            raise
         raise Interrupted(f"while writing the results; the checkpoint was written (continue "
                           f"with --resume {folder} to write them)") from None
 

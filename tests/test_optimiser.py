@@ -153,6 +153,33 @@ def test_interrupt_checkpoints_the_last_finished_generation(tmp_path):
     assert [h.best for h in resumed.history[1]] == [h.best for h in full.history[1]]
 
 
+def test_an_interrupt_that_numba_turned_into_a_system_error_still_checkpoints(tmp_path):
+    # Ctrl-C while a compiled function calls back into Python surfaces as a SystemError
+    # caused by the KeyboardInterrupt (seen in a background run); other SystemErrors pass.
+    calls = {"n": 0}
+
+    def interrupted_in_numba(X):
+        calls["n"] += 1
+        if calls["n"] == 3:
+            raise SystemError("returned a result with an exception set") from KeyboardInterrupt()
+        return rosenbrock(X)
+
+    saved = {}
+    opt = _opt(generations=6, checkpoint_every=100)
+    with pytest.raises(KeyboardInterrupt):
+        opt.run(interrupted_in_numba, checkpoint=lambda b: saved.update(b=b))
+    (tmp_path / "c.pkl").write_bytes(saved["b"])
+    assert LockstepCMA.load(tmp_path / "c.pkl").generation == 2
+
+    def broken(X):
+        raise SystemError("a real fault")
+
+    saved.clear()
+    with pytest.raises(SystemError, match="a real fault"):
+        _opt(generations=2).run(broken, checkpoint=lambda b: saved.update(b=b))
+    assert saved == {}
+
+
 def test_failures_must_be_finite_and_are_counted():
     opt = _opt(seeds=1, generations=2)
 

@@ -166,12 +166,15 @@ def test_runs_alone_give_the_same_table(tiny_sweep, tmp_path):
 class _StopAt:
     """A log that interrupts the sweep at the n-th line starting with ``prefix``."""
 
-    def __init__(self, prefix: str, n: int = 1) -> None:
-        self.prefix, self.n = prefix, n
+    def __init__(self, prefix: str, n: int = 1, *, numba: bool = False) -> None:
+        self.prefix, self.n, self.numba = prefix, n, numba
 
     def __call__(self, line: str) -> None:
         if line.startswith(self.prefix):
             self.n -= 1
+            if self.n == 0 and self.numba:  # a Ctrl-C as numba reports it
+                raise SystemError("returned a result with an exception set"
+                                  ) from KeyboardInterrupt()
             if self.n == 0:
                 raise KeyboardInterrupt
 
@@ -188,7 +191,7 @@ def test_resume_after_interrupts_gives_the_same_table(tiny_sweep, tmp_path):
     mid = tmp_path / "mid"  # a copy to resume with `gaitopt run --resume`
     shutil.copytree(sw / "runs" / "CoT1", mid)
     with pytest.raises(KeyboardInterrupt):  # after the first run finished
-        run_sweep(plan, out_dir=sw, log=_StopAt("CoT1: finished"))
+        run_sweep(plan, out_dir=sw, log=_StopAt("CoT1: finished", numba=True))
     assert [r["status"] for r in read_table(sw)] == ["done", "interrupted", "pending"]
     res = run_sweep(plan, out_dir=sw)
     assert res["done"] == 3

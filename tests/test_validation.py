@@ -206,6 +206,17 @@ def test_an_interrupt_during_start_up_says_nothing_was_written(capsys, tmp_path,
     assert not (tmp_path / "r" / "checkpoint.json").exists()
 
 
+def test_an_interrupt_inside_a_compiled_function_is_an_interrupt(capsys, tmp_path,
+                                                                 monkeypatch):
+    import gaitopt.run
+
+    def interrupted(*a, **k):  # numba's form of a Ctrl-C during a callback into Python
+        raise SystemError("returned a result with an exception set") from KeyboardInterrupt()
+    monkeypatch.setattr(gaitopt.run, "build_problem", interrupted)
+    assert main(["run", str(SCENARIO), "--out", str(tmp_path / "r")]) == 130
+    assert capsys.readouterr().err.strip().startswith("gaitopt: interrupted; ")
+
+
 def test_a_method_that_is_not_a_name(capsys, tmp_path):
     bad = tmp_path / "m.yaml"
     bad.write_text(f"include: {SCENARIO}\nmethod: [reflex]\n")

@@ -23,7 +23,7 @@ from pathlib import Path
 import numpy as np
 import yaml
 
-from gaitopt.errors import ScenarioError
+from gaitopt.errors import ScenarioError, is_interrupt
 from gaitopt.files import clean_temporaries, write_text
 from gaitopt.optimiser import LockstepCMA
 from gaitopt.problem import Problem
@@ -165,10 +165,14 @@ def run_group(base: Problem, jobs: list[RunJob], *, root: Path, max_parallel: in
                 log(f"{a.job.run_id}: finished, fitness {summary['fitness']:.4f}"
                     f"{' (fell)' if summary['fell'] else ''}")
                 on_finished(a.job, a.folder)
-    except KeyboardInterrupt:  # each run as it is: at a generation's end or asked, not told
+    except (KeyboardInterrupt, SystemError) as e:  # each run as it is: told, or asked only
+        if not is_interrupt(e):
+            raise
         for a in active:
             write_text(RunFolder(a.folder).checkpoint_file, a.opt.dumps())
-        raise
+        if isinstance(e, KeyboardInterrupt):
+            raise
+        raise KeyboardInterrupt from e
     finally:
         for a in active:
             _close(a)
