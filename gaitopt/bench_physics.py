@@ -19,12 +19,12 @@ import numpy as np
 
 from gaitopt.bench import MODELS, checkout, measure
 
-__all__ = ["SETTINGS", "physics_table", "format_physics"]
+__all__ = ["SETTINGS", "settings_for", "physics_table", "format_physics"]
 
 SHIPPED: dict = {}  # the model's own: Newton, tolerance 1e-8, 100 iterations, implicitfast
 REFERENCE = {"solver_tolerance": 1e-12, "solver_iterations": 1000, "timestep": 0.000625}
 SETTINGS = {
-    "shipped (1e-8, 100 it, implicitfast, pyramidal, 2.5 ms)": SHIPPED,
+    "shipped (1e-8, 100 it, implicitfast, 2.5 ms, its cone)": SHIPPED,
     "tolerance 1e-6, 20 it": {"solver_tolerance": 1e-6, "solver_iterations": 20},
     "tolerance 1e-5, 10 it": {"solver_tolerance": 1e-5, "solver_iterations": 10},
     "tolerance 1e-4, 4 it": {"solver_tolerance": 1e-4, "solver_iterations": 4},
@@ -38,6 +38,13 @@ SETTINGS = {
     "timestep 5 ms, 1e-5, 10 it": {"timestep": 0.005, "solver_tolerance": 1e-5,
                                    "solver_iterations": 10},
 }
+
+
+def settings_for(model: str) -> dict[str, dict]:
+    """The rows of `SETTINGS` that differ from ``model``'s own settings: the default model's
+    cone is already elliptic (its fitted creep needs it; models/h1922.xml)."""
+    return {k: v for k, v in SETTINGS.items()
+            if not (model == "default" and v == {"cone": "elliptic"})}
 
 
 def _problem(model: str = "rigid", **physics: object):  # noqa: ANN202
@@ -75,7 +82,7 @@ def physics_table(*, worlds: int = 17, seconds: float = 1.0,
 
     gait_duration: how long the gait is simulated (default: the scenario's 10 s).
     """
-    settings = SETTINGS if settings is None else settings
+    settings = settings_for(model) if settings is None else settings
     theta = _theta(_problem(model), worlds, model)
     ref = _angles(REFERENCE, theta, seconds, model)
     base = _angles(SHIPPED, theta, seconds, model)

@@ -50,6 +50,18 @@ def test_physics_table_measures_cost_and_deviation():
     assert same["us_per_world_step_cpu"] > 0 and coarse["timestep"] == 0.005
 
 
+def test_physics_rows_leave_out_the_default_models_own_cone():
+    import mujoco
+
+    from gaitopt.bench_physics import SETTINGS, settings_for
+    from gaitopt.model import load_model
+    cone = load_model("h1922").mj.opt.cone
+    assert cone == mujoco.mjtCone.mjCONE_ELLIPTIC  # so an "elliptic cone" row would be a copy
+    assert "elliptic cone" in settings_for("rigid")
+    assert "elliptic cone" not in settings_for("default")
+    assert len(settings_for("default")) == len(SETTINGS) - 1
+
+
 def test_bench_needs_a_checkout_not_the_package_folder(tmp_path):
     """The shipped scenario is found in the working directory (or the given root), never
     next to the installed package."""
