@@ -15,6 +15,7 @@ from __future__ import annotations
 
 import dataclasses
 
+import mujoco
 import numpy as np
 
 from gaitopt.bench import MODELS, checkout, measure
@@ -41,10 +42,11 @@ SETTINGS = {
 
 
 def settings_for(model: str) -> dict[str, dict]:
-    """The rows of `SETTINGS` that differ from ``model``'s own settings: the default model's
-    cone is already elliptic (its fitted creep needs it; models/h1922.xml)."""
-    return {k: v for k, v in SETTINGS.items()
-            if not (model == "default" and v == {"cone": "elliptic"})}
+    """The rows of `SETTINGS` that change ``model``'s own settings: the cone row is left out
+    where the model's cone is already elliptic (the default model: its fitted creep needs
+    it; models/h1922.xml)."""
+    elliptic = _problem(model).model.mj.opt.cone == mujoco.mjtCone.mjCONE_ELLIPTIC
+    return {k: v for k, v in SETTINGS.items() if not (elliptic and v == {"cone": "elliptic"})}
 
 
 def _problem(model: str = "rigid", **physics: object):  # noqa: ANN202

@@ -128,6 +128,11 @@ def cmd_simulate(args: argparse.Namespace) -> int:
     s = simulation_summary(traj, fit)
     s["skipped_parameters"] = skipped
     obj = scn.objective
+    if obj.noise.reseed != "never":
+        err(f"{args.scenario}: objective.noise.reseed: generation: simulated with the draws of "
+            f"seed {obj.noise.seed}, which no generation met; to reproduce a run's best, add "
+            "--set objective.noise.seed=<its summary.json noise_seed> "
+            "--set objective.noise.reseed=never")
     if obj.draws > 1 and args.duration is None:  # the optimiser's fitness: all the draws
         from gaitopt.noise import aggregate
         fd = problem.draw_fitness(theta[None])

@@ -42,6 +42,7 @@ __all__ = ["AGGREGATES", "NoiseSpec", "NoisyController", "aggregate", "initial_p
 AGGREGATES = ("mean", "worst", "quantile")
 _MOTOR, _INITIAL = 0, 1  # spawn-key streams
 _GENERATION = 2**31 - 1  # spawn key of the per-generation seeds (no draw index reaches it)
+_STAGE = 2**31 - 2  # spawn key of the per-stage base seeds
 RESEED = ("never", "generation")
 EXCITATION_RANGE = (0.01, 1.0)  # SCONE's clamp of a muscle input
 
@@ -82,6 +83,20 @@ class NoiseSpec:
             return self
         seq = np.random.SeedSequence(self.seed, spawn_key=(_GENERATION, generation))
         return dataclasses.replace(self, seed=int(seq.generate_state(1)[0]), reseed="never")
+
+    def stage_seed(self, stage: int) -> int:
+        """The base seed of stage ``stage`` (0-based) of a staged run: `seed` for the first
+        stage and for fixed draws, else derived from (seed, stage), so that a later stage,
+        whose generations count from 0 again, does not meet the first stage's draws.
+
+        >>> a = NoiseSpec(motor=0.01, seed=5, reseed="generation")
+        >>> a.stage_seed(0), a.stage_seed(1) == a.stage_seed(1) != 5
+        (5, True)
+        """
+        if self.reseed == "never" or stage == 0:
+            return self.seed
+        seq = np.random.SeedSequence(self.seed, spawn_key=(_STAGE, stage))
+        return int(seq.generate_state(1)[0])
 
     def rng(self, draw: int, stream: int) -> np.random.Generator:
         return np.random.default_rng(np.random.SeedSequence(self.seed, spawn_key=(draw, stream)))

@@ -67,6 +67,9 @@ def finish(problem: Problem, opt: LockstepCMA, folder: Path) -> dict:
     }
     if reseed:  # with `reseed: never` and this seed, `simulate` reproduces the fitness
         summary["noise_seed"] = problem.scenario.objective.noise.seed
+        for k in opt.seeds:  # each seed's best.par likewise
+            if "noise_seed" in opt.best_extras[k]:
+                summary["seeds"][str(k)]["noise_seed"] = int(opt.best_extras[k]["noise_seed"])
     obj = problem.scenario.objective
     if obj.draws > 1:  # the optimiser's fitness aggregates the draws; the trajectory is draw 0
         fd = problem.draw_fitness(x[None])

@@ -182,6 +182,9 @@ def _continue(folder: Path, mapping: dict, source: Path, stages: tuple[Stage, ..
             best = RunFolder(_folder(folder, j, stages[j])).best_par
             over += [f"optimizer.init_file={best.resolve()}", "optimizer.init_use_best=true"]
         scn = scenario_from_mapping(apply_overrides(base, over, where=tag), path=source)
+        if (seed := scn.objective.noise.stage_seed(i)) != scn.objective.noise.seed:
+            over.append(f"objective.noise.seed={seed}")  # new draws: generations restart at 0
+            scn = scenario_from_mapping(apply_overrides(base, over, where=tag), path=source)
         done[st.name] = run_loaded(scn, overrides=over, out_dir=sub, log=say)
     final = done[stages[-1].name]
     last = _folder(folder, len(stages) - 1, stages[-1])

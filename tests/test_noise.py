@@ -204,9 +204,15 @@ def test_run_with_reseed_books_the_best_generations_seed(tmp_path):
     assert r.returncode == 0, r.stderr
     s = json.loads(r.stdout.splitlines()[-1])
     assert "note" not in s and s["noise_seed"] > 0  # the best's draws re-simulated
+    assert s["seeds"]["1"]["noise_seed"] == s["noise_seed"]
     r = subprocess.run([sys.executable, "-m", "gaitopt.cli", "simulate", "a/scenario.yaml",
                         "--params", "a/best.par", "--json", "--set",
-                        f"objective.noise={{motor: 0.05, seed: {s['noise_seed']}}}"],
+                        f"objective.noise.seed={s['noise_seed']}", "--set",
+                        "objective.noise.reseed=never"],
                        capture_output=True, text=True, cwd=tmp_path, timeout=300)
     assert r.returncode == 0, r.stderr
     assert json.loads(r.stdout.splitlines()[-1])["draws"]["objective"] == s["fitness"]
+    r = subprocess.run([sys.executable, "-m", "gaitopt.cli", "simulate", "a/scenario.yaml",
+                        "--params", "a/best.par", "--quiet"],
+                       capture_output=True, text=True, cwd=tmp_path, timeout=300)
+    assert r.returncode == 0 and "which no generation met" in r.stderr

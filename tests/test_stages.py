@@ -58,6 +58,21 @@ def test_stages_chain_restarts_and_resume_is_identical(tmp_path):
     assert s2["fitness"] == s["fitness"] and s2["stages"] == s["stages"]
 
 
+def test_a_later_stage_with_new_draws_every_generation_gets_its_own_seed(tmp_path):
+    from gaitopt.noise import NoiseSpec
+    (tmp_path / "staged.yaml").write_text(
+        STAGED.replace("simulation: {duration: 0.5}", "simulation: {duration: 0.2}")
+        .replace("simulation.duration: 0.6, ", "")
+        + "objective: {draws: 2, noise: {motor: 0.01, seed: 3, reseed: generation}}\n")
+    assert main(["run", str(tmp_path / "staged.yaml"), "--out", str(tmp_path / "a"),
+                 "--quiet"]) == 0
+    first = (tmp_path / "a" / "01_first" / "overrides.txt").read_text()
+    second = (tmp_path / "a" / "02_second" / "overrides.txt").read_text()
+    seed = NoiseSpec(seed=3, reseed="generation").stage_seed(1)
+    assert "objective.noise.seed" not in first and seed != 3
+    assert f"objective.noise.seed={seed}\n" in second
+
+
 def test_a_changed_stage_list_is_refused_on_resume(tmp_path, capsys):
     (tmp_path / "staged.yaml").write_text(STAGED.replace("generations: 3", "generations: 1"))
     assert main(["run", str(tmp_path / "staged.yaml"), "--out", str(tmp_path / "a")]) == 0

@@ -38,6 +38,12 @@ def tiny_plan(**changes):
     return plan_sweep(cfg)
 
 
+def test_a_sweep_refuses_new_draws_every_generation_when_planned():
+    with pytest.raises(ScenarioError, match=r"objective\.noise\.reseed: a sweep simulates"):
+        tiny_plan(set={**TINY["set"], "objective.noise.motor": 0.01,
+                       "objective.noise.reseed": "generation"})
+
+
 def csv_text(folder: Path) -> str:
     return (folder / "sweep.csv").read_text()
 

@@ -81,6 +81,9 @@ def plan_sweep(config: SweepConfig, *, scenario: str | Path | None = None,
     ov = (*config.overrides(), *overrides)
     mapping = apply_overrides(load_mapping(path), list(ov), where=str(path))
     base = scenario_from_mapping(mapping, path=path)
+    if base.objective.noise.reseed != "never":  # its runs share batches at other generations
+        raise ScenarioError(f"{path}: objective.noise.reseed: a sweep simulates its runs' "
+                            "draws together; use reseed: never")
     if base.stages:
         raise ScenarioError(f"{path}: stages: a sweep run is a single stage; sweep a "
                             "scenario without a stage list")

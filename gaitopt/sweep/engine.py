@@ -140,7 +140,7 @@ def run_group(base: Problem, jobs: list[RunJob], *, root: Path, max_parallel: in
       log: one line per generation of the batch, and one per started/finished run.
       on_finished: called after a run's folder is complete.
     """
-    if base.scenario.objective.noise.reseed != "never":  # runs at other generations share a batch
+    if base.scenario.objective.noise.reseed != "never":  # plan_sweep refuses it first
         raise ScenarioError(f"{base.scenario.path}: objective.noise.reseed: a sweep simulates "
                             "its runs' draws together; use reseed: never")
     pending = collections.deque(j for j in jobs if not is_finished(root / j.run_id))
