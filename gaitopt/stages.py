@@ -31,7 +31,7 @@ from pathlib import Path
 
 import yaml
 
-from gaitopt.errors import ResumeError, ScenarioError, did_you_mean
+from gaitopt.errors import Interrupted, ResumeError, ScenarioError, did_you_mean
 
 __all__ = ["STAGES_FILE", "Stage", "parse_stages", "run_stages", "resume_stages"]
 
@@ -155,14 +155,10 @@ def resume_stages(folder: Path, *, log: Callable[[str], None] = print) -> dict:
 
 def _continue(folder: Path, mapping: dict, source: Path, stages: tuple[Stage, ...],
               log: Callable[[str], None]) -> dict:
-    from gaitopt.config import apply_overrides
     from gaitopt.files import write_text
-    from gaitopt.run import resume_run, run_loaded
     from gaitopt.runfolder import RunFolder
-    from gaitopt.scenario import scenario_from_mapping
     _stage_scenarios(mapping, source, stages)
     base = {k: v for k, v in mapping.items() if k != "stages"}
-    names = [s.name for s in stages]
     done: dict[str, dict] = {}
     for i, st in enumerate(stages):
         sub = _folder(folder, i, st)
@@ -173,19 +169,11 @@ def _continue(folder: Path, mapping: dict, source: Path, stages: tuple[Stage, ..
             done[st.name] = rf.read_summary()
             say(f"done before: fitness {done[st.name]['fitness']:.4f}")
             continue
-        if rf.has_checkpoint():
-            done[st.name] = resume_run(sub, log=say)
-            continue
-        over = st.overrides()
-        if i > 0:
-            j = names.index(st.start or names[i - 1])
-            best = RunFolder(_folder(folder, j, stages[j])).best_par
-            over += [f"optimizer.init_file={best.resolve()}", "optimizer.init_use_best=true"]
-        scn = scenario_from_mapping(apply_overrides(base, over, where=tag), path=source)
-        if (seed := scn.objective.noise.stage_seed(i)) != scn.objective.noise.seed:
-            over.append(f"objective.noise.seed={seed}")  # new draws: generations restart at 0
-            scn = scenario_from_mapping(apply_overrides(base, over, where=tag), path=source)
-        done[st.name] = run_loaded(scn, overrides=over, out_dir=sub, log=say)
+        try:
+            done[st.name] = _stage(folder, i, stages, base, source, tag, say)
+        except Interrupted as e:  # resume the stages, not the stage alone
+            raise Interrupted(e.saved.replace(f"--resume {sub}", f"--resume {folder}")
+                              ) from None
     final = done[stages[-1].name]
     last = _folder(folder, len(stages) - 1, stages[-1])
     write_text(RunFolder(folder).best_par, RunFolder(last).best_par.read_bytes())
@@ -197,3 +185,27 @@ def _continue(folder: Path, mapping: dict, source: Path, stages: tuple[Stage, ..
                            "speed": done[s.name]["speed"]}
                           for i, s in enumerate(stages)]}
     return RunFolder(folder).write_summary(summary)
+
+
+def _stage(folder: Path, i: int, stages: tuple[Stage, ...], base: dict, source: Path, tag: str,
+           say: Callable[[str], None]) -> dict:
+    """Stage i of the staged run in ``folder``: resumed from its checkpoint, or started from
+    the best of the stage it restarts from."""
+    from gaitopt.config import apply_overrides
+    from gaitopt.run import resume_run, run_loaded
+    from gaitopt.runfolder import RunFolder
+    from gaitopt.scenario import scenario_from_mapping
+    st, sub = stages[i], _folder(folder, i, stages[i])
+    if RunFolder(sub).has_checkpoint():
+        return resume_run(sub, log=say)
+    over = st.overrides()
+    if i > 0:
+        names = [s.name for s in stages]
+        j = names.index(st.start or names[i - 1])
+        best = RunFolder(_folder(folder, j, stages[j])).best_par
+        over += [f"optimizer.init_file={best.resolve()}", "optimizer.init_use_best=true"]
+    scn = scenario_from_mapping(apply_overrides(base, over, where=tag), path=source)
+    if (seed := scn.objective.noise.stage_seed(i)) != scn.objective.noise.seed:
+        over.append(f"objective.noise.seed={seed}")  # new draws: generations restart at 0
+        scn = scenario_from_mapping(apply_overrides(base, over, where=tag), path=source)
+    return run_loaded(scn, overrides=over, out_dir=sub, log=say)

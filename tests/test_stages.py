@@ -49,9 +49,10 @@ def test_stages_chain_restarts_and_resume_is_identical(tmp_path):
         if line.startswith("[stage 2/2 second] gen"):
             p.send_signal(signal.SIGTERM)
             break
-    p.communicate(timeout=120)
+    _, rest = p.communicate(timeout=120)
     assert p.returncode == 130
     assert not (tmp_path / "b" / "02_second" / "summary.json").exists()
+    assert rest.strip().endswith("the checkpoint was written (continue with --resume b)")
     r2 = _cli("run", "--resume", "b", cwd=tmp_path)
     assert r2.returncode == 0, r2.stderr
     s2 = json.loads(r2.stdout.splitlines()[-1])
