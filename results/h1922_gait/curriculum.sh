@@ -2,7 +2,8 @@
 # Curriculum for the shipped walking result: 4 s, then 10 s simulations.
 # Each stage reads its initial .par from the committed results/h1922_gait/ and writes to $OUT
 # (default results/h1922_gait_rerun), so every stage can be rerun on its own and compared with
-# its committed counterpart: `OUT=results/my_rerun bash results/h1922_gait/curriculum.sh` (OUT is relative to the checkout) reruns them all (about 3.5 h).
+# its committed counterpart: `OUT=results/my_rerun bash results/h1922_gait/curriculum.sh`
+# (OUT relative to the checkout) reruns them all (about 3.5 h).
 # (Stages 1-8 wrote .par files with 10 significant digits; the writer now keeps 17, so a chain
 # fed by its own fresh outputs would drift from the committed histories after stage 1.)
 set -e
