@@ -72,31 +72,39 @@ def test_draws_are_extra_worlds_and_reproduce():
     assert failed.tolist() == [False, False] and extras["speed"].shape == (2,)
 
 
-def test_run_with_draws_books_the_draws_and_reproduces(tmp_path):
+def _cli(*args, cwd):
+    """gaitopt as a subprocess in ``cwd``: (return code, stderr, the last stdout line's JSON
+    or None)."""
     import json
     import subprocess
     import sys
+    r = subprocess.run([sys.executable, "-m", "gaitopt.cli", *map(str, args)],
+                       capture_output=True, text=True, cwd=cwd, timeout=300)
+    last = r.stdout.splitlines()[-1] if "--json" in args and r.stdout else None
+    return r.returncode, r.stderr, json.loads(last) if last else None
 
+
+def _tiny_run(tmp_path, generations, noise):
+    """A 1-seed, 4-candidate, 1 s run with 2 draws of ``noise`` into tmp_path/a."""
     from tests.shared import SCENARIO, SHIPPED
-    r = subprocess.run(
-        [sys.executable, "-m", "gaitopt.cli", "run", str(SCENARIO), "--seeds", "1",
-         "--generations", "2", "--init", str(SHIPPED / "best.par"),
-         "--set", "simulation.duration=1.0", "--set", "optimizer.popsize=4",
-         "--set", "optimizer.sigma=0.03", "--set", "optimizer.init_use_best=true",
-         "--set", "objective.draws=2", "--set", "objective.noise={motor: 0.01}",
-         "--out", "a", "--json"], capture_output=True, text=True, cwd=tmp_path, timeout=300)
-    assert r.returncode == 0, r.stderr
-    s = json.loads(r.stdout.splitlines()[-1])
+    return _cli("run", SCENARIO, "--seeds", "1", "--generations", generations,
+                "--init", SHIPPED / "best.par", "--set", "simulation.duration=1.0",
+                "--set", "optimizer.popsize=4", "--set", "optimizer.sigma=0.03",
+                "--set", "optimizer.init_use_best=true", "--set", "objective.draws=2",
+                "--set", f"objective.noise={noise}", "--out", "a", "--json", cwd=tmp_path)
+
+
+def test_run_with_draws_books_the_draws_and_reproduces(tmp_path):
+    rc, err, s = _tiny_run(tmp_path, 2, "{motor: 0.01}")
+    assert rc == 0, err
     assert "note" not in s  # the re-simulated draws give the optimiser's fitness
     assert s["draws"]["n"] == 2 and len(s["draws"]["fitness"]) == 2
     assert s["fitness"] == sum(s["draws"]["fitness"]) / 2
     assert s["simulations"] == 2 * s["evaluations"] == 2 * 2 * 4
     # `simulate` with the run's own scenario gives the optimiser's fitness over the draws
-    r = subprocess.run([sys.executable, "-m", "gaitopt.cli", "simulate", "a/scenario.yaml",
-                        "--params", "a/best.par", "--json"], capture_output=True, text=True,
-                       cwd=tmp_path, timeout=300)
-    assert r.returncode == 0, r.stderr
-    sim = json.loads(r.stdout.splitlines()[-1])
+    rc, err, sim = _cli("simulate", "a/scenario.yaml", "--params", "a/best.par", "--json",
+                        cwd=tmp_path)
+    assert rc == 0, err
     assert sim["draws"]["objective"] == s["fitness"]
     # its trajectory is draw 0, simulated alone (a batch of 1: equal to rounding)
     assert sim["fitness"] == pytest.approx(s["draws"]["fitness"][0], rel=1e-12)
@@ -188,31 +196,15 @@ def test_reseed_is_checked_and_refused_by_a_sweep(tmp_path):
 
 
 def test_run_with_reseed_books_the_best_generations_seed(tmp_path):
-    import json
-    import subprocess
-    import sys
-
-    from tests.shared import SCENARIO, SHIPPED
-    r = subprocess.run(
-        [sys.executable, "-m", "gaitopt.cli", "run", str(SCENARIO), "--seeds", "1",
-         "--generations", "3", "--init", str(SHIPPED / "best.par"),
-         "--set", "simulation.duration=1.0", "--set", "optimizer.popsize=4",
-         "--set", "optimizer.sigma=0.03", "--set", "optimizer.init_use_best=true",
-         "--set", "objective.draws=2",
-         "--set", "objective.noise={motor: 0.05, reseed: generation}",
-         "--out", "a", "--json"], capture_output=True, text=True, cwd=tmp_path, timeout=300)
-    assert r.returncode == 0, r.stderr
-    s = json.loads(r.stdout.splitlines()[-1])
+    rc, err, s = _tiny_run(tmp_path, 3, "{motor: 0.05, reseed: generation}")
+    assert rc == 0, err
     assert "note" not in s and s["noise_seed"] > 0  # the best's draws re-simulated
     assert s["seeds"]["1"]["noise_seed"] == s["noise_seed"]
-    r = subprocess.run([sys.executable, "-m", "gaitopt.cli", "simulate", "a/scenario.yaml",
-                        "--params", "a/best.par", "--json", "--set",
-                        f"objective.noise.seed={s['noise_seed']}", "--set",
-                        "objective.noise.reseed=never"],
-                       capture_output=True, text=True, cwd=tmp_path, timeout=300)
-    assert r.returncode == 0, r.stderr
-    assert json.loads(r.stdout.splitlines()[-1])["draws"]["objective"] == s["fitness"]
-    r = subprocess.run([sys.executable, "-m", "gaitopt.cli", "simulate", "a/scenario.yaml",
-                        "--params", "a/best.par", "--quiet"],
-                       capture_output=True, text=True, cwd=tmp_path, timeout=300)
-    assert r.returncode == 0 and "which no generation met" in r.stderr
+    rc, err, sim = _cli("simulate", "a/scenario.yaml", "--params", "a/best.par", "--json",
+                        "--set", f"objective.noise.seed={s['noise_seed']}",
+                        "--set", "objective.noise.reseed=never", cwd=tmp_path)
+    assert rc == 0, err
+    assert sim["draws"]["objective"] == s["fitness"]
+    rc, err, _ = _cli("simulate", "a/scenario.yaml", "--params", "a/best.par", "--quiet",
+                      cwd=tmp_path)
+    assert rc == 0 and "which no generation met" in err

@@ -131,21 +131,30 @@ def test_resume_3_plus_3_equals_6(tmp_path):
         np.testing.assert_array_equal(resumed.best_x[s], full.best_x[s])
 
 
-def test_interrupt_checkpoints_the_last_finished_generation(tmp_path):
+def _interrupted_at(call, error):
+    """rosenbrock, except that its ``call``-th call (1-based) raises ``error()``."""
     calls = {"n": 0}
 
-    def flaky(X):
+    def cost(X):
         calls["n"] += 1
-        if calls["n"] == 4:
-            raise KeyboardInterrupt
+        if calls["n"] == call:
+            raise error()
         return rosenbrock(X)
+    return cost
 
+
+def _checkpoint_on_interrupt(cost, tmp_path) -> LockstepCMA:
+    """Run 6 generations of `cost` until it is interrupted; the checkpoint it left, loaded."""
     saved = {}
     opt = _opt(generations=6, checkpoint_every=100)
     with pytest.raises(KeyboardInterrupt):
-        opt.run(flaky, checkpoint=lambda b: saved.update(b=b))
+        opt.run(cost, checkpoint=lambda b: saved.update(b=b))
     (tmp_path / "c.pkl").write_bytes(saved["b"])
-    resumed = LockstepCMA.load(tmp_path / "c.pkl")
+    return LockstepCMA.load(tmp_path / "c.pkl")
+
+
+def test_interrupt_checkpoints_the_last_finished_generation(tmp_path):
+    resumed = _checkpoint_on_interrupt(_interrupted_at(4, KeyboardInterrupt), tmp_path)
     assert resumed.generation == 3
     resumed.run(rosenbrock)
     full = _opt(generations=6)
@@ -153,30 +162,21 @@ def test_interrupt_checkpoints_the_last_finished_generation(tmp_path):
     assert [h.best for h in resumed.history[1]] == [h.best for h in full.history[1]]
 
 
+def _numba_interrupt() -> SystemError:
+    err = SystemError("returned a result with an exception set")
+    err.__cause__ = KeyboardInterrupt()
+    return err
+
+
 def test_an_interrupt_that_numba_turned_into_a_system_error_still_checkpoints(tmp_path):
     # Ctrl-C while a compiled function calls back into Python surfaces as a SystemError
     # caused by the KeyboardInterrupt (seen in a background run); other SystemErrors pass.
-    calls = {"n": 0}
-
-    def interrupted_in_numba(X):
-        calls["n"] += 1
-        if calls["n"] == 3:
-            raise SystemError("returned a result with an exception set") from KeyboardInterrupt()
-        return rosenbrock(X)
-
+    resumed = _checkpoint_on_interrupt(_interrupted_at(3, _numba_interrupt), tmp_path)
+    assert resumed.generation == 2
     saved = {}
-    opt = _opt(generations=6, checkpoint_every=100)
-    with pytest.raises(KeyboardInterrupt):
-        opt.run(interrupted_in_numba, checkpoint=lambda b: saved.update(b=b))
-    (tmp_path / "c.pkl").write_bytes(saved["b"])
-    assert LockstepCMA.load(tmp_path / "c.pkl").generation == 2
-
-    def broken(X):
-        raise SystemError("a real fault")
-
-    saved.clear()
     with pytest.raises(SystemError, match="a real fault"):
-        _opt(generations=2).run(broken, checkpoint=lambda b: saved.update(b=b))
+        _opt(generations=2).run(_interrupted_at(1, lambda: SystemError("a real fault")),
+                                checkpoint=lambda b: saved.update(b=b))
     assert saved == {}
 
 
