@@ -2,8 +2,9 @@
 
 from __future__ import annotations
 
+import contextlib
 import difflib
-from collections.abc import Iterable
+from collections.abc import Callable, Iterable, Iterator
 
 __all__ = [
     "GaitoptError",
@@ -14,6 +15,7 @@ __all__ = [
     "Interrupted",
     "did_you_mean",
     "is_interrupt",
+    "on_interrupt",
     "is_file",
 ]
 
@@ -92,3 +94,19 @@ def is_interrupt(e: BaseException) -> bool:
         seen.add(id(e))
         e = e.__cause__ or e.__context__
     return False
+
+
+@contextlib.contextmanager
+def on_interrupt(action: Callable[[], None]) -> Iterator[None]:
+    """Run ``action`` (e.g. write a checkpoint, or raise an `Interrupted` that says what was
+    saved) when the block is stopped by Ctrl-C or SIGTERM (`is_interrupt`), then go on
+    stopping as a KeyboardInterrupt; any other error passes untouched."""
+    try:
+        yield
+    except (KeyboardInterrupt, SystemError) as e:
+        if not is_interrupt(e):
+            raise
+        action()
+        if isinstance(e, KeyboardInterrupt):
+            raise
+        raise KeyboardInterrupt from e

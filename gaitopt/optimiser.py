@@ -28,7 +28,7 @@ from cma.logger import CMADataLogger
 
 from gaitopt import checkpoint as ckpt
 from gaitopt.config import build, check, setting, split_at
-from gaitopt.errors import ScenarioError, is_interrupt
+from gaitopt.errors import ScenarioError, on_interrupt
 
 __all__ = ["OptimizerConfig", "StopReason", "GenerationLog", "LockstepCMA", "Cost"]
 
@@ -289,7 +289,11 @@ class LockstepCMA:
         first): its candidates asked and not told are evaluated again on resume, so
         the resumed run ends as an uninterrupted one.
         """
-        try:
+        def save() -> None:
+            if checkpoint:
+                checkpoint(self.dumps())
+
+        with on_interrupt(save):
             while self.running:
                 t0 = time.perf_counter()
                 logs = self.step(cost)
@@ -298,14 +302,6 @@ class LockstepCMA:
                 if checkpoint and (self.generation % self.config.checkpoint_every == 0
                                    or not self.running):
                     checkpoint(self.dumps())
-        except (KeyboardInterrupt, SystemError) as e:
-            if not is_interrupt(e):
-                raise
-            if checkpoint:
-                checkpoint(self.dumps())
-            if isinstance(e, KeyboardInterrupt):
-                raise
-            raise KeyboardInterrupt from e
 
     def dumps(self) -> bytes:
         """The whole state (CMA states and RNGs) as a data-only checkpoint (gaitopt.checkpoint)."""

@@ -12,7 +12,7 @@ import math
 from collections.abc import Callable
 from pathlib import Path
 
-from gaitopt.errors import GaitoptError, Interrupted, ResumeError, is_interrupt
+from gaitopt.errors import GaitoptError, Interrupted, ResumeError, on_interrupt
 from gaitopt.files import clean_temporaries, write_text
 from gaitopt.noise import aggregate
 from gaitopt.optimiser import LockstepCMA
@@ -32,7 +32,16 @@ def _start(problem: Problem, scenario: Scenario) -> LockstepCMA:
 
 
 def finish(problem: Problem, opt: LockstepCMA, folder: Path) -> dict:
-    """Write per-seed files, the best seed's .par, trajectory and summary.json."""
+    """Write per-seed files, the best seed's .par, trajectory and summary.json (after the
+    checkpoint: an interrupt here says that resuming writes them)."""
+    def say() -> None:
+        raise Interrupted(f"while writing the results; the checkpoint was written (continue "
+                          f"with --resume {folder} to write them)")
+    with on_interrupt(say):
+        return _write_results(problem, opt, folder)
+
+
+def _write_results(problem: Problem, opt: LockstepCMA, folder: Path) -> dict:
     spec = problem.params
     rf = RunFolder(folder)
     write_seed_files(folder, opt, spec)
@@ -111,13 +120,7 @@ def _optimise(problem: Problem, opt: LockstepCMA, folder: Path, log: Callable[[s
                               ) from None
         raise Interrupted(f"no checkpoint was written ({folder} cannot be resumed; start "
                           "the run again)") from None
-    try:
-        return finish(problem, opt, folder)
-    except (KeyboardInterrupt, SystemError) as e:
-        if not is_interrupt(e):
-            raise
-        raise Interrupted(f"while writing the results; the checkpoint was written (continue "
-                          f"with --resume {folder} to write them)") from None
+    return finish(problem, opt, folder)
 
 
 def run_scenario(path: Path, *, overrides: list[str], out_root: Path | None = None,

@@ -217,6 +217,20 @@ def test_an_interrupt_inside_a_compiled_function_is_an_interrupt(capsys, tmp_pat
     assert capsys.readouterr().err.strip().startswith("gaitopt: interrupted; ")
 
 
+def test_an_interrupt_while_the_results_are_written_says_that_resuming_writes_them(
+        tmp_path, monkeypatch):
+    import gaitopt.run
+    from gaitopt.errors import Interrupted
+
+    def interrupted(*a, **k):
+        raise SystemError("returned a result with an exception set") from KeyboardInterrupt()
+    monkeypatch.setattr(gaitopt.run, "_write_results", interrupted)
+    with pytest.raises(Interrupted) as e:
+        gaitopt.run.finish(None, None, tmp_path / "r")
+    assert e.value.saved == ("while writing the results; the checkpoint was written (continue "
+                             f"with --resume {tmp_path / 'r'} to write them)")
+
+
 def test_a_method_that_is_not_a_name(capsys, tmp_path):
     bad = tmp_path / "m.yaml"
     bad.write_text(f"include: {SCENARIO}\nmethod: [reflex]\n")

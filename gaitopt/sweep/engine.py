@@ -23,7 +23,7 @@ from pathlib import Path
 import numpy as np
 import yaml
 
-from gaitopt.errors import ScenarioError, is_interrupt
+from gaitopt.errors import ScenarioError, on_interrupt
 from gaitopt.files import clean_temporaries, write_text
 from gaitopt.optimiser import LockstepCMA
 from gaitopt.problem import Problem
@@ -145,34 +145,32 @@ def run_group(base: Problem, jobs: list[RunJob], *, root: Path, max_parallel: in
                             "its runs' draws together; use reseed: never")
     pending = collections.deque(j for j in jobs if not is_finished(root / j.run_id))
     active: list[_Active] = []
-    try:
-        while pending or active:
-            while pending and len(active) < max_parallel:
-                job = pending.popleft()
-                active.append(_open(base, job, root / job.run_id, log))
-            running = [a for a in active if a.opt.running]
-            if running:
-                k, wall = _generation(base, running)
-                best = ", ".join(f"{a.job.run_id} {min(a.opt.best_f.values()):.4g}"
-                                 for a in running)
-                log(f"batch: {len(running)} runs, {k} worlds, {wall:.1f} s "
-                    f"({k / wall:.0f} ev/s); gen/best: "
-                    + ", ".join(f"{a.opt.generation}" for a in running) + f" | {best}")
-            for a in [a for a in active if not a.opt.running]:
-                _close(a)
-                active.remove(a)
-                summary = finish(a.problem, a.opt, a.folder)
-                log(f"{a.job.run_id}: finished, fitness {summary['fitness']:.4f}"
-                    f"{' (fell)' if summary['fell'] else ''}")
-                on_finished(a.job, a.folder)
-    except (KeyboardInterrupt, SystemError) as e:  # each run as it is: told, or asked only
-        if not is_interrupt(e):
-            raise
+
+    def save() -> None:  # each run as it is: told, or asked only
         for a in active:
             write_text(RunFolder(a.folder).checkpoint_file, a.opt.dumps())
-        if isinstance(e, KeyboardInterrupt):
-            raise
-        raise KeyboardInterrupt from e
+
+    try:
+        with on_interrupt(save):
+            while pending or active:
+                while pending and len(active) < max_parallel:
+                    job = pending.popleft()
+                    active.append(_open(base, job, root / job.run_id, log))
+                running = [a for a in active if a.opt.running]
+                if running:
+                    k, wall = _generation(base, running)
+                    best = ", ".join(f"{a.job.run_id} {min(a.opt.best_f.values()):.4g}"
+                                     for a in running)
+                    log(f"batch: {len(running)} runs, {k} worlds, {wall:.1f} s "
+                        f"({k / wall:.0f} ev/s); gen/best: "
+                        + ", ".join(f"{a.opt.generation}" for a in running) + f" | {best}")
+                for a in [a for a in active if not a.opt.running]:
+                    _close(a)
+                    active.remove(a)
+                    summary = finish(a.problem, a.opt, a.folder)
+                    log(f"{a.job.run_id}: finished, fitness {summary['fitness']:.4f}"
+                        f"{' (fell)' if summary['fell'] else ''}")
+                    on_finished(a.job, a.folder)
     finally:
         for a in active:
             _close(a)

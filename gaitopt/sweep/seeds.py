@@ -15,7 +15,7 @@ import contextlib
 from collections.abc import Callable, Iterator
 from pathlib import Path
 
-from gaitopt.errors import Interrupted, ScenarioError, is_interrupt
+from gaitopt.errors import Interrupted, ScenarioError
 from gaitopt.files import clean_temporaries, write_text
 from gaitopt.optimiser import LockstepCMA
 from gaitopt.runfolder import RunFolder
@@ -114,10 +114,4 @@ def run_seed_groups(path: Path, *, overrides: list[str], out_dir: Path, group_si
     rf = RunFolder.open_new(out_dir)
     rf.write_header(scenario.mapping, list(overrides), source=path)
     write_text(rf.checkpoint_file, merged.dumps())
-    try:
-        return finish(build_problem(scenario), merged, out_dir)
-    except (KeyboardInterrupt, SystemError) as e:
-        if not is_interrupt(e):
-            raise
-        raise Interrupted(f"while writing the results; the checkpoint was written (continue "
-                          f"with gaitopt run --resume {out_dir} to write them)") from None
+    return finish(build_problem(scenario), merged, out_dir)
