@@ -81,8 +81,8 @@ class NoiseSpec:
         """
         if self.reseed == "never":
             return self
-        seq = np.random.SeedSequence(self.seed, spawn_key=(_GENERATION, generation))
-        return dataclasses.replace(self, seed=int(seq.generate_state(1)[0]), reseed="never")
+        return dataclasses.replace(self, seed=self._derived(_GENERATION, generation),
+                                   reseed="never")
 
     def stage_seed(self, stage: int) -> int:
         """The base seed of stage ``stage`` (0-based) of a staged run: `seed` for the first
@@ -95,7 +95,11 @@ class NoiseSpec:
         """
         if self.reseed == "never" or stage == 0:
             return self.seed
-        seq = np.random.SeedSequence(self.seed, spawn_key=(_STAGE, stage))
+        return self._derived(_STAGE, stage)
+
+    def _derived(self, stream: int, index: int) -> int:
+        """A 32-bit seed drawn from (seed, stream, index)."""
+        seq = np.random.SeedSequence(self.seed, spawn_key=(stream, index))
         return int(seq.generate_state(1)[0])
 
     def rng(self, draw: int, stream: int) -> np.random.Generator:

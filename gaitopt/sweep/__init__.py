@@ -41,7 +41,7 @@ from gaitopt.sweep.config import (
     run_id,
     sweep_config_from_mapping,
 )
-from gaitopt.sweep.engine import RunJob, check_folder, is_finished, run_group
+from gaitopt.sweep.engine import MSG_RESEED, RunJob, check_folder, is_finished, run_group
 from gaitopt.sweep.seeds import run_seed_groups
 from gaitopt.sweep.table import format_table, select, table_rows, write_table
 
@@ -81,9 +81,8 @@ def plan_sweep(config: SweepConfig, *, scenario: str | Path | None = None,
     ov = (*config.overrides(), *overrides)
     mapping = apply_overrides(load_mapping(path), list(ov), where=str(path))
     base = scenario_from_mapping(mapping, path=path)
-    if base.objective.noise.reseed != "never":  # its runs share batches at other generations
-        raise ScenarioError(f"{path}: objective.noise.reseed: a sweep simulates its runs' "
-                            "draws together; use reseed: never")
+    if base.objective.noise.reseed != "never":
+        raise ScenarioError(MSG_RESEED.format(path=path))
     if base.stages:
         raise ScenarioError(f"{path}: stages: a sweep run is a single stage; sweep a "
                             "scenario without a stage list")

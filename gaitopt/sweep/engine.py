@@ -36,6 +36,10 @@ from gaitopt.trajectory import ARRAY_FIELDS, Trajectory
 
 __all__ = ["RunJob", "check_folder", "is_finished", "run_group", "slice_worlds", "MSG_CHANGED"]
 
+# new draws every generation: the runs of a batch are at different generations
+MSG_RESEED = ("{path}: objective.noise.reseed: a sweep simulates its runs' draws together; "
+              "use reseed: never")
+
 MSG_CHANGED = ("{folder}: scenario.yaml differs from run {run_id} of this sweep (were the "
                "scenario, `set:` or --set changed?); use another --out, or delete the folder "
                "to rerun it")
@@ -141,8 +145,7 @@ def run_group(base: Problem, jobs: list[RunJob], *, root: Path, max_parallel: in
       on_finished: called after a run's folder is complete.
     """
     if base.scenario.objective.noise.reseed != "never":  # plan_sweep refuses it first
-        raise ScenarioError(f"{base.scenario.path}: objective.noise.reseed: a sweep simulates "
-                            "its runs' draws together; use reseed: never")
+        raise ScenarioError(MSG_RESEED.format(path=base.scenario.path))
     pending = collections.deque(j for j in jobs if not is_finished(root / j.run_id))
     active: list[_Active] = []
 
