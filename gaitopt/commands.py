@@ -128,11 +128,13 @@ def cmd_simulate(args: argparse.Namespace) -> int:
     s = simulation_summary(traj, fit)
     s["skipped_parameters"] = skipped
     obj = scn.objective
-    if obj.noise.reseed != "never":
-        err(f"{args.scenario}: objective.noise.reseed: generation: simulated with the draws of "
-            f"seed {obj.noise.seed}, which no generation met; to reproduce a run's best, add "
-            "--set objective.noise.seed=<its summary.json noise_seed> "
-            "--set objective.noise.reseed=never")
+    if obj.noise.reseed != "never" or obj.noise.validate:
+        why = ("objective.noise.reseed: generation: simulated with the draws of seed "
+               f"{obj.noise.seed}, which no generation met" if obj.noise.reseed != "never" else
+               f"objective.noise.validate: a run's best.par was chosen on {obj.noise.validate} "
+               "fresh draws")
+        err(f"{args.scenario}: {why}; to reproduce a run's fitness, add --set KEY=VALUE for "
+            "each entry of its summary.json 'reproduce'")
     if obj.draws > 1 and args.duration is None:  # the optimiser's fitness: all the draws
         from gaitopt.noise import aggregate
         fd = problem.draw_fitness(theta[None])

@@ -43,6 +43,7 @@ AGGREGATES = ("mean", "worst", "quantile")
 _MOTOR, _INITIAL = 0, 1  # spawn-key streams
 _GENERATION = 2**31 - 1  # spawn key of the per-generation seeds (no draw index reaches it)
 _STAGE = 2**31 - 2  # spawn key of the per-stage base seeds
+_VALIDATE = 2**31 - 3  # spawn key of the validation draws' seed (gaitopt.selection)
 RESEED = ("never", "generation")
 EXCITATION_RANGE = (0.01, 1.0)  # SCONE's clamp of a muscle input
 
@@ -57,6 +58,8 @@ class NoiseSpec:
       initial: SD of the initial hinge-coordinate perturbation [rad].
       seed: the base seed of every draw.
       reseed: ``never`` (the same draws in every generation) or ``generation``.
+      validate: fresh draws on which a finished run re-scores its best candidates and
+        CMA-ES means to choose its best.par (0: off; gaitopt.selection).
       draws: simulations per candidate (>= 1).
     """
 
@@ -65,6 +68,7 @@ class NoiseSpec:
     initial: float = setting(0.0, lo=0, what="a number >= 0")
     seed: int = setting(0, lo=0, what="an integer >= 0")
     reseed: str = setting("never", choices=RESEED)  # never | generation (new draws each)
+    validate: int = setting(0, lo=0, what="an integer >= 0")
     draws: int = 1  # objective.draws, not a key of `noise:`
 
     @property
@@ -96,6 +100,17 @@ class NoiseSpec:
         if self.reseed == "never" or stage == 0:
             return self.seed
         return self._derived(_STAGE, stage)
+
+    def validation(self) -> NoiseSpec:
+        """The ``validate`` fixed draws of the final choice (gaitopt.selection): their seed
+        is derived from `seed` alone, so no generation and no training draw meets them.
+
+        >>> a = NoiseSpec(motor=0.01, validate=20).validation()
+        >>> a.draws, a.reseed, a.seed != 0
+        (20, 'never', True)
+        """
+        return dataclasses.replace(self, seed=self._derived(_VALIDATE, 0), reseed="never",
+                                   draws=self.validate)
 
     def _derived(self, stream: int, index: int) -> int:
         """A 32-bit seed drawn from (seed, stream, index)."""

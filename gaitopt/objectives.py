@@ -72,8 +72,9 @@ def _aggregate(v: object, where: str) -> str:
 def _noise(v: object, where: str) -> NoiseSpec:
     if not isinstance(v, dict):
         raise ScenarioError(f"{where}: expected a mapping with keys motor, motor_base, "
-                            "initial, seed, reseed")
-    keys = ("motor", "motor_base", "initial", "seed", "reseed")  # draws: objective.draws
+                            "initial, seed, reseed, validate")
+    # draws: objective.draws
+    keys = ("motor", "motor_base", "initial", "seed", "reseed", "validate")
     for k in v:
         if k not in keys:
             raise ScenarioError(f"{where}.{k}: unknown key{did_you_mean(str(k), keys)}")
@@ -101,7 +102,7 @@ class ObjectiveConfig:
     aggregate: str = setting("mean", parse=_aggregate)
     # the quantile of `aggregate: quantile`
     quantile: float = setting(0.75, lo=0, hi=1, what="a number between 0 and 1")
-    # `noise: {motor, motor_base, initial, seed, reseed}`
+    # `noise: {motor, motor_base, initial, seed, reseed, validate}`
     noise: NoiseSpec = setting(NoiseSpec(), parse=_noise)
 
     @classmethod
@@ -114,6 +115,9 @@ class ObjectiveConfig:
         missing = [c for c in out.weights if c != "ExpTrack" and c not in out.normalisation]
         if missing:
             raise ScenarioError(f"{where}.normalisation: no factor for {missing[0]}")
+        if out.noise.validate and not out.noise.active:
+            raise ScenarioError(f"{where}.noise.validate: fresh draws need noise (motor, "
+                                "motor_base or initial > 0)")
         return out
 
 

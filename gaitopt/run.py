@@ -12,6 +12,7 @@ import math
 from collections.abc import Callable
 from pathlib import Path
 
+from gaitopt import selection
 from gaitopt.errors import GaitoptError, Interrupted, ResumeError, on_interrupt
 from gaitopt.files import clean_temporaries, write_text
 from gaitopt.noise import aggregate
@@ -45,14 +46,21 @@ def _write_results(problem: Problem, opt: LockstepCMA, folder: Path) -> dict:
     spec = problem.params
     rf = RunFolder(folder)
     write_seed_files(folder, opt, spec)
-    s = opt.best_seed
-    x = opt.best_x[s]
+    train = problem.scenario.objective
+    s, x, record = opt.best_seed, opt.best_x[opt.best_seed], opt.best_f[opt.best_seed]
+    reproduce: list[str] = []
+    choice = selection.choose(problem, opt) if train.noise.validate else None
+    if choice:  # the best on fresh draws of every seed's best and CMA-ES mean
+        s, x, record, problem = choice.seed, choice.x, choice.fitness, choice.problem
+        noise = problem.scenario.objective.noise
+        reproduce = [f"objective.noise.seed={noise.seed}", "objective.noise.reseed=never",
+                     f"objective.draws={noise.draws}"]
+    elif train.noise.reseed != "never":  # the fixed draws of the generation of the best
+        seed = int(opt.best_extras[s]["noise_seed"])
+        problem = problem.with_noise(dataclasses.replace(train.noise, seed=seed,
+                                                         reseed="never"))
+        reproduce = [f"objective.noise.seed={seed}", "objective.noise.reseed=never"]
     write_par(rf.best_par, spec, x)
-    reseed = problem.scenario.objective.noise.reseed != "never"
-    if reseed:  # the fixed draws of the generation that found the best
-        problem = problem.with_noise(dataclasses.replace(
-            problem.scenario.objective.noise, seed=int(opt.best_extras[s]["noise_seed"]),
-            reseed="never"))
     traj = problem.simulate(x[None])
     fit = problem.fitness(traj)
     rf.write_trajectory(traj)
@@ -74,22 +82,27 @@ def _write_results(problem: Problem, opt: LockstepCMA, folder: Path) -> dict:
         "skipped_init_names": list(problem.skipped),
         "out_dir": str(folder),
     }
-    if reseed:  # with `reseed: never` and this seed, `simulate` reproduces the fitness
-        summary["noise_seed"] = problem.scenario.objective.noise.seed
-        for k in opt.seeds:  # each seed's best.par likewise
+    if train.noise.reseed != "never":  # each seed's best.par: its generation's draws
+        for k in opt.seeds:
             if "noise_seed" in opt.best_extras[k]:
                 summary["seeds"][str(k)]["noise_seed"] = int(opt.best_extras[k]["noise_seed"])
+    if reproduce:  # `simulate --set` each of these reproduces the fitness
+        summary["noise_seed"] = problem.scenario.objective.noise.seed
+        summary["reproduce"] = reproduce
+    if choice:
+        summary["validation"] = choice.summary()
     obj = problem.scenario.objective
-    if obj.draws > 1:  # the optimiser's fitness aggregates the draws; the trajectory is draw 0
+    if obj.draws > 1:  # the fitness aggregates the draws; the trajectory is draw 0
         fd = problem.draw_fitness(x[None])
         summary["fitness"] = float(aggregate(fd.total, obj.draws, obj.aggregate,
                                              q=obj.quantile)[0])
         summary["draws"] = {"n": obj.draws, "aggregate": obj.aggregate,
                             "fitness": fd.total.tolist(), "end_time": fd.end_time.tolist(),
                             "fell": fd.fell.tolist(), "trajectory": "draw 0"}
-    summary["simulations"] = summary["evaluations"] * obj.draws
-    if not math.isclose(summary["fitness"], opt.best_f[s], rel_tol=1e-9, abs_tol=1e-9):
-        summary["note"] = "re-simulated fitness differs from the optimiser's record"
+    summary["simulations"] = summary["evaluations"] * train.draws
+    if not math.isclose(summary["fitness"], record, rel_tol=1e-9, abs_tol=1e-9):
+        summary["note"] = ("re-simulated fitness differs from the validation's record" if choice
+                           else "re-simulated fitness differs from the optimiser's record")
     return rf.write_summary(summary)
 
 
@@ -147,8 +160,6 @@ def run_loaded(scenario: Scenario, *, overrides: list[str], out_dir: Path,
         log(f"init file: skipped {len(problem.skipped)} unknown names: "
             + ", ".join(problem.skipped))
     return _optimise(problem, opt, out_dir, log)
-
-
 
 
 def resume_run(folder: Path, *, log: Callable[[str], None] = print,

@@ -208,3 +208,36 @@ def test_run_with_reseed_books_the_best_generations_seed(tmp_path):
     rc, err, _ = _cli("simulate", "a/scenario.yaml", "--params", "a/best.par", "--quiet",
                       cwd=tmp_path)
     assert rc == 0 and "which no generation met" in err
+
+
+def test_validation_is_checked():
+    from gaitopt.errors import ScenarioError
+    from gaitopt.scenario import load_scenario
+    from tests.shared import SCENARIO
+
+    with pytest.raises(ScenarioError, match=r"objective\.noise\.validate: fresh draws need noise"):
+        load_scenario(SCENARIO, ["objective.noise={validate: 4}"])
+    with pytest.raises(ScenarioError, match=r"objective\.noise\.validate: expected an integer"):
+        load_scenario(SCENARIO, ["objective.noise={motor: 0.01, validate: -1}"])
+
+
+def test_run_with_validation_keeps_the_best_on_fresh_draws(tmp_path):
+    from gaitopt.params import read_par
+    rc, err, s = _tiny_run(tmp_path, 2, "{motor: 0.05, reseed: generation, validate: 3}")
+    assert rc == 0, err
+    v = s["validation"]
+    assert v["draws"] == 3 and [c["candidate"] for c in v["candidates"]] == ["best", "mean"]
+    assert v["chosen"]["fitness"] == min(c["fitness"] for c in v["candidates"])
+    # the summary's fitness is the chosen one's over the validation draws, re-simulated
+    assert "note" not in s and s["fitness"] == v["chosen"]["fitness"] and s["draws"]["n"] == 3
+    assert s["noise_seed"] == v["seed"] and s["simulations"] == 2 * s["evaluations"]
+    # best.par is the chosen column of the seed's own file (best, or the CMA-ES mean)
+    root, own = read_par(tmp_path / "a" / "best.par"), read_par(
+        tmp_path / "a" / "seeds" / "001" / "best.par")
+    column = {"best": own.best, "mean": own.mean}[v["chosen"]["candidate"]]
+    assert root.best == column
+    sets = [a for kv in s["reproduce"] for a in ("--set", kv)]
+    rc, err, sim = _cli("simulate", "a/scenario.yaml", "--params", "a/best.par", "--json",
+                        *sets, cwd=tmp_path)
+    assert rc == 0, err
+    assert sim["draws"]["objective"] == s["fitness"]
