@@ -98,6 +98,8 @@ def _parser() -> argparse.ArgumentParser:
                     help="parameter-noise draw duration [s]")
     sp.add_argument("--draws", type=int, default=20, help="draws per noisy check")
     sp.add_argument("--level", type=float, default=0.01, help="noise SD, relative (0.01 = 1 %%)")
+    sp.add_argument("--out", help="folder for robustness.json and robustness.png (survival "
+                    "curves of the draws)")
     sp.add_argument("--seed", type=int, default=1_000_003, help="noise seed of the draws")
     sp.add_argument("--set", action="append", metavar="KEY=VALUE", help="override a scenario key")
 

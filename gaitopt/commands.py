@@ -164,6 +164,9 @@ def cmd_simulate(args: argparse.Namespace) -> int:
     return 0
 
 
+ROBUSTNESS_JSON, ROBUSTNESS_PNG = "robustness.json", "robustness.png"
+
+
 def cmd_robustness(args: argparse.Namespace) -> int:
     from gaitopt.problem import build_problem
     from gaitopt.robustness import standard_checks
@@ -176,6 +179,12 @@ def cmd_robustness(args: argparse.Namespace) -> int:
     if args.draws < 1:
         raise GaitoptError(f"gaitopt robustness: --draws: expected an integer >= 1, "
                            f"got {args.draws}")
+    out = Path(args.out) if args.out else None
+    if out and out.exists() and not out.is_dir():
+        raise GaitoptError(f"{out}: not a folder; give a folder for --out")
+    if out and (out / ROBUSTNESS_JSON).exists():
+        raise GaitoptError(f"{out}: holds a robustness check ({ROBUSTNESS_JSON}); give a new "
+                           "--out folder")
     problem = build_problem(load_scenario(args.scenario, _scenario_overrides(args, [])))
     theta, _ = _theta(problem, args.params)
     res = standard_checks(problem, theta, long=args.long, noisy=args.noisy,
@@ -189,8 +198,22 @@ def cmd_robustness(args: argparse.Namespace) -> int:
         r = res[key]
         lines.append(f"{what} {pct}: {int(r.walked.sum())} of {len(r.walked)} draws walked "
                      f"{r.duration:g} s (median end {np.median(r.end_time):.2f} s, seed {r.seed})")
-    emit(args, "\n".join(lines), {k: r.summary() for k, r in res.items()})
+    summary = {k: r.summary() for k, r in res.items()}
+    if out:
+        _write_robustness(out, args, res, summary)
+        lines.append(f"wrote {ROBUSTNESS_JSON} and {ROBUSTNESS_PNG} to {out}")
+    emit(args, "\n".join(lines), summary)
     return 0
+
+
+def _write_robustness(out: Path, args: argparse.Namespace, res: dict, summary: dict) -> None:
+    from gaitopt.files import write_text
+    from gaitopt.report.robustness_figure import survival_figure
+    out.mkdir(parents=True, exist_ok=True)
+    record = {"scenario": str(args.scenario), "params": args.params,
+              "overrides": list(args.set or []), **summary}
+    write_text(out / ROBUSTNESS_JSON, json.dumps(record, indent=1) + "\n")
+    survival_figure(res, out / ROBUSTNESS_PNG, Path(args.params or args.scenario).name)
 
 
 # ---------------------------------------------------------------- run

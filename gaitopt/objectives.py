@@ -248,7 +248,10 @@ def fitness(model: Model, traj: Trajectory, *, config: ObjectiveConfig, duration
     """J = penalties + sum_i w_i criterion_i / normalisation_i, per world (K,).
 
     exptrack: traj -> (K,), the ExpTrack criterion (needed only when it is weighted).
+    The samples after every world stopped are left out (`Trajectory.trimmed`), so the
+    value does not depend on how long a fallen batch was recorded.
     """
+    traj = traj.trimmed()
     names = tuple(c for c, w in config.weights.items() if w > 0)
     raw = criteria(model, traj, names, config=config, exptrack=exptrack)
     terms = {c: config.weights[c] * raw[c] / config.normalisation.get(c, 1.0) for c in names}

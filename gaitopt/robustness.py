@@ -16,7 +16,7 @@ import numpy as np
 from gaitopt.noise import NoiseSpec
 from gaitopt.problem import Problem
 
-__all__ = ["CHECK_SEED", "RobustnessResult", "check"]
+__all__ = ["CHECK_SEED", "RobustnessResult", "check", "standard_checks", "survival"]
 
 CHECK_SEED = 1_000_003  # noise seed of the check: unlike any optimisation's default (0)
 
@@ -41,6 +41,22 @@ class RobustnessResult:
                 "seed": self.seed, "end_time": self.end_time.tolist(),
                 "median_end_time": float(np.median(self.end_time)),
                 "speed": self.speed.tolist(), "fitness": self.fitness.tolist()}
+
+
+def survival(result: RobustnessResult, n: int = 201) -> tuple[np.ndarray, np.ndarray]:
+    """(times (n,), fraction of the draws still walking at each): a step curve from 1 at 0 s
+    to ``walked / draws`` at the end of the check.
+
+    >>> r = RobustnessResult(duration=4.0, motor_noise=0.01, param_noise=0.0, seed=1,
+    ...     end_time=np.array([1.0, 3.0, 4.0, 4.0]), walked=np.array([False, False, True, True]),
+    ...     speed=np.zeros(4), fitness=np.zeros(4))
+    >>> t, f = survival(r, n=5)
+    >>> f.tolist()
+    [1.0, 0.75, 0.75, 0.5, 0.5]
+    """
+    t = np.linspace(0.0, result.duration, n)
+    standing = result.walked[None, :] | (result.end_time[None, :] > t[:, None])
+    return t, standing.mean(axis=1)
 
 
 def check(problem: Problem, theta: np.ndarray, *, duration: float, draws: int = 1,

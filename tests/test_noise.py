@@ -241,3 +241,21 @@ def test_run_with_validation_keeps_the_best_on_fresh_draws(tmp_path):
                         *sets, cwd=tmp_path)
     assert rc == 0, err
     assert sim["draws"]["objective"] == s["fitness"]
+
+
+def test_robustness_writes_its_record_and_survival_figure(tmp_path, capsys):
+    import json
+
+    from gaitopt.cli import main
+    from tests.shared import SCENARIO, SHIPPED
+    out = tmp_path / "check"
+    args = ["robustness", str(SCENARIO), "--params", str(SHIPPED / "best.par"), "--long", "1",
+            "--noisy", "1", "--perturbed", "1", "--draws", "2", "--level", "0.3", "--json",
+            "--out", str(out)]
+    assert main(args) == 0
+    printed = json.loads(capsys.readouterr().out.splitlines()[-1])
+    record = json.loads((out / "robustness.json").read_text())
+    assert record["param_noise"] == printed["param_noise"] and record["params"].endswith(".par")
+    assert (out / "robustness.png").read_bytes()[:4] == b"\x89PNG"
+    assert main(args) == 2  # a second check never overwrites the first
+    assert "holds a robustness check (robustness.json)" in capsys.readouterr().err

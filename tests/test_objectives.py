@@ -112,3 +112,23 @@ def test_exptrack_is_passed_in(model):
     np.testing.assert_array_equal(fit.terms["ExpTrack"], [3.0, 6.0])
     with pytest.raises(ValueError, match="ExpTrack is weighted but no `exptrack` criterion"):
         fitness(model, tr, config=cfg, duration=1.0)
+
+
+def test_samples_after_every_world_stopped_change_no_criterion(model):
+    rng = np.random.default_rng(3)
+    tr = synthetic(model, K=2)
+    tr.activation[:] = rng.uniform(0.01, 1.0, tr.activation.shape)  # no two samples alike
+    tr.head_acc[:] = rng.normal(size=tr.head_acc.shape)
+    tr.grf[:] = rng.normal(size=tr.grf.shape)
+    for k, last in enumerate((40, 60)):  # both fell; the rest repeats their last sample
+        tr.alive[k, last + 1:] = False
+        tr.end_time[k], tr.fell[k] = tr.time[last], True
+        for f in ("activation", "head_acc", "grf", "com_pos"):
+            getattr(tr, f)[k, last + 1:] = getattr(tr, f)[k, last]
+    short = tr.trimmed()
+    assert len(short.time) == 61 and short.alive.shape == (2, 61) and short.trimmed() is short
+    assert synthetic(model).trimmed().time.shape == (101,)  # a world that walked: unchanged
+    for crit in (muscle_activity, head_stability, foot_ground_impact):
+        assert crit(short) == pytest.approx(crit(tr), rel=1e-12)
+    assert cost_of_transport(model, short) == pytest.approx(cost_of_transport(model, tr),
+                                                            rel=1e-12)
