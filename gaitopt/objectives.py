@@ -166,8 +166,15 @@ def metabolic_power(model: Model, u: np.ndarray, a: np.ndarray, L: np.ndarray, V
 def cost_of_transport(model: Model, traj: Trajectory, *, slow_twitch_ratio: float = 0.5,
                       min_distance: float = 1.0) -> np.ndarray:
     """CoT [J/(kg m)] (K,), basal rate included."""
-    p = metabolic_power(model, traj.excitation, traj.activation, traj.fiber_length,
-                        traj.fiber_velocity, slow_twitch_ratio=slow_twitch_ratio).sum(axis=2)
+    alive = traj.alive
+    if alive.all():
+        p = metabolic_power(model, traj.excitation, traj.activation, traj.fiber_length,
+                            traj.fiber_velocity, slow_twitch_ratio=slow_twitch_ratio).sum(axis=2)
+    else:  # the same values at the samples that count, none computed for stopped worlds
+        p = np.zeros(alive.shape)
+        p[alive] = metabolic_power(model, traj.excitation[alive], traj.activation[alive],
+                                   traj.fiber_length[alive], traj.fiber_velocity[alive],
+                                   slow_twitch_ratio=slow_twitch_ratio).sum(axis=1)
     energy = ((p + BASAL * model.body_mass) * _alive_dt(traj)).sum(axis=1)
     return energy / (model.body_mass * distance(traj, min_distance=min_distance))
 

@@ -6,8 +6,10 @@ import numpy as np
 import pytest
 
 from gaitopt.objectives import (
+    BASAL,
     ObjectiveConfig,
     cost_of_transport,
+    distance,
     fitness,
     foot_ground_impact,
     head_stability,
@@ -132,3 +134,10 @@ def test_samples_after_every_world_stopped_change_no_criterion(model):
         assert crit(short) == pytest.approx(crit(tr), rel=1e-12)
     assert cost_of_transport(model, short) == pytest.approx(cost_of_transport(model, tr),
                                                             rel=1e-12)
+    # CoT computes metabolic power only where a world is alive: the same as computing all
+    p = metabolic_power(model, tr.excitation, tr.activation, tr.fiber_length,
+                        tr.fiber_velocity).sum(axis=2)
+    dt = np.diff(tr.time, prepend=tr.time[0]) * tr.alive
+    energy = ((p + BASAL * model.body_mass) * dt).sum(axis=1)
+    assert np.array_equal(cost_of_transport(model, tr),
+                          energy / (model.body_mass * distance(tr)))
