@@ -91,6 +91,8 @@ class ObjectiveConfig:
     fall_penalty: float = 100.0  # x fraction of the duration missed by a fall
     min_speed: float = 0.75  # m/s
     speed_penalty: float = 100.0  # x relative shortfall below min_speed
+    # > 0: min_speed applies to the speed of the walk's last speed_window seconds [s]
+    speed_window: float = setting(0.0, lo=0, what="a number >= 0 (seconds; 0: the whole walk)")
     ankle_limit: float = 60.0  # deg, |ankle_angle| beyond this is penalised
     ankle_penalty: float = 0.1  # x time-mean of the squared excess [deg^2] (SCONE DofKnee1)
     failure_fitness: float = 1000.0  # a diverged simulation
@@ -133,6 +135,26 @@ def distance(traj: Trajectory, *, min_distance: float = 1.0) -> np.ndarray:
     last = np.maximum(traj.alive.sum(axis=1) - 1, 0)
     d = x[np.arange(traj.nworld), last] - x[:, 0]
     return np.maximum(d, min_distance)
+
+
+def final_speed(traj: Trajectory, window: float) -> np.ndarray:
+    """Forward COM speed over each world's last ``window`` seconds while alive [m/s] (K,):
+    the whole walk if it was shorter. A walk that coasts down from a fast start has a
+    mean speed above its final one.
+
+    >>> import types
+    >>> x = np.array([[0.0, 1.0, 2.0, 2.5, 3.0, 3.0]])  # 1 m/s, then 0.5 m/s, then stopped
+    >>> tr = types.SimpleNamespace(time=np.arange(6.0), com_pos=x[..., None],
+    ...     alive=np.array([[True] * 5 + [False]]), nworld=1)
+    >>> final_speed(tr, 2.0).tolist(), final_speed(tr, 10.0).tolist()
+    ([0.5], [0.75])
+    """
+    k = np.arange(traj.nworld)
+    last = np.maximum(traj.alive.sum(axis=1) - 1, 0)
+    first = np.searchsorted(traj.time, traj.time[last] - window - 1e-9)
+    x = traj.com_pos[:, :, 0]
+    span = traj.time[last] - traj.time[first]
+    return (x[k, last] - x[k, first]) / np.maximum(span, 1e-9)
 
 
 def metabolic_power(model: Model, u: np.ndarray, a: np.ndarray, L: np.ndarray, V: np.ndarray,
@@ -265,7 +287,8 @@ def fitness(model: Model, traj: Trajectory, *, config: ObjectiveConfig, duration
     dist = distance(traj, min_distance=0.0)
     speed = dist / np.maximum(traj.end_time, 1e-9)
     terms["fall"] = config.fall_penalty * np.clip(1.0 - traj.end_time / duration, 0.0, 1.0)
-    terms["speed"] = config.speed_penalty * np.maximum(0.0, 1.0 - speed / config.min_speed)
+    judged = speed if config.speed_window <= 0 else final_speed(traj, config.speed_window)
+    terms["speed"] = config.speed_penalty * np.maximum(0.0, 1.0 - judged / config.min_speed)
     ankle = np.degrees(np.stack([traj.dof("ankle_angle_r"), traj.dof("ankle_angle_l")], -1))
     excess = np.maximum(np.abs(ankle) - config.ankle_limit, 0.0) ** 2
     w = _alive_dt(traj)

@@ -141,3 +141,14 @@ def test_samples_after_every_world_stopped_change_no_criterion(model):
     energy = ((p + BASAL * model.body_mass) * dt).sum(axis=1)
     assert np.array_equal(cost_of_transport(model, tr),
                           energy / (model.body_mass * distance(tr)))
+
+
+def test_speed_window_judges_the_end_of_a_coasting_walk(model):
+    tr = synthetic(model, K=1)  # 1 s at 1.2 m/s ...
+    t = tr.time
+    tr.com_pos[0, :, 0] = np.where(t < 0.5, 1.2 * t, 0.6 + 0.6 * (t - 0.5))  # ... 0.6 after 0.5 s
+    mean = ObjectiveConfig(weights={"CoT": 1.0})
+    assert fitness(model, tr, config=mean, duration=1.0).terms["speed"][0] == 0.0  # 0.9 m/s
+    last = ObjectiveConfig(weights={"CoT": 1.0}, speed_window=0.4)
+    assert fitness(model, tr, config=last, duration=1.0).terms["speed"][0] == pytest.approx(
+        100 * (1 - 0.6 / 0.75))
