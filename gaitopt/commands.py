@@ -191,9 +191,12 @@ def cmd_robustness(args: argparse.Namespace) -> int:
                           perturbed=args.perturbed, draws=args.draws, level=args.level,
                           seed=args.seed)
     pct = f"{100 * args.level:g} %"
-    lr = res["long"]
-    lines = [f"long run, no noise: {'walked' if lr.walked[0] else 'fell at'} "
-             f"{lr.end_time[0]:.2f} of {lr.duration:g} s at {lr.speed[0]:.2f} m/s"]
+    lines = []
+    for key, what in (("long", "long run, no noise"),
+                      ("half_timestep", "the same at half the timestep")):
+        r = res[key]
+        lines.append(f"{what} ({1e3 * r.timestep:g} ms): {'walked' if r.walked[0] else 'fell at'}"
+                     f" {r.end_time[0]:.2f} of {r.duration:g} s at {r.speed[0]:.2f} m/s")
     for key, what in (("motor_noise", "motor noise"), ("param_noise", "parameter noise")):
         r = res[key]
         lines.append(f"{what} {pct}: {int(r.walked.sum())} of {len(r.walked)} draws walked "
@@ -213,7 +216,8 @@ def _write_robustness(out: Path, args: argparse.Namespace, res: dict, summary: d
     record = {"scenario": str(args.scenario), "params": args.params,
               "overrides": list(args.set or []), **summary}
     write_text(out / ROBUSTNESS_JSON, json.dumps(record, indent=1) + "\n")
-    survival_figure(res, out / ROBUSTNESS_PNG, Path(args.params or args.scenario).name)
+    named = Path(args.params or args.scenario)
+    survival_figure(res, out / ROBUSTNESS_PNG, f"{named.parent.name}/{named.name}")
 
 
 # ---------------------------------------------------------------- run

@@ -1,10 +1,12 @@
 """How robust is a gait: one parameter vector simulated under fresh noise, all draws in one batch.
 
-`check` answers the three questions of a robust gait (issue 12): does it keep walking well
+`check` answers the questions of a robust gait (issue 12): does it keep walking well
 beyond its horizon (no noise, a long duration), does it survive motor noise (N draws of
-proportional motor noise, with seeds the optimisation never saw), and how sensitive is it
-to its own parameters (N draws of a relative perturbation of every parameter). A draw
-"walks" when it neither falls nor diverges before the end of the simulation.
+proportional motor noise, with seeds the optimisation never saw), how sensitive is it
+to its own parameters (N draws of a relative perturbation of every parameter), and does
+its long walk survive half the integration timestep (a walk that needs the engine's
+discretisation error is not a property of the model). A draw "walks" when it neither falls
+nor diverges before the end of the simulation.
 """
 
 from __future__ import annotations
@@ -16,7 +18,8 @@ import numpy as np
 from gaitopt.noise import NoiseSpec
 from gaitopt.problem import Problem
 
-__all__ = ["CHECK_SEED", "RobustnessResult", "check", "standard_checks", "survival"]
+__all__ = ["CHECK_SEED", "RobustnessResult", "check", "engine_timestep", "standard_checks",
+           "survival"]
 
 CHECK_SEED = 1_000_003  # noise seed of the check: unlike any optimisation's default (0)
 
@@ -29,6 +32,7 @@ class RobustnessResult:
     motor_noise: float
     param_noise: float
     seed: int
+    timestep: float  # the engine's [s]
     end_time: np.ndarray
     walked: np.ndarray
     speed: np.ndarray
@@ -38,9 +42,14 @@ class RobustnessResult:
         n, k = len(self.walked), int(self.walked.sum())
         return {"draws": n, "walked": k, "duration": self.duration,
                 "motor_noise": self.motor_noise, "param_noise": self.param_noise,
-                "seed": self.seed, "end_time": self.end_time.tolist(),
+                "seed": self.seed, "timestep": self.timestep, "end_time": self.end_time.tolist(),
                 "median_end_time": float(np.median(self.end_time)),
                 "speed": self.speed.tolist(), "fitness": self.fitness.tolist()}
+
+
+def engine_timestep(problem: Problem) -> float:
+    """The integration timestep [s] the problem's simulations use."""
+    return float(problem.scenario.simulation.engine_model(problem.model.mj).opt.timestep)
 
 
 def survival(result: RobustnessResult, n: int = 201) -> tuple[np.ndarray, np.ndarray]:
@@ -48,8 +57,8 @@ def survival(result: RobustnessResult, n: int = 201) -> tuple[np.ndarray, np.nda
     to ``walked / draws`` at the end of the check.
 
     >>> r = RobustnessResult(duration=4.0, motor_noise=0.01, param_noise=0.0, seed=1,
-    ...     end_time=np.array([1.0, 3.0, 4.0, 4.0]), walked=np.array([False, False, True, True]),
-    ...     speed=np.zeros(4), fitness=np.zeros(4))
+    ...     timestep=0.0025, end_time=np.array([1.0, 3.0, 4.0, 4.0]),
+    ...     walked=np.array([False, False, True, True]), speed=np.zeros(4), fitness=np.zeros(4))
     >>> t, f = survival(r, n=5)
     >>> f.tolist()
     [1.0, 0.75, 0.75, 0.5, 0.5]
@@ -60,19 +69,20 @@ def survival(result: RobustnessResult, n: int = 201) -> tuple[np.ndarray, np.nda
 
 
 def check(problem: Problem, theta: np.ndarray, *, duration: float, draws: int = 1,
-          motor_noise: float = 0.0, param_noise: float = 0.0,
-          seed: int = CHECK_SEED) -> RobustnessResult:
+          motor_noise: float = 0.0, param_noise: float = 0.0, seed: int = CHECK_SEED,
+          timestep: float | None = None) -> RobustnessResult:
     """Simulate ``draws`` noisy copies of ``theta`` (P) for ``duration`` seconds.
 
     Motor noise replaces the scenario's own objective noise (proportional SD
     ``motor_noise``, draws seeded from ``seed``). ``param_noise`` multiplies every
     parameter by (1 + param_noise x N(0, 1)), clipped to its bounds; draw 0 of a check
-    without noise is the unperturbed gait.
+    without noise is the unperturbed gait. ``timestep`` [s] replaces the engine's.
     """
     scn = problem.scenario
     noise = NoiseSpec(motor=motor_noise, seed=seed, draws=draws)
     objective = dataclasses.replace(scn.objective, noise=noise, draws=draws)
-    sim = dataclasses.replace(scn.simulation, duration=duration)
+    sim = dataclasses.replace(scn.simulation, duration=duration,
+                              timestep=timestep or scn.simulation.timestep)
     prob = dataclasses.replace(problem, scenario=dataclasses.replace(scn, objective=objective,
                                                                      simulation=sim))
     X = np.repeat(np.asarray(theta, float)[None], draws, axis=0)
@@ -85,17 +95,21 @@ def check(problem: Problem, theta: np.ndarray, *, duration: float, draws: int = 
     fit = prob.fitness(traj)
     walked = ~traj.fell & ~traj.diverged
     return RobustnessResult(duration=duration, motor_noise=motor_noise, param_noise=param_noise,
-                            seed=seed, end_time=traj.end_time.copy(), walked=walked,
+                            seed=seed, timestep=engine_timestep(prob),
+                            end_time=traj.end_time.copy(), walked=walked,
                             speed=fit.speed, fitness=fit.total)
 
 
 def standard_checks(problem: Problem, theta: np.ndarray, *, long: float = 30.0,
                     noisy: float = 20.0, perturbed: float = 10.0, draws: int = 20,
                     level: float = 0.01, seed: int = CHECK_SEED) -> dict[str, RobustnessResult]:
-    """The three checks of a robust gait (issue 12): a long run without noise, ``draws``
-    draws of motor noise at ``level`` for ``noisy`` seconds, and ``draws`` draws of a
-    relative parameter perturbation at ``level`` for ``perturbed`` seconds."""
+    """The checks of a robust gait (issue 12): a long run without noise, ``draws``
+    draws of motor noise at ``level`` for ``noisy`` seconds, ``draws`` draws of a
+    relative parameter perturbation at ``level`` for ``perturbed`` seconds, and the long
+    run again at half the engine's timestep."""
     return {"long": check(problem, theta, duration=long, seed=seed),
+            "half_timestep": check(problem, theta, duration=long, seed=seed,
+                                   timestep=engine_timestep(problem) / 2),
             "motor_noise": check(problem, theta, duration=noisy, draws=draws,
                                  motor_noise=level, seed=seed),
             "param_noise": check(problem, theta, duration=perturbed, draws=draws,

@@ -122,6 +122,10 @@ def test_robustness_command_counts_walking_draws(capsys):
     # without noise every draw is the shipped gait, which walks
     assert [calm[k]["walked"] for k in ("long", "motor_noise", "param_noise")] == [1, 3, 3]
     assert calm["motor_noise"]["end_time"] == [2.0] * 3
+    # the long run again at half the engine's timestep: another trajectory of the same gait
+    half, long = calm["half_timestep"], calm["long"]
+    assert half["timestep"] == long["timestep"] / 2 == 0.00125
+    assert half["speed"] != long["speed"] and half["duration"] == long["duration"] == 2
     assert main([*common, "--level", "0.3"]) == 0
     rough = json.loads(capsys.readouterr().out.splitlines()[-1])
     assert rough["param_noise"]["walked"] == 0  # 30 % on every parameter fells it in 0.5 s
