@@ -182,8 +182,9 @@ def cmd_robustness(args: argparse.Namespace) -> int:
     out = Path(args.out) if args.out else None
     if out and out.exists() and not out.is_dir():
         raise GaitoptError(f"{out}: not a folder; give a folder for --out")
-    if out and (out / ROBUSTNESS_JSON).exists():
-        raise GaitoptError(f"{out}: holds a robustness check ({ROBUSTNESS_JSON}); give a new "
+    held = [n for n in (ROBUSTNESS_JSON, ROBUSTNESS_PNG) if out and (out / n).exists()]
+    if held:
+        raise GaitoptError(f"{out}: holds a robustness check ({', '.join(held)}); give a new "
                            "--out folder")
     problem = build_problem(load_scenario(args.scenario, _scenario_overrides(args, [])))
     theta, _ = _theta(problem, args.params)
@@ -215,9 +216,9 @@ def _write_robustness(out: Path, args: argparse.Namespace, res: dict, summary: d
     out.mkdir(parents=True, exist_ok=True)
     record = {"scenario": str(args.scenario), "params": args.params,
               "overrides": list(args.set or []), **summary}
-    write_text(out / ROBUSTNESS_JSON, json.dumps(record, indent=1) + "\n")
     named = Path(args.params or args.scenario)
     survival_figure(res, out / ROBUSTNESS_PNG, f"{named.parent.name}/{named.name}")
+    write_text(out / ROBUSTNESS_JSON, json.dumps(record, indent=1) + "\n")  # last: complete
 
 
 # ---------------------------------------------------------------- run

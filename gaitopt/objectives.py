@@ -151,7 +151,8 @@ def final_speed(traj: Trajectory, window: float) -> np.ndarray:
     """
     k = np.arange(traj.nworld)
     last = np.maximum(traj.alive.sum(axis=1) - 1, 0)
-    first = np.searchsorted(traj.time, traj.time[last] - window - 1e-9)
+    first = np.minimum(np.searchsorted(traj.time, traj.time[last] - window - 1e-9),
+                       np.maximum(last - 1, 0))  # at least one sample interval
     x = traj.com_pos[:, :, 0]
     span = traj.time[last] - traj.time[first]
     return (x[k, last] - x[k, first]) / np.maximum(span, 1e-9)
@@ -277,10 +278,7 @@ def fitness(model: Model, traj: Trajectory, *, config: ObjectiveConfig, duration
     """J = penalties + sum_i w_i criterion_i / normalisation_i, per world (K,).
 
     exptrack: traj -> (K,), the ExpTrack criterion (needed only when it is weighted).
-    The samples after every world stopped are left out (`Trajectory.trimmed`), so the
-    value does not depend on how long a fallen batch was recorded.
     """
-    traj = traj.trimmed()
     names = tuple(c for c, w in config.weights.items() if w > 0)
     raw = criteria(model, traj, names, config=config, exptrack=exptrack)
     terms = {c: config.weights[c] * raw[c] / config.normalisation.get(c, 1.0) for c in names}

@@ -69,13 +69,11 @@ class Problem:
 
     def simulate(self, theta: np.ndarray, *, duration: float | None = None,
                  record_rate: float | None = None, draw: np.ndarray | None = None,
-                 channels: tuple[str, ...] | None = None, trim: bool = False) -> Trajectory:
+                 channels: tuple[str, ...] | None = None) -> Trajectory:
         """Simulate K parameter vectors (K x P) in one batch.
 
         ``draw`` (K) is each world's noise draw (default 0); without noise in the
         objective it changes nothing. ``channels``: record only these (default all).
-        ``trim``: drop the samples after every world stopped (`Trajectory.trimmed`), so
-        that a batch that fell early costs the objective no more than its walk did.
         """
         theta = np.atleast_2d(np.asarray(theta, float))
         if theta.shape[1] != len(self.params):
@@ -101,26 +99,21 @@ class Problem:
             qpos, qvel = self.initial_qpos(theta[rows], draws[rows])
             return simulate(self.model, ctrl, qpos, qvel, config=sim, channels=channels)
 
-        parts = run_groups(group, groups)
-        if trim:  # views: only the samples used are copied into the batch
-            n = max(p.samples_used() for p in parts)
-            parts = [p.head(n) for p in parts]
-        return Trajectory.concat(parts)
+        return Trajectory.concat(run_groups(group, groups))
 
     def fitness(self, traj: Trajectory) -> Fitness:
         scn = self.scenario
         return fitness(self.model, traj, config=scn.objective, duration=scn.simulation.duration,
                        exptrack=functools.partial(exptrack_cost, config=scn.evaluation))
 
-    def simulate_draws(self, theta: np.ndarray, *, channels: tuple[str, ...] | None = None,
-                       trim: bool = False) -> Trajectory:
+    def simulate_draws(self, theta: np.ndarray, *, channels: tuple[str, ...] | None = None
+                       ) -> Trajectory:
         """Every (candidate, draw) world of K candidates (K x P): K x N worlds,
-        candidate-major, N = ``objective.draws``. ``channels``, ``trim``: as for
-        `simulate`."""
+        candidate-major, N = ``objective.draws``. ``channels``: as for `simulate`."""
         theta = np.atleast_2d(np.asarray(theta, float))
         n = self.scenario.objective.draws
         return self.simulate(np.repeat(theta, n, axis=0), draw=np.tile(np.arange(n), len(theta)),
-                             channels=channels, trim=trim)
+                             channels=channels)
 
     def draw_fitness(self, theta: np.ndarray) -> Fitness:
         """Fitness of every (candidate, draw) world: K x N worlds, candidate-major.
@@ -128,7 +121,7 @@ class Problem:
         Only the channels the objective reads are recorded.
         """
         return self.fitness(self.simulate_draws(
-            theta, channels=fitness_channels(self.scenario.objective), trim=True))
+            theta, channels=fitness_channels(self.scenario.objective)))
 
     def cost(self, theta: np.ndarray, *, generation: int = 0
              ) -> tuple[np.ndarray, np.ndarray, dict[str, np.ndarray]]:
@@ -139,7 +132,7 @@ class Problem:
         noise = self.scenario.objective.noise
         prob = self.with_noise(noise.for_generation(generation))
         cost, failed, extras = prob.score(prob.simulate_draws(
-            theta, channels=fitness_channels(self.scenario.objective), trim=True))
+            theta, channels=fitness_channels(self.scenario.objective)))
         if noise.reseed != "never":
             extras["noise_seed"] = np.full(len(cost), float(prob.scenario.objective.noise.seed))
         return cost, failed, extras

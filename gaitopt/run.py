@@ -54,7 +54,7 @@ def _write_results(problem: Problem, opt: LockstepCMA, folder: Path) -> dict:
         s, x, record, problem = choice.seed, choice.x, choice.fitness, choice.problem
         noise = problem.scenario.objective.noise
         reproduce = [f"objective.noise.seed={noise.seed}", "objective.noise.reseed=never",
-                     f"objective.draws={noise.draws}"]
+                     f"objective.draws={noise.draws}", "objective.noise.validate=0"]
     elif train.noise.reseed != "never":  # the fixed draws of the generation of the best
         seed = int(opt.best_extras[s]["noise_seed"])
         problem = problem.with_noise(dataclasses.replace(train.noise, seed=seed,

@@ -38,9 +38,11 @@ class Choice:
 
     def summary(self) -> dict:
         noise = self.problem.scenario.objective.noise
-        return {"draws": noise.draws, "seed": noise.seed, "chosen": {
-            "seed": self.seed, "candidate": self.candidate, "fitness": self.fitness},
-            "candidates": self.scores}
+        return {"draws": noise.draws, "seed": noise.seed,
+                "simulations": len(self.scores) * noise.draws,
+                "chosen": {"seed": self.seed, "candidate": self.candidate,
+                           "fitness": self.fitness},
+                "candidates": self.scores}
 
 
 def validation_problem(problem: Problem) -> Problem:

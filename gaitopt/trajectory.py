@@ -33,8 +33,7 @@ alive              (K x T)             world still simulated at that sample
 Per world (K): ``fell`` (COM dropped below the fall height), ``diverged``
 (non-finite state or an engine warning) and ``end_time`` [s], the time at which
 the world stopped (the duration if it ran to the end). Samples after a world
-stopped repeat its last values and have ``alive`` False (`Trajectory.trimmed` drops those
-after every world stopped, as the objective does). A channel that was not
+stopped repeat its last values and have ``alive`` False. A channel that was not
 recorded (``simulate(channels=...)``, as the optimiser records only what its
 objective reads) has no samples: (K x 0 x ...).
 """
@@ -51,7 +50,6 @@ from gaitopt.h1922 import GRAVITY
 
 __all__ = ["Trajectory", "Observation", "ARRAY_FIELDS"]
 
-_PER_WORLD = ("fell", "diverged", "end_time")
 ARRAY_FIELDS = (
     "time", "qpos", "qvel", "excitation", "activation", "force", "fiber_length",
     "fiber_velocity", "grf", "head_acc", "com_pos", "com_vel", "actuator_moment",
@@ -103,24 +101,6 @@ class Trajectory:
         """World ``k`` alone, as a batch of one."""
         per_world = {f: getattr(self, f)[k:k + 1] for f in ARRAY_FIELDS if f != "time"}
         return dataclasses.replace(self, **per_world)
-
-    def samples_used(self) -> int:
-        """Samples up to the last one at which any world was alive (at least 1)."""
-        alive = np.flatnonzero(self.alive.any(axis=0))
-        return int(alive[-1]) + 1 if len(alive) else 1
-
-    def head(self, n: int) -> Trajectory:
-        """The first ``n`` samples (views, no copy)."""
-        if n >= len(self.time):
-            return self
-        per_sample = {f: getattr(self, f)[:, :n] for f in ARRAY_FIELDS
-                      if f not in _PER_WORLD and f != "time"}
-        return dataclasses.replace(self, time=self.time[:n], **per_sample)
-
-    def trimmed(self) -> Trajectory:
-        """Without the samples after every world stopped: they hold only the repeated last
-        values of stopped worlds, which every measure weights by ``alive`` (0)."""
-        return self.head(self.samples_used())
 
     @classmethod
     def concat(cls, parts: list[Trajectory]) -> Trajectory:

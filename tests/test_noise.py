@@ -235,6 +235,7 @@ def test_run_with_validation_keeps_the_best_on_fresh_draws(tmp_path):
     # the summary's fitness is the chosen one's over the validation draws, re-simulated
     assert "note" not in s and s["fitness"] == v["chosen"]["fitness"] and s["draws"]["n"] == 3
     assert s["noise_seed"] == v["seed"] and s["simulations"] == 2 * s["evaluations"]
+    assert v["simulations"] == 2 * 3  # best and mean of 1 seed, 3 draws each
     # best.par is the chosen column of the seed's own file (best, or the CMA-ES mean)
     root, own = read_par(tmp_path / "a" / "best.par"), read_par(
         tmp_path / "a" / "seeds" / "001" / "best.par")
@@ -245,6 +246,32 @@ def test_run_with_validation_keeps_the_best_on_fresh_draws(tmp_path):
                         *sets, cwd=tmp_path)
     assert rc == 0, err
     assert sim["draws"]["objective"] == s["fitness"]
+    assert "reproduce" not in err  # with those settings `simulate` has nothing to warn about
+
+
+def test_validation_chooses_the_lower_of_best_and_mean():
+    from gaitopt.optimiser import LockstepCMA, OptimizerConfig
+    from gaitopt.params import read_par
+    from gaitopt.problem import build_problem
+    from gaitopt.scenario import load_scenario
+    from gaitopt.selection import choose
+    from tests.shared import SCENARIO, SHIPPED
+
+    problem = build_problem(load_scenario(SCENARIO, [
+        "simulation.duration=1.0", "objective.noise={motor: 0.01, validate: 2}"]))
+    spec = problem.params
+    par = read_par(SHIPPED / "best.par")
+    walk = np.array([par.best[n] for n in spec.names])
+    fall = np.clip(walk * 1.3, spec.lower, spec.upper)  # 30 % on every parameter: falls
+    for best, mean, chosen in ((fall, walk, "mean"), (walk, fall, "best")):
+        opt = LockstepCMA(mean, spec.std, spec.lower, spec.upper,
+                          config=OptimizerConfig(seeds=1, sigma=0.1))  # mean: `mean`
+        opt.best_x[opt.seeds[0]] = best
+        c = choose(problem, opt)
+        assert c.candidate == chosen and np.array_equal(c.x, walk)
+        scores = {s["candidate"]: s for s in c.scores}
+        assert scores[chosen]["fitness"] < scores[{"best": "mean", "mean": "best"}[chosen]][
+            "fitness"] and scores[chosen]["fell"] == 0.0
 
 
 def test_robustness_writes_its_record_and_survival_figure(tmp_path, capsys):
@@ -259,7 +286,13 @@ def test_robustness_writes_its_record_and_survival_figure(tmp_path, capsys):
     assert main(args) == 0
     printed = json.loads(capsys.readouterr().out.splitlines()[-1])
     record = json.loads((out / "robustness.json").read_text())
-    assert record["param_noise"] == printed["param_noise"] and record["params"].endswith(".par")
+    assert {k: record[k] for k in printed} == printed  # the printed summary, and more
+    assert set(record) == {"scenario", "params", "overrides", "long", "half_timestep",
+                           "motor_noise", "param_noise"}
+    assert record["half_timestep"]["timestep"] == 0.00125 and record["params"].endswith(".par")
+    assert record["motor_noise"]["draws"] == 2 and record["param_noise"]["param_noise"] == 0.3
     assert (out / "robustness.png").read_bytes()[:4] == b"\x89PNG"
+    before = (out / "robustness.json").read_bytes()
     assert main(args) == 2  # a second check never overwrites the first
-    assert "holds a robustness check (robustness.json)" in capsys.readouterr().err
+    assert "holds a robustness check (robustness.json, robustness.png)" in capsys.readouterr().err
+    assert (out / "robustness.json").read_bytes() == before

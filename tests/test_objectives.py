@@ -116,31 +116,23 @@ def test_exptrack_is_passed_in(model):
         fitness(model, tr, config=cfg, duration=1.0)
 
 
-def test_samples_after_every_world_stopped_change_no_criterion(model):
+def test_cot_of_stopped_worlds_skips_their_samples_exactly(model):
     rng = np.random.default_rng(3)
-    tr = synthetic(model, K=2)
-    tr.activation[:] = rng.uniform(0.01, 1.0, tr.activation.shape)  # no two samples alike
-    tr.head_acc[:] = rng.normal(size=tr.head_acc.shape)
-    tr.grf[:] = rng.normal(size=tr.grf.shape)
-    for k, last in enumerate((40, 60)):  # both fell; the rest repeats their last sample
+    tr = synthetic(model, K=3)
+    for f in ("excitation", "activation"):  # no two samples alike
+        getattr(tr, f)[:] = rng.uniform(0.01, 1.0, getattr(tr, f).shape)
+    tr.fiber_length[:] = rng.uniform(0.6, 1.4, tr.fiber_length.shape)
+    tr.fiber_velocity[:] = rng.uniform(-5, 5, tr.fiber_velocity.shape)
+    for k, last in enumerate((40, 60)):  # two fell; the rest repeats their last sample
         tr.alive[k, last + 1:] = False
         tr.end_time[k], tr.fell[k] = tr.time[last], True
-        for f in ("activation", "head_acc", "grf", "com_pos"):
-            getattr(tr, f)[k, last + 1:] = getattr(tr, f)[k, last]
-    short = tr.trimmed()
-    assert len(short.time) == 61 and short.alive.shape == (2, 61) and short.trimmed() is short
-    assert synthetic(model).trimmed().time.shape == (101,)  # a world that walked: unchanged
-    for crit in (muscle_activity, head_stability, foot_ground_impact):
-        assert crit(short) == pytest.approx(crit(tr), rel=1e-12)
-    assert cost_of_transport(model, short) == pytest.approx(cost_of_transport(model, tr),
-                                                            rel=1e-12)
-    # CoT computes metabolic power only where a world is alive: the same as computing all
+    # metabolic power is computed only where a world is alive: the same as computing all
     p = metabolic_power(model, tr.excitation, tr.activation, tr.fiber_length,
                         tr.fiber_velocity).sum(axis=2)
     dt = np.diff(tr.time, prepend=tr.time[0]) * tr.alive
     energy = ((p + BASAL * model.body_mass) * dt).sum(axis=1)
-    assert np.array_equal(cost_of_transport(model, tr),
-                          energy / (model.body_mass * distance(tr)))
+    expected = energy / (model.body_mass * distance(tr))
+    assert np.array_equal(cost_of_transport(model, tr), expected)
 
 
 def test_speed_window_judges_the_end_of_a_coasting_walk(model):
