@@ -142,11 +142,11 @@ class Problem:
         return lambda theta: self.cost(theta, generation=generation())
 
     def with_noise(self, noise: NoiseSpec) -> Problem:
-        """The same problem whose objective has the noise ``noise``."""
+        """The same problem whose objective has the noise ``noise`` (and its ``draws``)."""
         scn = self.scenario
         if noise == scn.objective.noise:
             return self
-        objective = dataclasses.replace(scn.objective, noise=noise)
+        objective = dataclasses.replace(scn.objective, noise=noise, draws=noise.draws)
         return dataclasses.replace(self, scenario=dataclasses.replace(scn, objective=objective))
 
     def score(self, traj: Trajectory) -> tuple[np.ndarray, np.ndarray, dict[str, np.ndarray]]:

@@ -78,13 +78,11 @@ def check(problem: Problem, theta: np.ndarray, *, duration: float, draws: int = 
     parameter by (1 + param_noise x N(0, 1)), clipped to its bounds; draw 0 of a check
     without noise is the unperturbed gait. ``timestep`` [s] replaces the engine's.
     """
-    scn = problem.scenario
-    noise = NoiseSpec(motor=motor_noise, seed=seed, draws=draws)
-    objective = dataclasses.replace(scn.objective, noise=noise, draws=draws)
+    noisy = problem.with_noise(NoiseSpec(motor=motor_noise, seed=seed, draws=draws))
+    scn = noisy.scenario
     sim = dataclasses.replace(scn.simulation, duration=duration,
                               timestep=timestep or scn.simulation.timestep)
-    prob = dataclasses.replace(problem, scenario=dataclasses.replace(scn, objective=objective,
-                                                                     simulation=sim))
+    prob = dataclasses.replace(noisy, scenario=dataclasses.replace(scn, simulation=sim))
     X = np.repeat(np.asarray(theta, float)[None], draws, axis=0)
     if param_noise > 0:
         z = np.random.default_rng(np.random.SeedSequence(seed, spawn_key=(2,))).standard_normal(

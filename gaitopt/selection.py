@@ -47,10 +47,7 @@ class Choice:
 
 def validation_problem(problem: Problem) -> Problem:
     """``problem`` with its objective's ``validate`` fixed validation draws."""
-    scn = problem.scenario
-    noise = scn.objective.noise.validation()
-    objective = dataclasses.replace(scn.objective, noise=noise, draws=noise.draws)
-    return dataclasses.replace(problem, scenario=dataclasses.replace(scn, objective=objective))
+    return problem.with_noise(problem.scenario.objective.noise.validation())
 
 
 def choose(problem: Problem, opt: LockstepCMA) -> Choice:
