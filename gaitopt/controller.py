@@ -106,8 +106,9 @@ class _Builder:
         self.model, self.spec, self.rate = model, spec, control_rate
         nm, nv = model.nmuscle, model.mj.nv
         self.sig = {"F": 0, "L": nm, "V": 2 * nm, "P": 3 * nm, "D": 3 * nm + nv,
-                    "ori": 3 * nm + 2 * nv, "angvel": 3 * nm + 2 * nv + 9}
-        self.one = 3 * nm + 2 * nv + 18
+                    "ori": 3 * nm + 2 * nv, "angvel": 3 * nm + 2 * nv + 9,
+                    "com_vel": 3 * nm + 2 * nv + 18, "com_rel": 3 * nm + 2 * nv + 21}
+        self.one = 3 * nm + 2 * nv + 27
         self.params: list[Param] = []
         self.index: dict[str, int] = {}
         self.cols = {k: [] for k in ("source", "delay", "mirror", "sign", "clamp", "gain",
@@ -161,6 +162,11 @@ def _add_reflex(bld: _Builder, r: ReflexSpec, side: str | None, leg: int) -> Non
         j = model.dof(dof)
         mirror = -1.0 if (r.mirror_left and side == "l") else 1.0
         chans = (("KP", bld.sig["P"] + j, "P0"), ("KV", bld.sig["D"] + j, "V0"))
+    elif r.kind == "com":  # the body's COM relative to the other (stance) foot, its velocity
+        axis = "xyz".index(r.axis)
+        mirror = -1.0 if (side == "l" and axis == 2) else 1.0
+        chans = (("KP", bld.sig["com_rel"] + 3 * leg + axis, "P0"),
+                 ("KV", bld.sig["com_vel"] + axis, "V0"))
     else:  # body orientation
         body = r.source
         if body.endswith("_o"):
@@ -241,7 +247,7 @@ class ReflexController:
         self._quat = np.concatenate([adr[s[f"{b}_quat"]] for b in BODIES])
         self._angvel = np.concatenate([adr[s[f"{b}_angvel"]] for b in BODIES])
         nm, nv = model.nmuscle, model.mj.nv
-        edges = np.cumsum([0, nm, nm, nm, nv, nv, 9, 9, 1])
+        edges = np.cumsum([0, nm, nm, nm, nv, nv, 9, 9, 3, 6, 1])
         self._rows = [slice(i, j) for i, j in zip(edges[:-1], edges[1:])]
 
     @property
@@ -252,14 +258,19 @@ class ReflexController:
         """The controller's one sensor read: write the signal row (K x nsignal) of `obs`.
 
         Layout (build_table's signal indices): F, L, V per muscle, qpos, qvel, body
-        orientation and angular velocity (torso, femurs; 3 each), then 1.
+        orientation and angular velocity (torso, femurs; 3 each), the COM's velocity, its
+        position relative to the left and to the right calcaneus (3 each, facts frame:
+        the right leg's terms read the left foot's), then 1.
         """
-        sd = obs.sensordata
+        sd, s = obs.sensordata, self.model.sensor
         K = sd.shape[0]
         ori, omega = body_euler(sd[:, self._quat].reshape(K, 3, 4),
                                 sd[:, self._angvel].reshape(K, 3, 3))
+        com = sd[:, s["com_pos"]]
+        rel = np.concatenate([com - sd[:, s["calcn_l_pos"]], com - sd[:, s["calcn_r_pos"]]], 1)
         parts = (obs.force, obs.fiber_length, obs.fiber_velocity, obs.qpos, obs.qvel,
-                 ori.reshape(K, 9), omega.reshape(K, 9), 1.0)
+                 ori.reshape(K, 9), omega.reshape(K, 9), sd[:, s["com_vel"]] @ _C,
+                 (rel.reshape(K, 2, 3) @ _C).reshape(K, 6), 1.0)
         for sl, x in zip(self._rows, parts):
             row[:, sl] = x
 

@@ -4,6 +4,9 @@ Each reflex names its gait states, type, target, source, delay and its gains and
 offsets. A number is fixed; `{mean, std, min, max}` or SCONE's `~mean<min,max>`
 makes it a free parameter (see params.parse_param). Defaults follow SCONE's
 MuscleReflex / DofReflex / BodyOrientationReflex (h1922-facts.md section 2.2).
+The `com` type is not SCONE's: a foot-placement term on the body's centre of mass
+(its position relative to the other foot, KP, and its velocity, KV), as in SIMBICON
+(Yin et al. 2007) and Song & Geyer's 3D reflex model (2015); docs/controller.md.
 """
 
 from __future__ import annotations
@@ -20,11 +23,13 @@ __all__ = ["ReflexSpec", "ControllerSpec", "STATE_NAMES"]
 STATE_NAMES = ("EarlyStance", "LateStance", "Liftoff", "Swing", "Landing")
 _GROUPS = {"all": 0b11111, "stance": 0b00011, "swing": 0b11100}
 _GAINS = {"muscle": ("KF", "KL", "KV", "C0"), "dof": ("KP", "KV", "C0"),
-          "body": ("KP", "KV", "C0")}
+          "body": ("KP", "KV", "C0"), "com": ("KP", "KV", "C0")}
 _OFFSETS = {"muscle": {"F0": 0.0, "L0": 1.0, "V0": 0.0}, "dof": {"P0": 0.0, "V0": 0.0},
-            "body": {"P0": 0.0, "V0": 0.0}}
+            "body": {"P0": 0.0, "V0": 0.0}, "com": {"P0": 0.0, "V0": 0.0}}
 _FLAGS = {"muscle": {"allow_neg_F": True, "allow_neg_L": True, "allow_neg_V": False},
-          "dof": {"mirror_left": False}, "body": {}}
+          "dof": {"mirror_left": False}, "body": {}, "com": {}}
+# reflex lists, in parameter order; `extra_reflexes` adds to an included controller's list
+_SECTIONS = ("reflexes", "trunk", "extra_reflexes")
 _COMMON = ("states", "type", "target", "source", "delay", "axis", "scope")
 SOURCE_BODIES = ("torso", "pelvis", "femur", "femur_o", "tibia", "tibia_o")
 SOURCE_DOFS = ("pelvis_tilt", "pelvis_list", "pelvis_rotation", "hip_flexion", "hip_adduction",
@@ -35,7 +40,7 @@ SOURCE_DOFS = ("pelvis_tilt", "pelvis_list", "pelvis_rotation", "hip_flexion", "
 class ReflexSpec:
     """One reflex of the scenario (created once per leg unless it targets a DOF)."""
 
-    kind: str  # muscle | dof | body
+    kind: str  # muscle | dof | body | com
     target: str  # muscle base name, or a lumbar DOF for the trunk
     source: str | None
     delay: float  # [s]
@@ -64,13 +69,13 @@ class ControllerSpec:
 
     @classmethod
     def from_mapping(cls, d: dict, *, where: str) -> ControllerSpec:
-        kw = values(cls, d, skip=("reflexes", "trunk", "stance_load_threshold"),
+        kw = values(cls, d, skip=_SECTIONS + ("stance_load_threshold",),
                     **split_at(where))
         factor, minimum = kw.get("auto_std_factor", 0.1), kw.get("auto_std_minimum", 0.01)
         if factor < 0 or minimum <= 0:
             raise ScenarioError(f"{where}: auto_std_factor must be >= 0 and auto_std_minimum > 0")
         reflexes = []
-        for section in ("reflexes", "trunk"):
+        for section in _SECTIONS:
             items = d.get(section, [])
             if not isinstance(items, list):
                 raise ScenarioError(f"{where}.{section}: expected a list of reflexes")
@@ -120,7 +125,10 @@ def _reflex(r: object, *, where: str, trunk: bool, factor: float, minimum: float
         raise ScenarioError(f"{where}.target: unknown {what} '{target}'"
                             f"{did_you_mean(str(target), targets)}")
     source = r.get("source")
-    sources = {"muscle": MUSCLE_BASE_NAMES, "dof": SOURCE_DOFS, "body": SOURCE_BODIES}[kind]
+    sources = {"muscle": MUSCLE_BASE_NAMES, "dof": SOURCE_DOFS, "body": SOURCE_BODIES,
+               "com": ("com",)}[kind]
+    if kind == "com":
+        source = r.get("source", "com")
     if kind != "muscle" and source is None:
         raise ScenarioError(f"{where}.source: a {kind} reflex needs a source")
     if source is not None and source not in sources:

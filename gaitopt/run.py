@@ -12,6 +12,8 @@ import math
 from collections.abc import Callable
 from pathlib import Path
 
+import numpy as np
+
 from gaitopt import selection
 from gaitopt.errors import GaitoptError, Interrupted, ResumeError, on_interrupt
 from gaitopt.files import clean_temporaries, write_text
@@ -42,24 +44,32 @@ def finish(problem: Problem, opt: LockstepCMA, folder: Path) -> dict:
         return _write_results(problem, opt, folder)
 
 
+def _final_choice(problem: Problem, opt: LockstepCMA
+                  ) -> tuple[int, np.ndarray, float, Problem, list[str], selection.Choice | None]:
+    """The candidate a finished run keeps: (seed, x, recorded fitness, the problem that
+    reproduces it, its `simulate --set` settings, the validation's choice or None)."""
+    train = problem.scenario.objective
+    s = opt.best_seed
+    if train.noise.validate:  # the best on fresh draws of every seed's best and CMA-ES mean
+        choice = selection.choose(problem, opt)
+        noise = choice.problem.scenario.objective.noise
+        return choice.seed, choice.x, choice.fitness, choice.problem, [
+            f"objective.noise.seed={noise.seed}", "objective.noise.reseed=never",
+            f"objective.draws={noise.draws}", "objective.noise.validate=0"], choice
+    if train.noise.reseed != "never":  # the fixed draws of the generation of the best
+        seed = int(opt.best_extras[s]["noise_seed"])
+        fixed = problem.with_noise(dataclasses.replace(train.noise, seed=seed, reseed="never"))
+        return s, opt.best_x[s], opt.best_f[s], fixed, [
+            f"objective.noise.seed={seed}", "objective.noise.reseed=never"], None
+    return s, opt.best_x[s], opt.best_f[s], problem, [], None
+
+
 def _write_results(problem: Problem, opt: LockstepCMA, folder: Path) -> dict:
     spec = problem.params
     rf = RunFolder(folder)
     write_seed_files(folder, opt, spec)
     train = problem.scenario.objective
-    s, x, record = opt.best_seed, opt.best_x[opt.best_seed], opt.best_f[opt.best_seed]
-    reproduce: list[str] = []
-    choice = selection.choose(problem, opt) if train.noise.validate else None
-    if choice:  # the best on fresh draws of every seed's best and CMA-ES mean
-        s, x, record, problem = choice.seed, choice.x, choice.fitness, choice.problem
-        noise = problem.scenario.objective.noise
-        reproduce = [f"objective.noise.seed={noise.seed}", "objective.noise.reseed=never",
-                     f"objective.draws={noise.draws}", "objective.noise.validate=0"]
-    elif train.noise.reseed != "never":  # the fixed draws of the generation of the best
-        seed = int(opt.best_extras[s]["noise_seed"])
-        problem = problem.with_noise(dataclasses.replace(train.noise, seed=seed,
-                                                         reseed="never"))
-        reproduce = [f"objective.noise.seed={seed}", "objective.noise.reseed=never"]
+    s, x, record, problem, reproduce, choice = _final_choice(problem, opt)
     write_par(rf.best_par, spec, x)
     traj = problem.simulate(x[None])
     fit = problem.fitness(traj)

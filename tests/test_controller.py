@@ -201,3 +201,57 @@ def test_compiled_loops_match_the_numpy_forms_bit_for_bit(model):
         out = np.empty((k, 25))
         sum_into_targets(y, t.target, out)
         np.testing.assert_array_equal(out, y @ route)
+
+
+def test_com_placement_reflex_reads_the_other_foot_and_mirrors_sideways(model):
+    """type: com: KP (P0 - d) + KV (V0 - v), d = COM - the other calcaneus, facts frame."""
+    ctrl, _ = _controller(model, [
+        {"states": "all", "type": "com", "target": "glut_med", "axis": "z", "delay": 0.0,
+         "KP": 2.0, "P0": 0.1, "KV": 0.5, "C0": 0.3},
+        {"states": "all", "type": "com", "target": "iliopsoas", "axis": "x", "delay": 0.0,
+         "KV": 0.4, "V0": 1.0, "C0": 0.2}])
+    sd = _obs(model, 1).sensordata
+    # MuJoCo (x forward, y left, z up): facts z (right) = -y
+    sd[:, model.sensor["com_pos"]] = [0.0, 0.02, 0.9]
+    sd[:, model.sensor["com_vel"]] = [1.2, -0.1, 0.0]
+    sd[:, model.sensor["calcn_r_pos"]] = [0.2, -0.08, 0.0]
+    sd[:, model.sensor["calcn_l_pos"]] = [-0.2, 0.09, 0.0]
+    u, _ = ctrl.reset(_obs(model, 1, sensordata=sd))
+    # right leg: d = -(0.02 - 0.09) = 0.07 right of the left foot, v = 0.1 to the right
+    assert u[0, model.muscle("glut_med_r")] == pytest.approx(0.3 + 2 * (0.1 - 0.07)
+                                                             + 0.5 * (0 - 0.1))
+    # left leg, mirrored: d = -(0.02 + 0.08) = -0.1 -> 0.1 left of the right foot, v -> -0.1
+    assert u[0, model.muscle("glut_med_l")] == pytest.approx(0.3 + 2 * (0.1 - 0.1)
+                                                             + 0.5 * (0 + 0.1))
+    # forward velocity is not mirrored: 0.2 + 0.4 (1.0 - 1.2) on both legs
+    assert u[0, [model.muscle("iliopsoas_r"), model.muscle("iliopsoas_l")]] == pytest.approx(
+        [0.12, 0.12])
+
+
+def test_extra_reflexes_follow_the_trunk_in_parameter_order(model):
+    _, table = _controller(model, [{"target": "soleus", "delay": 0.0, "KL": "~0.5<0,10>"}],
+                           trunk=[{"type": "body", "target": "lumbar_rotation", "source": "torso",
+                                   "axis": "y", "delay": 0.0, "KP": "~100<0,500>"}],
+                           extra_reflexes=[{"states": "swing", "type": "com",
+                                            "target": "add_mag", "axis": "z", "delay": 0.05,
+                                            "KV": "~0.1<-5,5>"}])
+    assert table.params.names == ("S11111.soleus.KL", "lumbar_joints.lumbar_rotation-torso.KP",
+                                  "S11100.add_mag-com.KV")
+
+
+def test_com_reflex_with_zero_gains_changes_nothing(model):
+    """The placement scenario's start: its gains at 0 give SCONE's controller exactly."""
+    rng = np.random.default_rng(3)
+    plain, t0 = _controller(model, [{"target": "soleus", "delay": 0.01, "KL": 0.7, "L0": 0.8}])
+    extra, t1 = _controller(model, [{"target": "soleus", "delay": 0.01, "KL": 0.7, "L0": 0.8}],
+                            extra_reflexes=[{"type": "com", "target": "soleus", "axis": "x",
+                                             "delay": 0.0, "KV": 0.0, "KP": 0.0, "V0": 1.0}])
+    assert len(t1.target) == len(t0.target) + 4  # KP and KV on each leg
+    for n in range(4):
+        sd = _obs(model, 1).sensordata
+        sd[:, model.sensor["com_vel"]] = rng.standard_normal(3)
+        obs = _obs(model, 1, t=n * 0.005, sensordata=sd,
+                   fiber_length=rng.uniform(0.5, 1.5, (1, 22)))
+        a, b = (plain.reset(obs), extra.reset(obs)) if n == 0 else (plain.step(obs),
+                                                                   extra.step(obs))
+        np.testing.assert_array_equal(a[0], b[0])
