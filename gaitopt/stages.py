@@ -177,9 +177,13 @@ def _continue(folder: Path, mapping: dict, source: Path, stages: tuple[Stage, ..
     final = done[stages[-1].name]
     last = _folder(folder, len(stages) - 1, stages[-1])
     write_text(RunFolder(folder).best_par, RunFolder(last).best_par.read_bytes())
+    if "reproduce" in final:  # its --set settings apply to the final stage's scenario
+        final = {**final, "reproduce_scenario": f"{last.name}/scenario.yaml"}
     summary = {**final, "out_dir": str(folder), "final_stage": last.name,
                "stages": [{"name": s.name, "folder": _folder(folder, i, s).name,
                            "fitness": done[s.name]["fitness"],
+                           # over the validation's fresh draws, not the training's
+                           "validated": "validation" in done[s.name],
                            "generations": done[s.name]["generations"],
                            "end_time": done[s.name]["end_time"],
                            "speed": done[s.name]["speed"]}

@@ -118,3 +118,21 @@ def test_staged_scenarios_are_refused_where_stages_cannot_run(tmp_path, capsys, 
     err = capsys.readouterr().err.strip()
     assert err.endswith(message) and len(err.splitlines()) == 1
     assert [p.name for p in tmp_path.iterdir()] == ["staged.yaml"]  # refused before any folder
+
+
+def test_a_validated_stage_is_labelled_and_its_reproduce_names_its_scenario(tmp_path):
+    staged = STAGED.replace(
+        "optimizer.sigma: 0.01}",
+        "optimizer.sigma: 0.01, objective.draws: 2, "
+        "objective.noise: {motor: 0.05, reseed: generation, validate: 2}}")
+    (tmp_path / "staged.yaml").write_text(staged)
+    r = _cli("run", "staged.yaml", "--out", "a", cwd=tmp_path)
+    assert r.returncode == 0, r.stderr
+    s = json.loads(r.stdout.splitlines()[-1])
+    assert [st["validated"] for st in s["stages"]] == [False, True]
+    assert s["reproduce_scenario"] == "02_second/scenario.yaml"
+    sets = [a for kv in s["reproduce"] for a in ("--set", kv)]
+    sim = _cli("simulate", f"a/{s['reproduce_scenario']}", "--params", "a/best.par", *sets,
+               cwd=tmp_path)
+    assert sim.returncode == 0, sim.stderr
+    assert json.loads(sim.stdout.splitlines()[-1])["draws"]["objective"] == s["fitness"]
