@@ -75,6 +75,9 @@ BAD = [
      "x.yaml: controller.reflexes[0].delay: missing; the neural delay in seconds"),
     ("controller:\n  reflexes:\n    - {states: [Swimg], target: soleus, delay: 0.01, KL: 1}\n",
      "x.yaml: controller.reflexes[0].states: unknown gait state 'Swimg' (did you mean 'Swing'?)"),
+    ("controller:\n  extra_reflexes:\n    - {type: com, source: pelvis, target: glut_med, "
+     "delay: 0.05, KV: 1}\n",
+     "x.yaml: controller.extra_reflexes[0].source: unknown com source 'pelvis'"),
     ("simulaton: {duration: 1}\n",
      "x.yaml: simulaton: unknown section (did you mean 'simulation'?)"),
     ("simulation: {duraton: 1}\n",
