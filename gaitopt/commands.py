@@ -147,6 +147,9 @@ def cmd_simulate(args: argparse.Namespace) -> int:
         write_channels_csv(out / out.CHANNELS, traj)
         write_sto(out / out.COORDINATES, traj)
         out.write_trajectory(traj)
+        from gaitopt.files import write_text
+        from gaitopt.model import model_xml
+        write_text(out.model_file, model_xml(problem.model))  # for the report's video
         out.write_summary(s)
         s["out"] = str(out.path)
     fall = f"fell at {s['fall_time']:.2f} s" if s["fell"] else "did not fall"
@@ -159,7 +162,8 @@ def cmd_simulate(args: argparse.Namespace) -> int:
         lines.append(f"  the trajectory is draw 0 of {d['n']}; objective over the draws "
                      f"({d['aggregate']}): {d['objective']:.3f}, {sum(d['fell'])} fell")
     if args.out:
-        lines.append(f"  wrote channels.csv, coordinates.sto, trajectory.npz to {args.out}")
+        lines.append(f"  wrote channels.csv, coordinates.sto, trajectory.npz, model.xml to "
+                     f"{args.out}")
     emit(args, "\n".join(lines), s)
     return 0
 

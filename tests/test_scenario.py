@@ -144,7 +144,7 @@ def test_every_shipped_scenario_and_sweep_config_loads():
                 assert Path(s.optimizer.init_file).is_file(), path
     quick = load_scenario(root / "quickstart.yaml")
     assert Path(quick.optimizer.init_file).samefile(
-        ROOT / "results" / "h1922_compliant" / "curriculum" / "03_wide" / "best.par")
+        ROOT / "results" / "h1922_gait_robust" / "best.par")
     assert quick.model == "h1922"  # the default model
     assert quick.optimizer.init_use_best and quick.optimizer.generations == 4
     assert staged == {"h1922_compliant": 6, "h1922_curriculum": 6, "h1922": 0, "h1922_gait": 3,

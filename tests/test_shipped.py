@@ -1,4 +1,4 @@
-"""The shipped walking result reproduces: `gaitopt simulate` on its .par walks 10 s."""
+"""The shipped walking results reproduce: `gaitopt simulate` on their .par files walks."""
 
 import json
 from pathlib import Path
@@ -29,3 +29,25 @@ def test_shipped_gait_reproduces_the_optimisers_fitness(capsys):
     assert s["fitness"] == summary["fitness"]
     assert s["distance"] == summary["distance"]
     assert s["fell"] == summary["fell"]
+
+
+ROBUST = ROOT / "results" / "h1922_gait_robust"  # `gaitopt run scenarios/h1922_gait_robust.yaml`
+
+
+def test_robust_gait_walks_30_s_without_noise(capsys):
+    """Issue 12's first bar, on the default model, three times its 10 s training stage."""
+    assert main(["simulate", str(ROOT / "scenarios" / "h1922.yaml"), "--params",
+                 str(ROBUST / "best.par"), "--duration", "30", "--json", "--quiet"]) == 0
+    s = json.loads(capsys.readouterr().out.strip().splitlines()[-1])
+    assert not s["fell"] and s["simulated_time"] == pytest.approx(30.0)
+    assert s["speed"] >= 0.75 and s["skipped_parameters"] == []
+
+
+def test_robust_gait_reproduces_its_validated_fitness(capsys):
+    summary = json.loads((ROBUST / "summary.json").read_text())
+    sets = [a for kv in summary["reproduce"] for a in ("--set", kv)]
+    assert main(["simulate", str(ROBUST / summary["reproduce_scenario"]), "--params",
+                 str(ROBUST / "best.par"), *sets, "--json", "--quiet"]) == 0
+    s = json.loads(capsys.readouterr().out.strip().splitlines()[-1])
+    assert s["draws"]["objective"] == summary["fitness"]
+    assert summary["stages"][-1]["validated"]
