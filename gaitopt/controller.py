@@ -22,6 +22,7 @@ from gaitopt.controller_kernels import (
     sum_into_targets,
 )
 from gaitopt.controller_spec import ControllerSpec, ReflexSpec
+from gaitopt.errors import ScenarioError
 from gaitopt.model import SIDES, Model
 from gaitopt.params import Param, ParamSpec
 from gaitopt.trajectory import Observation
@@ -111,14 +112,20 @@ class _Builder:
         self.one = 3 * nm + 2 * nv + 27
         self.params: list[Param] = []
         self.index: dict[str, int] = {}
+        self.owner: dict[str, ReflexSpec | None] = {}  # the reflex that named a parameter
         self.cols = {k: [] for k in ("source", "delay", "mirror", "sign", "clamp", "gain",
                                      "offset", "mask", "leg", "target")}
 
-    def value(self, v: Param | float, name: str) -> int | float:
+    def value(self, v: Param | float, name: str, owner: ReflexSpec | None = None
+              ) -> int | float:
         if isinstance(v, Param):
             if name not in self.index:  # symmetric legs share one parameter
                 self.index[name] = len(self.params)
                 self.params.append(dataclasses.replace(v, name=name))
+                self.owner[name] = owner
+            elif self.owner[name] is not owner:
+                raise ScenarioError(f"controller: two reflexes define the parameter '{name}'; "
+                                    "give one of them its own `scope:`")
             return self.index[name]
         return float(v)
 
@@ -145,8 +152,8 @@ def _add_reflex(bld: _Builder, r: ReflexSpec, side: str | None, leg: int) -> Non
     else:
         target = model.muscle(f"{r.target}_{side}")
     base = dict(delay=delay, mask=r.mask, leg=leg, target=target)
-    gains = {k: bld.value(v, f"{name}.{k}") for k, v in r.gains.items()}
-    offs = {k: bld.value(v, f"{name}.{k}") for k, v in r.offsets.items()}
+    gains = {k: bld.value(v, f"{name}.{k}", r) for k, v in r.gains.items()}
+    offs = {k: bld.value(v, f"{name}.{k}", r) for k, v in r.offsets.items()}
     if "C0" in gains:
         bld.term(source=bld.one, mirror=1.0, sign=1.0, clamp=False, gain=gains["C0"],
                  offset=0.0, **base)

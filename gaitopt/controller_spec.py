@@ -129,6 +129,9 @@ def _reflex(r: object, *, where: str, trunk: bool, factor: float, minimum: float
     sources = {"muscle": MUSCLE_BASE_NAMES, "dof": SOURCE_DOFS, "body": SOURCE_BODIES,
                "com": ("com",)}[kind]
     if kind == "com":
+        if trunk:
+            raise ScenarioError(f"{where}.type: a com reflex drives a leg muscle (it reads the "
+                                "other foot), not the trunk")
         source = r.get("source", "com")
     if kind != "muscle" and source is None:
         raise ScenarioError(f"{where}.source: a {kind} reflex needs a source")

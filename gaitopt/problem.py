@@ -188,8 +188,11 @@ def build_problem(scenario: Scenario, *, init_file: str | None = None,
         raise ScenarioError(f"{scenario.path}: simulation.cone: pyramidal drops the contact "
                             "pairs' fitted friction creep (solreffriction acts on elliptic "
                             "cones only); use elliptic, or model contact: mujoco")
-    table = build_table(model, scenario.controller, control_rate=sim.control_rate,
-                        initial_offsets=scenario.initial_state.offsets)
+    try:
+        table = build_table(model, scenario.controller, control_rate=sim.control_rate,
+                            initial_offsets=scenario.initial_state.offsets)
+    except ScenarioError as e:  # name the file
+        raise ScenarioError(f"{scenario.path}: {e}") from None
     spec, skipped = table.params, []
     opt = scenario.optimizer
     path = init_file or (opt.init_file if use_init else "")

@@ -4,8 +4,9 @@
 #             (KP, about P0) and its velocity (KV);
 #   forwards  iliopsoas and glut_max answer the COM's forward velocity (KV, about V0), the
 #             speed regulation of SIMBICON-like walkers.
-# The 93 SCONE parameters keep their names and order; the ten new ones follow them and start
-# at no effect (gains 0), so the first generation walks as h1922_gait_robust.yaml's does.
+# The 93 SCONE parameters keep their names and order; the ten new ones follow them, their
+# gains starting at 0, so the initial mean is SCONE's controller exactly (CMA-ES then samples
+# all 103 around it).
 # Why: the walks of results/h1922_robust lose about 0.05 m/s per second and then fall sideways
 # after the pelvis yaws +-20 deg per stride. SCONE's swing-hip terms see the stance femur's
 # roll, which follows where the body is only through the leg's angle, and nothing sets the

@@ -255,3 +255,17 @@ def test_com_reflex_with_zero_gains_changes_nothing(model):
         a, b = (plain.reset(obs), extra.reset(obs)) if n == 0 else (plain.step(obs),
                                                                    extra.step(obs))
         np.testing.assert_array_equal(a[0], b[0])
+
+
+def test_two_reflexes_naming_one_parameter_are_refused(model):
+    """Parameter names hold no axis: a second com reflex on one muscle needs a scope."""
+    from gaitopt.errors import ScenarioError
+    com = {"states": "swing", "type": "com", "target": "glut_med", "delay": 0.05}
+    with pytest.raises(ScenarioError, match="two reflexes define the parameter "
+                                            "'S11100.glut_med-com.KP'"):
+        _controller(model, [{**com, "axis": "z", "KP": "~0.1<-5,5>"},
+                            {**com, "axis": "x", "KP": "~0.3<-5,5>"}])
+    _, table = _controller(model, [{**com, "axis": "z", "KP": "~0.1<-5,5>"},
+                                   {**com, "axis": "x", "KP": "~0.3<-5,5>", "scope": "fwd"}])
+    assert table.params.names == ("S11100.glut_med-com.KP", "fwd.glut_med-com.KP")
+    assert table.params.mean.tolist() == [0.1, 0.3]

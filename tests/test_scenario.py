@@ -78,6 +78,8 @@ BAD = [
     ("controller:\n  extra_reflexes:\n    - {type: com, source: pelvis, target: glut_med, "
      "delay: 0.05, KV: 1}\n",
      "x.yaml: controller.extra_reflexes[0].source: unknown com source 'pelvis'"),
+    ("controller:\n  trunk:\n    - {type: com, target: lumbar_bending, delay: 0.0, KP: 1}\n",
+     "x.yaml: controller.trunk[0].type: a com reflex drives a leg muscle"),
     ("simulaton: {duration: 1}\n",
      "x.yaml: simulaton: unknown section (did you mean 'simulation'?)"),
     ("simulation: {duraton: 1}\n",
