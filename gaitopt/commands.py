@@ -147,9 +147,7 @@ def cmd_simulate(args: argparse.Namespace) -> int:
         write_channels_csv(out / out.CHANNELS, traj)
         write_sto(out / out.COORDINATES, traj)
         out.write_trajectory(traj)
-        from gaitopt.files import write_text
-        from gaitopt.model import model_xml
-        write_text(out.model_file, model_xml(problem.model))  # for the report's video
+        out.write_model(problem.model)  # for the report's video
         out.write_summary(s)
         s["out"] = str(out.path)
     fall = f"fell at {s['fall_time']:.2f} s" if s["fell"] else "did not fall"

@@ -75,8 +75,7 @@ def _write_results(problem: Problem, opt: LockstepCMA, folder: Path) -> dict:
     fit = problem.fitness(traj)
     rf.write_trajectory(traj)
     write_sto(rf / rf.COORDINATES, traj)
-    from gaitopt.model import model_xml as model_text
-    write_text(rf.model_file, model_text(problem.model))  # with its options (compliant, ...)
+    rf.write_model(problem.model)
     summary = {
         "scenario": problem.scenario.name, "best_seed": s, "fitness": float(fit.total[0]),
         "terms": {k: float(v[0]) for k, v in fit.terms.items()},

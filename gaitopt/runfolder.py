@@ -43,6 +43,7 @@ from gaitopt.files import (
 
 if TYPE_CHECKING:
     from gaitopt.evaluation import Evaluation, EvaluationConfig
+    from gaitopt.model import Model
     from gaitopt.trajectory import Trajectory
 
 __all__ = ["RunFolder", "Status", "EVALUATOR"]
@@ -198,6 +199,11 @@ class RunFolder:
     # ---------------------------------------------------------------- results
     def write_trajectory(self, traj: Trajectory) -> None:
         write_npz(self.trajectory_file, traj)
+
+    def write_model(self, model: Model) -> None:
+        """model.xml: the compiled model with its options (compliant, ...), for the video."""
+        from gaitopt.model import model_xml
+        write_text(self.model_file, model_xml(model))
 
     def write_summary(self, summary: dict, *, method: str = "reflex") -> dict:
         """summary.json, with the method that made it first; the written mapping."""
