@@ -28,7 +28,7 @@ from gaitopt.params import Param, ParamSpec
 from gaitopt.trajectory import Observation
 
 __all__ = ["GaitState", "ReflexTable", "ReflexController", "build_table", "gait_transition",
-           "body_euler"]
+           "body_euler", "signal_layout"]
 
 
 class GaitState(enum.IntEnum):
@@ -44,6 +44,16 @@ _ALWAYS = -1  # leg index of terms active in every state (trunk)
 # facts frame (y up, z right) from MuJoCo's (z up, y left): v_f = C^T v_mj
 _C = np.array([[1.0, 0, 0], [0, 0, -1.0], [0, 1.0, 0]])
 BODIES = ("torso", "femur_r", "femur_l")
+
+
+def signal_layout(nmuscle: int, nv: int) -> dict[str, slice]:
+    """The controller's sensor row, block by block: muscle force, fibre length and velocity,
+    qpos, qvel, body orientation and angular velocity (torso, femurs; 3 each), the COM's
+    velocity, its position relative to the left and the right calcaneus, then 1."""
+    sizes = {"F": nmuscle, "L": nmuscle, "V": nmuscle, "P": nv, "D": nv, "ori": 9,
+             "angvel": 9, "com_vel": 3, "com_rel": 6, "one": 1}
+    edges = np.cumsum([0, *sizes.values()])
+    return {k: slice(int(a), int(b)) for k, a, b in zip(sizes, edges[:-1], edges[1:])}
 
 
 def gait_transition(state: np.ndarray, load: np.ndarray, sag: np.ndarray, *,
@@ -106,10 +116,8 @@ class _Builder:
     def __init__(self, model: Model, spec: ControllerSpec, control_rate: float) -> None:
         self.model, self.spec, self.rate = model, spec, control_rate
         nm, nv = model.nmuscle, model.mj.nv
-        self.sig = {"F": 0, "L": nm, "V": 2 * nm, "P": 3 * nm, "D": 3 * nm + nv,
-                    "ori": 3 * nm + 2 * nv, "angvel": 3 * nm + 2 * nv + 9,
-                    "com_vel": 3 * nm + 2 * nv + 18, "com_rel": 3 * nm + 2 * nv + 21}
-        self.one = 3 * nm + 2 * nv + 27
+        self.sig = {k: b.start for k, b in signal_layout(nm, nv).items()}
+        self.one = self.sig["one"]
         self.params: list[Param] = []
         self.index: dict[str, int] = {}
         self.owner: dict[str, ReflexSpec | None] = {}  # the reflex that named a parameter
@@ -254,8 +262,9 @@ class ReflexController:
         self._quat = np.concatenate([adr[s[f"{b}_quat"]] for b in BODIES])
         self._angvel = np.concatenate([adr[s[f"{b}_angvel"]] for b in BODIES])
         nm, nv = model.nmuscle, model.mj.nv
-        edges = np.cumsum([0, nm, nm, nm, nv, nv, 9, 9, 3, 6, 1])
-        self._rows = [slice(i, j) for i, j in zip(edges[:-1], edges[1:])]
+        self._rows = signal_layout(nm, nv)
+        com = np.r_[self._rows["com_vel"].start:self._rows["com_rel"].stop]
+        self._com = bool(np.isin(table.source, com).any())  # read only if a reflex needs it
 
     @property
     def gait_state(self) -> np.ndarray:
@@ -264,22 +273,23 @@ class ReflexController:
     def read_sensors(self, obs: Observation, row: np.ndarray) -> None:
         """The controller's one sensor read: write the signal row (K x nsignal) of `obs`.
 
-        Layout (build_table's signal indices): F, L, V per muscle, qpos, qvel, body
-        orientation and angular velocity (torso, femurs; 3 each), the COM's velocity, its
-        position relative to the left and to the right calcaneus (3 each, facts frame:
-        the right leg's terms read the left foot's), then 1.
+        Layout: `signal_layout`; the COM signals are in the facts frame, and the right
+        leg's terms read the COM relative to the left foot.
         """
         sd, s = obs.sensordata, self.model.sensor
         K = sd.shape[0]
         ori, omega = body_euler(sd[:, self._quat].reshape(K, 3, 4),
                                 sd[:, self._angvel].reshape(K, 3, 3))
-        com = sd[:, s["com_pos"]]
-        rel = np.concatenate([com - sd[:, s["calcn_l_pos"]], com - sd[:, s["calcn_r_pos"]]], 1)
-        parts = (obs.force, obs.fiber_length, obs.fiber_velocity, obs.qpos, obs.qvel,
-                 ori.reshape(K, 9), omega.reshape(K, 9), sd[:, s["com_vel"]] @ _C,
-                 (rel.reshape(K, 2, 3) @ _C).reshape(K, 6), 1.0)
-        for sl, x in zip(self._rows, parts):
-            row[:, sl] = x
+        parts = {"F": obs.force, "L": obs.fiber_length, "V": obs.fiber_velocity, "P": obs.qpos,
+                 "D": obs.qvel, "ori": ori.reshape(K, 9), "angvel": omega.reshape(K, 9),
+                 "one": 1.0}
+        if self._com:  # otherwise those signals stay 0: no term reads them
+            com = sd[:, s["com_pos"]]
+            rel = np.stack([com - sd[:, s["calcn_l_pos"]], com - sd[:, s["calcn_r_pos"]]], 1)
+            parts["com_vel"] = sd[:, s["com_vel"]] @ _C
+            parts["com_rel"] = (rel @ _C).reshape(K, 6)
+        for k, x in parts.items():
+            row[:, self._rows[k]] = x
 
     def _update_state(self, obs: Observation) -> None:
         m, s, sd = self.model, self.model.sensor, obs.sensordata
