@@ -44,24 +44,34 @@ def finish(problem: Problem, opt: LockstepCMA, folder: Path) -> dict:
         return _write_results(problem, opt, folder)
 
 
-def _final_choice(problem: Problem, opt: LockstepCMA
-                  ) -> tuple[int, np.ndarray, float, Problem, list[str], selection.Choice | None]:
-    """The candidate a finished run keeps: (seed, x, recorded fitness, the problem that
-    reproduces it, its `simulate --set` settings, the validation's choice or None)."""
+@dataclasses.dataclass(frozen=True)
+class _Final:
+    """The candidate a finished run keeps."""
+
+    seed: int
+    x: np.ndarray
+    record: float  # its fitness as recorded by the optimiser or the validation
+    problem: Problem  # the problem that reproduces that fitness
+    reproduce: list[str]  # the `simulate --set` settings that do the same
+    choice: selection.Choice | None = None  # the validation's, if one ran
+
+
+def _final_choice(problem: Problem, opt: LockstepCMA) -> _Final:
+    """The best seed's best candidate, or the validation's choice (objective.noise.validate)."""
     train = problem.scenario.objective
     s = opt.best_seed
     if train.noise.validate:  # the best on fresh draws of every seed's best and CMA-ES mean
         choice = selection.choose(problem, opt)
         noise = choice.problem.scenario.objective.noise
-        return choice.seed, choice.x, choice.fitness, choice.problem, [
+        return _Final(choice.seed, choice.x, choice.fitness, choice.problem, [
             f"objective.noise.seed={noise.seed}", "objective.noise.reseed=never",
-            f"objective.draws={noise.draws}", "objective.noise.validate=0"], choice
+            f"objective.draws={noise.draws}", "objective.noise.validate=0"], choice)
     if train.noise.reseed != "never":  # the fixed draws of the generation of the best
         seed = int(opt.best_extras[s]["noise_seed"])
         fixed = problem.with_noise(dataclasses.replace(train.noise, seed=seed, reseed="never"))
-        return s, opt.best_x[s], opt.best_f[s], fixed, [
-            f"objective.noise.seed={seed}", "objective.noise.reseed=never"], None
-    return s, opt.best_x[s], opt.best_f[s], problem, [], None
+        return _Final(s, opt.best_x[s], opt.best_f[s], fixed, [
+            f"objective.noise.seed={seed}", "objective.noise.reseed=never"])
+    return _Final(s, opt.best_x[s], opt.best_f[s], problem, [])
 
 
 def _write_results(problem: Problem, opt: LockstepCMA, folder: Path) -> dict:
@@ -69,7 +79,8 @@ def _write_results(problem: Problem, opt: LockstepCMA, folder: Path) -> dict:
     rf = RunFolder(folder)
     write_seed_files(folder, opt, spec)
     train = problem.scenario.objective
-    s, x, record, problem, reproduce, choice = _final_choice(problem, opt)
+    final = _final_choice(problem, opt)
+    s, x, problem, choice = final.seed, final.x, final.problem, final.choice
     write_par(rf.best_par, spec, x)
     traj = problem.simulate(x[None])
     fit = problem.fitness(traj)
@@ -95,9 +106,9 @@ def _write_results(problem: Problem, opt: LockstepCMA, folder: Path) -> dict:
         for k in opt.seeds:
             if "noise_seed" in opt.best_extras[k]:
                 summary["seeds"][str(k)]["noise_seed"] = int(opt.best_extras[k]["noise_seed"])
-    if reproduce:  # `simulate --set` each of these reproduces the fitness
+    if final.reproduce:  # `simulate --set` each of these reproduces the fitness
         summary["noise_seed"] = problem.scenario.objective.noise.seed
-        summary["reproduce"] = reproduce
+        summary["reproduce"] = final.reproduce
     if choice:
         summary["validation"] = choice.summary()
     obj = problem.scenario.objective
@@ -109,7 +120,7 @@ def _write_results(problem: Problem, opt: LockstepCMA, folder: Path) -> dict:
                             "fitness": fd.total.tolist(), "end_time": fd.end_time.tolist(),
                             "fell": fd.fell.tolist(), "trajectory": "draw 0"}
     summary["simulations"] = summary["evaluations"] * train.draws
-    if not math.isclose(summary["fitness"], record, rel_tol=1e-9, abs_tol=1e-9):
+    if not math.isclose(summary["fitness"], final.record, rel_tol=1e-9, abs_tol=1e-9):
         summary["note"] = ("re-simulated fitness differs from the validation's record" if choice
                            else "re-simulated fitness differs from the optimiser's record")
     return rf.write_summary(summary)

@@ -32,22 +32,25 @@ def test_shipped_gait_reproduces_the_optimisers_fitness(capsys):
 
 
 ROBUST = ROOT / "results" / "h1922_gait_robust"  # `gaitopt run scenarios/h1922_gait_robust.yaml`
+TRACK = ROOT / "results" / "h1922_gait_track"  # `gaitopt run scenarios/h1922_gait_track.yaml`
 
 
-def test_robust_gait_walks_30_s_without_noise(capsys):
+@pytest.mark.parametrize("folder", [ROBUST, TRACK], ids=["robust", "track"])
+def test_robust_gaits_walk_30_s_without_noise(capsys, folder):
     """Issue 12's first bar, on the default model, three times its 10 s training stage."""
     assert main(["simulate", str(ROOT / "scenarios" / "h1922.yaml"), "--params",
-                 str(ROBUST / "best.par"), "--duration", "30", "--json", "--quiet"]) == 0
+                 str(folder / "best.par"), "--duration", "30", "--json", "--quiet"]) == 0
     s = json.loads(capsys.readouterr().out.strip().splitlines()[-1])
     assert not s["fell"] and s["simulated_time"] == pytest.approx(30.0)
     assert s["speed"] >= 0.75 and s["skipped_parameters"] == []
 
 
-def test_robust_gait_reproduces_its_validated_fitness(capsys):
-    summary = json.loads((ROBUST / "summary.json").read_text())
+@pytest.mark.parametrize("folder", [ROBUST, TRACK], ids=["robust", "track"])
+def test_robust_gaits_reproduce_their_validated_fitness(capsys, folder):
+    summary = json.loads((folder / "summary.json").read_text())
     sets = [a for kv in summary["reproduce"] for a in ("--set", kv)]
-    assert main(["simulate", str(ROBUST / summary["reproduce_scenario"]), "--params",
-                 str(ROBUST / "best.par"), *sets, "--json", "--quiet"]) == 0
+    assert main(["simulate", str(folder / summary["reproduce_scenario"]), "--params",
+                 str(folder / "best.par"), *sets, "--json", "--quiet"]) == 0
     s = json.loads(capsys.readouterr().out.strip().splitlines()[-1])
     assert s["draws"]["objective"] == summary["fitness"]
     assert summary["stages"][-1]["validated"]
