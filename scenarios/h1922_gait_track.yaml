@@ -6,8 +6,8 @@
 # motor noise per generation, each stage's final choice on 10 fresh draws, and the speed
 # floor raised to 1.0 m/s over the last 5 s.
 #   track30     ExpTrack at weight 3 (about 40 % of the objective)
-#   track30_w8  ExpTrack at weight 8 (about two thirds): the first stage moved mostly the
-#               physiological terms
+#   track30_w8  ExpTrack at weight 8 (about two thirds), added when the first stage,
+#               planned for 200 generations, progressed slowly; stopped at 56
 # The study reports ExpTrack alone as the upper bound of its framework (r 0.77, RMSE/SD
 # 1.36). This gait is a blend, so it is not a purely predictive result:
 # results/h1922_gait_track/README.md compares it with the predictive one.

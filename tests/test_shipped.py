@@ -37,7 +37,7 @@ TRACK = ROOT / "results" / "h1922_gait_track"  # `gaitopt run scenarios/h1922_ga
 
 @pytest.mark.parametrize("folder", [ROBUST, TRACK], ids=["robust", "track"])
 def test_robust_gaits_walk_30_s_without_noise(capsys, folder):
-    """Issue 12's first bar, on the default model, three times its 10 s training stage."""
+    """Issue 12's first bar, on the default model, beyond the 10 s of the study's protocol."""
     assert main(["simulate", str(ROOT / "scenarios" / "h1922.yaml"), "--params",
                  str(folder / "best.par"), "--duration", "30", "--json", "--quiet"]) == 0
     s = json.loads(capsys.readouterr().out.strip().splitlines()[-1])
