@@ -259,6 +259,16 @@ def test_exptrack_cost_is_finite_and_ranks_worlds():
         good, config=cfg).variables.values() if v.scored]))
 
 
+def test_exptrack_r_weight_adds_one_minus_overall_r():
+    worse = synthetic_walk()
+    worse.qpos[0, :, DOFS.index("knee_angle_r")] *= 0.5
+    ev = evaluate(worse, config=EvaluationConfig())
+    base = exptrack_cost(worse, config=EvaluationConfig())[0]
+    cost = exptrack_cost(worse, config=EvaluationConfig(exptrack_r_weight=2.0))[0]
+    assert ev.overall_r < 0.99  # the shape term is not zero for this walk
+    assert cost == pytest.approx(base + 2.0 * (1.0 - ev.overall_r))
+
+
 # --- configuration -------------------------------------------------------------------------
 
 def test_config_from_mapping_round_trip():

@@ -94,6 +94,9 @@ class EvaluationConfig:
         as "on" in the comparison with on/off EMG timing [-].
       exptrack_penalty: ExpTrack cost of a world without enough gait cycles, plus one per
         missing cycle (see `exptrack_cost`).
+      exptrack_r_weight: weight of ``1 - overall r`` added to ExpTrack's mean RMSE/SD. 0,
+        the default, is the study's ExpTrack (RMSE/SD alone); above 0 ExpTrack also
+        tracks the curves' shapes, the measure the overall r scores.
     """
 
     threshold_bw: float = setting(0.02, **_FRACTION)
@@ -111,6 +114,7 @@ class EvaluationConfig:
         parse=_names(tuple(CATEGORIES), "categories", "category"))
     emg_onoff_threshold: float = setting(0.25, **_FRACTION)
     exptrack_penalty: float = setting(20.0, gt=0)
+    exptrack_r_weight: float = setting(0.0, lo=0)
 
     @property
     def needed_cycles(self) -> int:

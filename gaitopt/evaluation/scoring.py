@@ -315,10 +315,12 @@ def exptrack_cost(traj: Trajectory, *, config: EvaluationConfig) -> np.ndarray:
     """ExpTrack objective: mean RMSE/SD over the scored variables, per world.
 
     The scored variables are those of ``config.scored_categories`` that are not excluded
-    and have a reference with a positive SD. A world whose reference leg(s) have fewer
-    than ``config.needed_cycles`` complete cycles costs ``exptrack_penalty`` plus the
-    number of missing cycles; a world whose metrics are not finite costs
-    ``exptrack_penalty``. The result is never NaN.
+    and have a reference with a positive SD. With ``config.exptrack_r_weight`` w > 0 the
+    cost is ``RMSE/SD + w (1 - r)``, r being the overall r of `evaluate` (per-variable
+    Pearson r, averaged per category, then over the categories). A world whose reference
+    leg(s) have fewer than ``config.needed_cycles`` complete cycles costs
+    ``exptrack_penalty`` plus the number of missing cycles; a world whose metrics are not
+    finite costs ``exptrack_penalty``. The result is never NaN.
 
     Args:
       traj: K worlds.
@@ -333,6 +335,7 @@ def exptrack_cost(traj: Trajectory, *, config: EvaluationConfig) -> np.ndarray:
            and v in refs and refs[v].sd.mean() > 0]
     ref_mean = np.stack([refs[VARIABLES[i]].mean for i in idx], axis=-1)
     ref_sd = np.stack([refs[VARIABLES[i]].sd for i in idx], axis=-1)
+    cat = np.array([CATEGORY_OF[VARIABLES[i]] for i in idx])
     sides = config.side_list
     strikes = {s: _strikes(traj, s, config) for s in sides}
     values = {s: extract_variables(traj, side=s)[:, :, idx] for s in sides}
@@ -344,6 +347,11 @@ def exptrack_cost(traj: Trajectory, *, config: EvaluationConfig) -> np.ndarray:
             continue
         cyc = np.concatenate([normalise_cycles(traj.time, values[s][k],
                                                _used(strikes[s][k], config)) for s in sides])
-        e = rmse_sd(cyc.mean(axis=0).T, ref_mean.T, ref_sd.T).mean()
+        mean = cyc.mean(axis=0).T
+        e = rmse_sd(mean, ref_mean.T, ref_sd.T).mean()
+        if config.exptrack_r_weight > 0:
+            r = pearson_r(mean, ref_mean.T)
+            overall = np.mean([r[cat == c].mean() for c in np.unique(cat)])
+            e += config.exptrack_r_weight * (1.0 - overall)
         cost[k] = e if np.isfinite(e) else config.exptrack_penalty
     return cost
