@@ -101,6 +101,8 @@ def _parser() -> argparse.ArgumentParser:
     sp.add_argument("--out", help="folder for robustness.json and robustness.png (survival "
                     "curves of the draws)")
     sp.add_argument("--seed", type=int, default=1_000_003, help="noise seed of the draws")
+    sp.add_argument("--checks", default="long,half_timestep,motor_noise,param_noise",
+                    help="the checks to run, comma-separated (default: all four)")
     sp.add_argument("--set", action="append", metavar="KEY=VALUE", help="override a scenario key")
 
     sp = add("run", cmd_run, "Optimise a scenario with CMA-ES (seeds in lockstep).")

@@ -171,8 +171,12 @@ ROBUSTNESS_JSON, ROBUSTNESS_PNG = "robustness.json", "robustness.png"
 
 def cmd_robustness(args: argparse.Namespace) -> int:
     from gaitopt.problem import build_problem
-    from gaitopt.robustness import standard_checks
+    from gaitopt.robustness import CHECKS, standard_checks
     from gaitopt.scenario import load_scenario
+    checks = tuple(c.strip() for c in args.checks.split(",") if c.strip())
+    if not checks or any(c not in CHECKS for c in checks):
+        raise GaitoptError(f"gaitopt robustness: --checks: expected some of {','.join(CHECKS)}"
+                           f" (comma-separated), got '{args.checks}'")
     for key in ("long", "noisy", "perturbed", "level"):
         v = getattr(args, key)
         if not (np.isfinite(v) and (v > 0 or key == "level" and v == 0)):
@@ -192,15 +196,19 @@ def cmd_robustness(args: argparse.Namespace) -> int:
     theta, _ = _theta(problem, args.params)
     res = standard_checks(problem, theta, long=args.long, noisy=args.noisy,
                           perturbed=args.perturbed, draws=args.draws, level=args.level,
-                          seed=args.seed)
+                          seed=args.seed, checks=checks)
     pct = f"{100 * args.level:g} %"
     lines = []
     for key, what in (("long", "long run, no noise"),
                       ("half_timestep", "the same at half the timestep")):
+        if key not in res:
+            continue
         r = res[key]
         lines.append(f"{what} ({1e3 * r.timestep:g} ms): {'walked' if r.walked[0] else 'fell at'}"
                      f" {r.end_time[0]:.2f} of {r.duration:g} s at {r.speed[0]:.2f} m/s")
     for key, what in (("motor_noise", "motor noise"), ("param_noise", "parameter noise")):
+        if key not in res:
+            continue
         r = res[key]
         lines.append(f"{what} {pct}: {int(r.walked.sum())} of {len(r.walked)} draws walked "
                      f"{r.duration:g} s (median end {np.median(r.end_time):.2f} s, seed {r.seed})")

@@ -18,10 +18,11 @@ import numpy as np
 from gaitopt.noise import NoiseSpec
 from gaitopt.problem import Problem
 
-__all__ = ["CHECK_SEED", "RobustnessResult", "check", "engine_timestep", "standard_checks",
-           "survival"]
+__all__ = ["CHECKS", "CHECK_SEED", "RobustnessResult", "check", "engine_timestep",
+           "standard_checks", "survival"]
 
 CHECK_SEED = 1_000_003  # noise seed of the check: unlike any optimisation's default (0)
+CHECKS = ("long", "half_timestep", "motor_noise", "param_noise")  # of `standard_checks`
 
 
 @dataclasses.dataclass(frozen=True)
@@ -100,15 +101,22 @@ def check(problem: Problem, theta: np.ndarray, *, duration: float, draws: int = 
 
 def standard_checks(problem: Problem, theta: np.ndarray, *, long: float = 30.0,
                     noisy: float = 20.0, perturbed: float = 10.0, draws: int = 20,
-                    level: float = 0.01, seed: int = CHECK_SEED) -> dict[str, RobustnessResult]:
-    """The checks of a robust gait (issue 12): a long run without noise, ``draws``
-    draws of motor noise at ``level`` for ``noisy`` seconds, ``draws`` draws of a
-    relative parameter perturbation at ``level`` for ``perturbed`` seconds, and the long
-    run again at half the engine's timestep."""
-    return {"long": check(problem, theta, duration=long, seed=seed),
-            "half_timestep": check(problem, theta, duration=long, seed=seed,
-                                   timestep=engine_timestep(problem) / 2),
-            "motor_noise": check(problem, theta, duration=noisy, draws=draws,
-                                 motor_noise=level, seed=seed),
-            "param_noise": check(problem, theta, duration=perturbed, draws=draws,
-                                 param_noise=level, seed=seed)}
+                    level: float = 0.01, seed: int = CHECK_SEED,
+                    checks: tuple[str, ...] = CHECKS) -> dict[str, RobustnessResult]:
+    """The checks of a robust gait (issue 12), those named in ``checks`` (`CHECKS`, in
+    that order): a long run without noise, the long run again at half the engine's
+    timestep, ``draws`` draws of motor noise at ``level`` for ``noisy`` seconds and
+    ``draws`` draws of a relative parameter perturbation at ``level`` for ``perturbed``
+    seconds."""
+    unknown = sorted(set(checks) - set(CHECKS))
+    if unknown:
+        raise ValueError(f"unknown check(s) {', '.join(unknown)}; expected some of "
+                         f"{', '.join(CHECKS)}")
+    run = {"long": lambda: check(problem, theta, duration=long, seed=seed),
+           "half_timestep": lambda: check(problem, theta, duration=long, seed=seed,
+                                          timestep=engine_timestep(problem) / 2),
+           "motor_noise": lambda: check(problem, theta, duration=noisy, draws=draws,
+                                        motor_noise=level, seed=seed),
+           "param_noise": lambda: check(problem, theta, duration=perturbed, draws=draws,
+                                        param_noise=level, seed=seed)}
+    return {k: run[k]() for k in CHECKS if k in checks}

@@ -296,3 +296,23 @@ def test_robustness_writes_its_record_and_survival_figure(tmp_path, capsys):
     assert main(args) == 2  # a second check never overwrites the first
     assert "holds a robustness check (robustness.json, robustness.png)" in capsys.readouterr().err
     assert (out / "robustness.json").read_bytes() == before
+
+
+def test_robustness_runs_only_the_named_checks(tmp_path, capsys):
+    import json
+
+    from gaitopt.cli import main
+    from tests.shared import SCENARIO, SHIPPED
+    args = ["robustness", str(SCENARIO), "--params", str(SHIPPED / "best.par"), "--long", "1",
+            "--noisy", "1", "--draws", "2", "--json"]
+    out = tmp_path / "check"
+    assert main([*args, "--checks", "motor_noise,long", "--out", str(out)]) == 0
+    printed = json.loads(capsys.readouterr().out.splitlines()[-1])
+    assert set(printed) == {"long", "motor_noise"} and printed["motor_noise"]["draws"] == 2
+    assert set(json.loads((out / "robustness.json").read_text())) == {
+        "scenario", "params", "overrides", "long", "motor_noise"}
+    assert (out / "robustness.png").is_file()
+    assert main([*args, "--checks", "long,param_nosie"]) == 2
+    assert capsys.readouterr().err.strip() == (
+        "gaitopt: gaitopt robustness: --checks: expected some of long,half_timestep,"
+        "motor_noise,param_noise (comma-separated), got 'long,param_nosie'")

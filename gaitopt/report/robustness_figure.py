@@ -15,16 +15,21 @@ LABELS = {"motor_noise": "motor noise", "param_noise": "parameter noise"}
 
 def survival_figure(checks: dict[str, RobustnessResult], path: Path, title: str) -> Path:
     """Survival curves of the noisy checks of `gaitopt.robustness.standard_checks`, the falls
-    (if any) of the long noise-free runs at both timesteps marked; written to ``path`` (PNG)."""
+    (if any) of the long noise-free runs at both timesteps marked; written to ``path`` (PNG).
+    Checks that were not run are left out."""
     fig = Figure(figsize=(6.4, 3.8), layout="constrained")
     ax = fig.add_subplot()
     for key, what in LABELS.items():
+        if key not in checks:
+            continue
         r = checks[key]
         t, frac = survival(r)
         pct = 100 * max(r.motor_noise, r.param_noise)
         ax.step(t, frac, where="post", label=f"{what} {pct:g} %: {int(r.walked.sum())} of "
                 f"{len(r.walked)} walk {r.duration:g} s")
     for key, ls in (("long", "--"), ("half_timestep", ":")):
+        if key not in checks:
+            continue
         r = checks[key]
         what = f"no noise, {1e3 * r.timestep:g} ms"
         if not r.walked[0]:
