@@ -250,10 +250,21 @@ def _refuse_on_resume(args: argparse.Namespace) -> None:
 def cmd_run(args: argparse.Namespace) -> int:
     from gaitopt.methods import RunOptions, result_method, scenario_method
     log = (lambda m: None) if args.quiet else err
+    if args.stages_from and not args.resume:
+        raise GaitoptError("--stages-from: only with --resume RUN (a staged run to extend)")
     if args.resume:
         _refuse_on_resume(args)
         method = result_method(Path(args.resume))
-        summary = method.resume(Path(args.resume), log=log, generations=args.generations)
+        if args.stages_from:
+            from gaitopt.stages import extend_stages
+            if method.name != "reflex":
+                raise GaitoptError(f"--stages-from: a {method.name} run has no stages")
+            if args.generations is not None:
+                raise GaitoptError("--stages-from: the scenario sets the new stages' "
+                                   "generations; give no --generations")
+            summary = extend_stages(Path(args.resume), Path(args.stages_from), log=log)
+        else:
+            summary = method.resume(Path(args.resume), log=log, generations=args.generations)
     else:
         if not args.scenario:
             raise GaitoptError("gaitopt run: give a SCENARIO or --resume DIR")

@@ -155,10 +155,13 @@ class RunFolder:
         """The resolved scenario, the source scenario's path, the overrides and versions."""
         self.write_scenario(mapping)
         if source is not None:
-            write_text(self / self.SOURCE, relative_path(Path(source).resolve(), self.path) + "\n")
+            self.write_source(source)
         stored = stored_overrides(overrides, source or self.scenario_file)
         write_text(self / self.OVERRIDES, "".join(o + "\n" for o in stored))
         write_text(self / self.VERSIONS, json.dumps(versions(), indent=2) + "\n")
+
+    def write_source(self, source: Path) -> None:
+        write_text(self / self.SOURCE, relative_path(Path(source).resolve(), self.path) + "\n")
 
     def write_scenario(self, mapping: dict) -> None:
         """scenario.yaml, its file paths relative to this folder."""

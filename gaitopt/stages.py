@@ -33,7 +33,8 @@ import yaml
 
 from gaitopt.errors import Interrupted, ResumeError, ScenarioError, did_you_mean
 
-__all__ = ["STAGES_FILE", "Stage", "parse_stages", "run_stages", "resume_stages"]
+__all__ = ["STAGES_FILE", "Stage", "extend_stages", "parse_stages", "run_stages",
+           "resume_stages"]
 
 STAGES_FILE = "stages.json"
 _NAME = re.compile(r"[a-z0-9_]+")
@@ -125,15 +126,50 @@ def _stage_scenarios(mapping: dict, source: Path, stages: tuple[Stage, ...]) -> 
 def run_stages(scenario, *, overrides: list[str], out_dir: Path,  # noqa: ANN001 (Scenario)
                log: Callable[[str], None] = print) -> dict:
     """Run a staged scenario into the new folder ``out_dir``; returns the final summary."""
-    from gaitopt.files import write_text
     from gaitopt.runfolder import RunFolder
     _stage_scenarios(scenario.mapping, scenario.path, scenario.stages)  # fail before running
     RunFolder.open_new(out_dir).write_header(scenario.mapping, overrides, source=scenario.path)
-    write_text(out_dir / STAGES_FILE, json.dumps({
-        "version": 1, "fingerprint": fingerprint(scenario.mapping["stages"]),
-        "stages": [_folder(out_dir, i, s).name for i, s in enumerate(scenario.stages)]},
-        indent=2) + "\n")
+    _write_record(out_dir, scenario.mapping["stages"], scenario.stages)
     return _continue(out_dir, scenario.mapping, scenario.path, scenario.stages, log)
+
+
+def _write_record(folder: Path, stages_mapping: object, stages: tuple[Stage, ...]) -> None:
+    from gaitopt.files import write_text
+    write_text(folder / STAGES_FILE, json.dumps({
+        "version": 1, "fingerprint": fingerprint(stages_mapping),
+        "stages": [_folder(folder, i, s).name for i, s in enumerate(stages)]}, indent=2) + "\n")
+
+
+def extend_stages(folder: Path, path: Path, *, log: Callable[[str], None] = print) -> dict:
+    """Append to the staged run in ``folder`` the stages that the scenario ``path`` lists
+    after the run's own, then resume it. Everything else in the scenario, the run's stages
+    included, must be as the run has it, so the finished stages stay what they were."""
+    from gaitopt.runfolder import RunFolder
+    from gaitopt.scenario import load_scenario
+    rf = RunFolder(folder)
+    if not (folder / STAGES_FILE).is_file():
+        raise ResumeError(f"{folder}: not a staged run (no {STAGES_FILE}); --stages-from "
+                          "adds stages to a staged run")
+    ours, theirs = rf.read_scenario(), load_scenario(path).mapping  # paths absolute in both
+    for key in sorted((set(ours) | set(theirs)) - {"stages"}):
+        if ours.get(key) != theirs.get(key):
+            raise ResumeError(f"{path}: {key}: differs from the run's {rf.scenario_file}; "
+                              "--stages-from may only add stages")
+    old, new = ours["stages"], theirs.get("stages") or []
+    if new[:len(old)] != old:
+        i = next(i for i in range(len(old)) if i >= len(new) or new[i] != old[i])
+        raise ResumeError(f"{path}: stages[{i}]: differs from the run's stage "
+                          f"'{old[i]['name']}'; --stages-from may only add stages after the "
+                          f"run's {len(old)}")
+    if len(new) == len(old):
+        raise ResumeError(f"{path}: lists no stage after the run's {len(old)}; nothing to add")
+    stages = parse_stages(new, where=f"{path}: stages")
+    _stage_scenarios(theirs, path, stages)  # every new stage validates before anything moves
+    rf.write_scenario(theirs)
+    rf.write_source(path)
+    _write_record(folder, rf.read_scenario()["stages"], stages)
+    log(f"{folder}: added stage(s) {', '.join(s.name for s in stages[len(old):])} from {path}")
+    return resume_stages(folder, log=log)
 
 
 def resume_stages(folder: Path, *, log: Callable[[str], None] = print) -> dict:

@@ -136,3 +136,54 @@ def test_a_validated_stage_is_labelled_and_its_reproduce_names_its_scenario(tmp_
                cwd=tmp_path)
     assert sim.returncode == 0, sim.stderr
     assert json.loads(sim.stdout.splitlines()[-1])["draws"]["objective"] == s["fitness"]
+
+
+def test_stages_from_appends_stages_to_a_finished_run(tmp_path, capsys):
+    one = STAGED[:STAGED.index("  - {name: second")]
+    (tmp_path / "one.yaml").write_text(one)
+    (tmp_path / "two.yaml").write_text(STAGED)
+    assert main(["run", str(tmp_path / "one.yaml"), "--out", str(tmp_path / "a"),
+                 "--quiet"]) == 0
+    first = (tmp_path / "a" / "01_first" / "best.par").read_bytes()
+    # the two-stage scenario run at once, for comparison
+    assert main(["run", str(tmp_path / "two.yaml"), "--out", str(tmp_path / "b"),
+                 "--quiet", "--json"]) == 0
+    whole = json.loads(capsys.readouterr().out.splitlines()[-1])
+    assert main(["run", "--resume", str(tmp_path / "a"), "--stages-from",
+                 str(tmp_path / "two.yaml"), "--json"]) == 0
+    out, err = capsys.readouterr()
+    extended = json.loads(out.splitlines()[-1])
+    assert "added stage(s) second from" in err and "[stage 1/2 first] done before" in err
+    assert (tmp_path / "a" / "01_first" / "best.par").read_bytes() == first  # untouched
+    assert extended["fitness"] == whole["fitness"] and extended["stages"] == whole["stages"]
+    record = json.loads((tmp_path / "a" / "stages.json").read_text())
+    assert record["stages"] == ["01_first", "02_second"]
+    assert (tmp_path / "a" / "source.txt").read_text().strip().endswith("two.yaml")
+    # a plain resume now continues the extended list
+    assert main(["run", "--resume", str(tmp_path / "a"), "--quiet"]) == 0
+
+
+THIRD = "  - {name: third, generations: 1}\n"
+
+
+@pytest.mark.parametrize(("edit", "message"), [
+    (lambda t: t.replace("sigma: 0.03", "sigma: 0.04") + THIRD,
+     "optimizer: differs from the run's {run}/scenario.yaml; --stages-from may only add stages"),
+    (lambda t: t.replace("generations: 2}", "generations: 5}") + THIRD,
+     "stages[0]: differs from the run's stage 'first'; --stages-from may only add stages after "
+     "the run's 2"),
+    (lambda t: t, "lists no stage after the run's 2; nothing to add"),
+])
+def test_stages_from_refuses_anything_but_new_stages(tmp_path, capsys, edit, message):
+    (tmp_path / "two.yaml").write_text(STAGED.replace("simulation: {duration: 0.5}",
+                                                      "simulation: {duration: 0.1}"))
+    assert main(["run", str(tmp_path / "two.yaml"), "--out", str(tmp_path / "a"),
+                 "--quiet"]) == 0
+    (tmp_path / "more.yaml").write_text(edit((tmp_path / "two.yaml").read_text()))
+    before = (tmp_path / "a" / "scenario.yaml").read_bytes()
+    capsys.readouterr()
+    assert main(["run", "--resume", str(tmp_path / "a"), "--stages-from",
+                 str(tmp_path / "more.yaml")]) == 2
+    err = capsys.readouterr().err.strip()
+    assert err == f"gaitopt: {tmp_path / 'more.yaml'}: " + message.format(run=tmp_path / "a")
+    assert (tmp_path / "a" / "scenario.yaml").read_bytes() == before
