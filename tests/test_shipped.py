@@ -33,19 +33,22 @@ def test_shipped_gait_reproduces_the_optimisers_fitness(capsys):
 
 ROBUST = ROOT / "results" / "h1922_gait_robust"  # `gaitopt run scenarios/h1922_gait_robust.yaml`
 TRACK = ROOT / "results" / "h1922_gait_track"  # `gaitopt run scenarios/h1922_gait_track.yaml`
+TRACK_R = ROOT / "results" / "h1922_gait_track_r"  # `... scenarios/h1922_gait_track_r.yaml`
+GAITS = [(ROBUST, "h1922.yaml"), (TRACK, "h1922.yaml"),
+         (TRACK_R, "h1922_gait_track_r.yaml")]  # the scenario that has the gait's controller
 
 
-@pytest.mark.parametrize("folder", [ROBUST, TRACK], ids=["robust", "track"])
-def test_robust_gaits_walk_30_s_without_noise(capsys, folder):
+@pytest.mark.parametrize(("folder", "scenario"), GAITS, ids=["robust", "track", "track_r"])
+def test_robust_gaits_walk_30_s_without_noise(capsys, folder, scenario):
     """Issue 12's first bar, on the default model, beyond the 10 s of the study's protocol."""
-    assert main(["simulate", str(ROOT / "scenarios" / "h1922.yaml"), "--params",
+    assert main(["simulate", str(ROOT / "scenarios" / scenario), "--params",
                  str(folder / "best.par"), "--duration", "30", "--json", "--quiet"]) == 0
     s = json.loads(capsys.readouterr().out.strip().splitlines()[-1])
     assert not s["fell"] and s["simulated_time"] == pytest.approx(30.0)
     assert s["speed"] >= 0.75 and s["skipped_parameters"] == []
 
 
-@pytest.mark.parametrize("folder", [ROBUST, TRACK], ids=["robust", "track"])
+@pytest.mark.parametrize("folder", [g for g, _ in GAITS], ids=["robust", "track", "track_r"])
 def test_robust_gaits_reproduce_their_validated_fitness(capsys, folder):
     summary = json.loads((folder / "summary.json").read_text())
     sets = [a for kv in summary["reproduce"] for a in ("--set", kv)]
