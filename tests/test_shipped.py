@@ -36,9 +36,10 @@ TRACK = ROOT / "results" / "h1922_gait_track"  # `gaitopt run scenarios/h1922_ga
 TRACK_R = ROOT / "results" / "h1922_gait_track_r"  # `... scenarios/h1922_gait_track_r.yaml`
 GAITS = [(ROBUST, "h1922.yaml"), (TRACK, "h1922.yaml"),
          (TRACK_R, "h1922_gait_track_r.yaml")]  # the scenario that has the gait's controller
+IDS = ["robust", "track", "track_r"]
 
 
-@pytest.mark.parametrize(("folder", "scenario"), GAITS, ids=["robust", "track", "track_r"])
+@pytest.mark.parametrize(("folder", "scenario"), GAITS, ids=IDS)
 def test_robust_gaits_walk_30_s_without_noise(capsys, folder, scenario):
     """Issue 12's first bar, on the default model, beyond the 10 s of the study's protocol."""
     assert main(["simulate", str(ROOT / "scenarios" / scenario), "--params",
@@ -48,7 +49,7 @@ def test_robust_gaits_walk_30_s_without_noise(capsys, folder, scenario):
     assert s["speed"] >= 0.75 and s["skipped_parameters"] == []
 
 
-@pytest.mark.parametrize("folder", [g for g, _ in GAITS], ids=["robust", "track", "track_r"])
+@pytest.mark.parametrize("folder", [g for g, _ in GAITS], ids=IDS)
 def test_robust_gaits_reproduce_their_validated_fitness(capsys, folder):
     summary = json.loads((folder / "summary.json").read_text())
     sets = [a for kv in summary["reproduce"] for a in ("--set", kv)]

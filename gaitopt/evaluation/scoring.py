@@ -336,6 +336,7 @@ def exptrack_cost(traj: Trajectory, *, config: EvaluationConfig) -> np.ndarray:
     ref_mean = np.stack([refs[VARIABLES[i]].mean for i in idx], axis=-1)
     ref_sd = np.stack([refs[VARIABLES[i]].sd for i in idx], axis=-1)
     cat = np.array([CATEGORY_OF[VARIABLES[i]] for i in idx])
+    groups = [cat == c for c in np.unique(cat)]  # the r term's categories, as masks
     sides = config.side_list
     strikes = {s: _strikes(traj, s, config) for s in sides}
     values = {s: extract_variables(traj, side=s)[:, :, idx] for s in sides}
@@ -351,7 +352,7 @@ def exptrack_cost(traj: Trajectory, *, config: EvaluationConfig) -> np.ndarray:
         e = rmse_sd(mean, ref_mean.T, ref_sd.T).mean()
         if config.exptrack_r_weight > 0:
             r = pearson_r(mean, ref_mean.T)
-            overall = np.mean([r[cat == c].mean() for c in np.unique(cat)])
+            overall = np.mean([r[g].mean() for g in groups])
             e += config.exptrack_r_weight * (1.0 - overall)
         cost[k] = e if np.isfinite(e) else config.exptrack_penalty
     return cost
