@@ -115,7 +115,8 @@ def _parser() -> argparse.ArgumentParser:
     sp.add_argument("--out", help="results folder (default results/<scenario>/<date.time>)")
     sp.add_argument("--resume", metavar="DIR", help="continue a run folder from its checkpoint")
     sp.add_argument("--stages-from", metavar="SCENARIO", help="with --resume of a staged run: "
-                    "add the stages this scenario lists after the run's own, then continue")
+                    "add the stages this scenario lists after the run's own, then continue "
+                    "(with --out NEW: in a copy of the run, leaving it as it is)")
     sp.add_argument("--set", action="append", metavar="KEY=VALUE", help="override a scenario key")
     sp.add_argument("--executor", choices=["local", "dask"], default="local",
                     help="dask: seed groups as tasks on a Dask cluster")

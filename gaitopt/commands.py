@@ -236,7 +236,8 @@ def _refuse_on_resume(args: argparse.Namespace) -> None:
     """--resume continues a run as it was: only --generations may change (docs/reliability.md)."""
     given = [flag for flag, v in (("SCENARIO", args.scenario), ("--set", args.set),
                                   ("--seeds", args.seeds), ("--init", args.init),
-                                  ("--out", args.out), ("--executor dask",
+                                  ("--out", args.out and not args.stages_from),
+                                  ("--executor dask",
                                                         args.executor == "dask"),
                                   ("--scheduler", args.scheduler), ("--security",
                                                                     args.security))
@@ -262,7 +263,8 @@ def cmd_run(args: argparse.Namespace) -> int:
             if args.generations is not None:
                 raise GaitoptError("--stages-from: the scenario sets the new stages' "
                                    "generations; give no --generations")
-            summary = extend_stages(Path(args.resume), Path(args.stages_from), log=log)
+            summary = extend_stages(Path(args.resume), Path(args.stages_from), log=log,
+                                    into=Path(args.out) if args.out else None)
         else:
             summary = method.resume(Path(args.resume), log=log, generations=args.generations)
     else:

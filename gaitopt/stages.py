@@ -140,12 +140,17 @@ def _write_record(folder: Path, stages_mapping: object, stages: tuple[Stage, ...
         "stages": [_folder(folder, i, s).name for i, s in enumerate(stages)]}, indent=2) + "\n")
 
 
-def extend_stages(folder: Path, path: Path, *, log: Callable[[str], None] = print) -> dict:
+def extend_stages(folder: Path, path: Path, *, into: Path | None = None,
+                  log: Callable[[str], None] = print) -> dict:
     """Append to the staged run in ``folder`` the stages that the scenario ``path`` lists
     after the run's own, then resume it. Everything else in the scenario, the run's stages
-    included, must be as the run has it, so the finished stages stay what they were."""
+    included, must be as the run has it, so the finished stages stay what they were.
+    With ``into`` (a new folder), a copy of the run is extended and ``folder`` is left as
+    it is: a branch, to try a stage without giving up the run."""
     from gaitopt.runfolder import RunFolder
     from gaitopt.scenario import load_scenario
+    if into is not None and into.exists():
+        raise ResumeError(f"{into}: already exists; give a new folder to copy the run into")
     rf = RunFolder(folder)
     if not (folder / STAGES_FILE).is_file():
         raise ResumeError(f"{folder}: not a staged run (no {STAGES_FILE}); --stages-from "
@@ -165,11 +170,28 @@ def extend_stages(folder: Path, path: Path, *, log: Callable[[str], None] = prin
         raise ResumeError(f"{path}: lists no stage after the run's {len(old)}; nothing to add")
     stages = parse_stages(new, where=f"{path}: stages")
     _stage_scenarios(theirs, path, stages)  # every new stage validates before anything moves
+    if into is not None:
+        _branch(folder, into, stages[:len(old)])
+        rf, folder = RunFolder(into), into
     rf.write_scenario(theirs)
     rf.write_source(path)
     _write_record(folder, rf.read_scenario()["stages"], stages)
     log(f"{folder}: added stage(s) {', '.join(s.name for s in stages[len(old):])} from {path}")
     return resume_stages(folder, log=log)
+
+
+def _branch(folder: Path, into: Path, stages: tuple[Stage, ...]) -> None:
+    """Copy the staged run ``folder`` to ``into`` (links copied as links, never followed),
+    its stages' scenario.yaml rewritten so that their paths hold from the new place."""
+    import shutil
+
+    from gaitopt.runfolder import RunFolder
+    shutil.copytree(folder, into, symlinks=True)
+    for i, st in enumerate(stages):
+        old, new = RunFolder(_folder(folder, i, st)), RunFolder(_folder(into, i, st))
+        if old.scenario_file.is_file():
+            new.write_scenario(old.read_scenario())
+            new.write_source(old.source())
 
 
 def resume_stages(folder: Path, *, log: Callable[[str], None] = print) -> dict:

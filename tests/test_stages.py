@@ -163,6 +163,38 @@ def test_stages_from_appends_stages_to_a_finished_run(tmp_path, capsys):
     assert main(["run", "--resume", str(tmp_path / "a"), "--quiet"]) == 0
 
 
+def test_stages_from_with_out_extends_a_copy_and_leaves_the_run(tmp_path, capsys):
+    one = STAGED[:STAGED.index("  - {name: second")]
+    (tmp_path / "one.yaml").write_text(one)
+    (tmp_path / "two.yaml").write_text(STAGED)
+    a, branch = tmp_path / "a", tmp_path / "deeper" / "branch"  # not at the run's depth
+    assert main(["run", str(tmp_path / "one.yaml"), "--out", str(a), "--quiet"]) == 0
+    before = {p.relative_to(a): p.read_bytes() for p in a.rglob("*") if p.is_file()}
+    assert main(["run", str(tmp_path / "two.yaml"), "--out", str(tmp_path / "b"),
+                 "--quiet", "--json"]) == 0
+    whole = json.loads(capsys.readouterr().out.splitlines()[-1])
+    assert main(["run", "--resume", str(a), "--stages-from", str(tmp_path / "two.yaml"),
+                 "--out", str(branch), "--json"]) == 0
+    out, err = capsys.readouterr()
+    extended = json.loads(out.splitlines()[-1])
+    assert f"{branch}: added stage(s) second from" in err
+    assert extended["fitness"] == whole["fitness"] and extended["out_dir"] == str(branch)
+    assert {p.relative_to(a): p.read_bytes() for p in a.rglob("*") if p.is_file()} == before
+    # the copied stage's paths hold from the new place: it resumes as a finished stage
+    saved = yaml.safe_load((branch / "01_first" / "scenario.yaml").read_text())
+    assert (branch / "01_first" / saved["optimizer"]["init_file"]).resolve() == (
+        SHIPPED / "best.par").resolve()
+    assert main(["run", "--resume", str(branch), "--quiet"]) == 0
+    # a folder that exists is refused before anything is copied
+    assert main(["run", "--resume", str(a), "--stages-from", str(tmp_path / "two.yaml"),
+                 "--out", str(tmp_path / "b")]) == 2
+    assert capsys.readouterr().err.strip() == (
+        f"gaitopt: {tmp_path / 'b'}: already exists; give a new folder to copy the run into")
+    assert main(["run", "--resume", str(a), "--out", str(tmp_path / "c")]) == 2
+    assert "--out cannot change a run being resumed" in capsys.readouterr().err
+    assert not (tmp_path / "c").exists()
+
+
 THIRD = "  - {name: third, generations: 1}\n"
 
 
