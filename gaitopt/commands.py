@@ -233,15 +233,13 @@ def _write_robustness(out: Path, args: argparse.Namespace, res: dict, summary: d
 
 # ---------------------------------------------------------------- run
 def _refuse_on_resume(args: argparse.Namespace) -> None:
-    """--resume continues a run as it was: only --generations may change (docs/reliability.md)."""
-    given = [flag for flag, v in (("SCENARIO", args.scenario), ("--set", args.set),
-                                  ("--seeds", args.seeds), ("--init", args.init),
-                                  ("--out", args.out and not args.stages_from),
-                                  ("--executor dask",
-                                                        args.executor == "dask"),
-                                  ("--scheduler", args.scheduler), ("--security",
-                                                                    args.security))
-             if v]
+    """--resume continues a run as it was: only --generations may change, and --out names a
+    copy to extend with --stages-from (docs/reliability.md)."""
+    flags = (("SCENARIO", args.scenario), ("--set", args.set), ("--seeds", args.seeds),
+             ("--init", args.init), ("--out", args.out and not args.stages_from),
+             ("--executor dask", args.executor == "dask"), ("--scheduler", args.scheduler),
+             ("--security", args.security))
+    given = [flag for flag, v in flags if v]
     if given:
         raise GaitoptError(f"gaitopt run --resume {args.resume}: {', '.join(given)} cannot "
                            "change a run being resumed (its scenario.yaml and checkpoint fix "
