@@ -169,7 +169,10 @@ def test_stages_from_with_out_extends_a_copy_and_leaves_the_run(tmp_path, capsys
     (tmp_path / "two.yaml").write_text(STAGED)
     a, branch = tmp_path / "a", tmp_path / "deeper" / "branch"  # not at the run's depth
     assert main(["run", str(tmp_path / "one.yaml"), "--out", str(a), "--quiet"]) == 0
-    before = {p.relative_to(a): p.read_bytes() for p in a.rglob("*") if p.is_file()}
+    def files(d):
+        return {p.relative_to(d): p.read_bytes() for p in d.rglob("*") if p.is_file()}
+
+    before = files(a)
     assert main(["run", str(tmp_path / "two.yaml"), "--out", str(tmp_path / "b"),
                  "--quiet", "--json"]) == 0
     whole = json.loads(capsys.readouterr().out.splitlines()[-1])
@@ -179,7 +182,7 @@ def test_stages_from_with_out_extends_a_copy_and_leaves_the_run(tmp_path, capsys
     extended = json.loads(out.splitlines()[-1])
     assert f"{branch}: added stage(s) second from" in err
     assert extended["fitness"] == whole["fitness"] and extended["out_dir"] == str(branch)
-    assert {p.relative_to(a): p.read_bytes() for p in a.rglob("*") if p.is_file()} == before
+    assert files(a) == before
     # the copied stage's paths hold from the new place: it resumes as a finished stage
     saved = yaml.safe_load((branch / "01_first" / "scenario.yaml").read_text())
     assert (branch / "01_first" / saved["optimizer"]["init_file"]).resolve() == (
