@@ -34,7 +34,7 @@ from gaitopt.noise import AGGREGATES, NoiseSpec
 from gaitopt.trajectory import Trajectory
 
 __all__ = ["ObjectiveConfig", "CRITERIA", "criteria", "fitness", "fitness_channels", "Fitness",
-           "metabolic_power",
+           "knee_limit_moment", "metabolic_power",
            "cost_of_transport", "muscle_activity", "head_stability", "foot_ground_impact",
            "default_normalisation"]
 
@@ -95,6 +95,9 @@ class ObjectiveConfig:
     speed_window: float = setting(0.0, lo=0, what="a number >= 0 (seconds; 0: the whole walk)")
     ankle_limit: float = 60.0  # deg, |ankle_angle| beyond this is penalised
     ankle_penalty: float = 0.1  # x time-mean of the squared excess [deg^2] (SCONE DofKnee1)
+    # KneeExt: x time-mean of the knee limit moment's magnitude [Nm], mean of both knees
+    # (SCONE DofKnee1's knee term, Veerkamp 2021's knee-ligament use; 0 in the study)
+    knee_penalty: float = setting(0.0, lo=0, what="a number >= 0")
     failure_fitness: float = 1000.0  # a diverged simulation
     min_distance: float = 1.0  # m
     slow_twitch_ratio: float = 0.5
@@ -121,6 +124,18 @@ class ObjectiveConfig:
             raise ScenarioError(f"{where}.noise.validate: fresh draws need noise (motor, "
                                 "motor_base or initial > 0)")
         return out
+
+
+def knee_limit_moment(traj: Trajectory) -> np.ndarray:
+    """(K,) time-mean over the walk of |knee limit moment| [Nm], averaged over both knees.
+
+    The model's knee has no passive moment but its range limits, so `passive_moment` on the
+    knee DOFs is the limit moment (in stance, the extension limit's).
+    """
+    k = [traj.dof_names.index(f"knee_angle_{s}") for s in "rl"]
+    w = _alive_dt(traj)
+    tau = np.abs(traj.passive_moment[:, :, k]).mean(-1)
+    return (tau * w).sum(1) / np.maximum(w.sum(1), 1e-9)
 
 
 def _alive_dt(traj: Trajectory) -> np.ndarray:
@@ -237,7 +252,8 @@ def fitness_channels(config: ObjectiveConfig) -> tuple[str, ...] | None:
     names = [c for c, w in config.weights.items() if w > 0]
     if any(c not in _CHANNELS for c in names):
         return None
-    return tuple(dict.fromkeys(["qpos", "com_pos"] + [x for c in names for x in _CHANNELS[c]]))
+    own = ["qpos", "com_pos"] + (["passive_moment"] if config.knee_penalty > 0 else [])
+    return tuple(dict.fromkeys(own + [x for c in names for x in _CHANNELS[c]]))
 
 
 def _no_exptrack(traj: Trajectory) -> np.ndarray:
@@ -292,6 +308,8 @@ def fitness(model: Model, traj: Trajectory, *, config: ObjectiveConfig, duration
     w = _alive_dt(traj)
     terms["ankle"] = config.ankle_penalty * (excess.sum(-1) * w).sum(1) / np.maximum(
         w.sum(1), 1e-9)
+    if config.knee_penalty > 0:
+        terms["knee"] = config.knee_penalty * knee_limit_moment(traj)
     total = sum(terms.values())
     total = np.where(traj.diverged | ~np.isfinite(total), config.failure_fitness, total)
     return Fitness(total=total, terms=terms, raw=raw, speed=speed, distance=dist,

@@ -11,6 +11,7 @@ from gaitopt.objectives import (
     cost_of_transport,
     distance,
     fitness,
+    fitness_channels,
     foot_ground_impact,
     head_stability,
     metabolic_power,
@@ -103,6 +104,23 @@ def test_penalties_and_failed_simulations(model):
     slow = synthetic(model, K=1, speed=0.5)
     fit = fitness(model, slow, config=cfg, duration=1.0)
     assert fit.terms["speed"][0] == pytest.approx(100 * (1 - 0.5 / 0.75))
+
+
+def test_knee_penalty_is_the_mean_limit_moment_while_alive(model):
+    """KneeExt: |knee limit moment| [Nm], averaged over both knees and the walk's samples."""
+    tr = synthetic(model, K=2)
+    kr, kl = (model.dof_names.index(f"knee_angle_{s}") for s in "rl")
+    tr.passive_moment[:, :, kr] = -10.0  # the extension limit pushes toward flexion
+    tr.passive_moment[:, 51:, kl] = 4.0
+    tr.alive[1, 51:] = False  # world 1 stopped before its left knee loaded
+    assert "knee" not in fitness(model, tr, config=ObjectiveConfig(), duration=1.0).terms
+    cfg = ObjectiveConfig(knee_penalty=2.0)
+    fit = fitness(model, tr, config=cfg, duration=1.0)
+    # world 0: (10 + 4 x 50 of 100 weighted samples) / 2; world 1: 10 / 2 while alive
+    np.testing.assert_allclose(fit.terms["knee"], [2.0 * (10 + 4 * 0.5) / 2, 2.0 * 5.0],
+                               rtol=1e-12)
+    assert "passive_moment" in fitness_channels(cfg)
+    assert "passive_moment" not in fitness_channels(ObjectiveConfig())
 
 
 def test_exptrack_is_passed_in(model):
