@@ -6,6 +6,9 @@
 #   knee10   10 s, 2 new draws of 1 % motor noise per generation: quick generations
 #   knee30   30 s, the same noise, the final choice on 10 fresh draws
 #   gaitopt run scenarios/h1922_gait_knee.yaml
+# Tried in session 11 and stopped at generation 122 of knee10: the cost halved the limit
+# moment (1.8 -> 0.9 Nm) by holding the knee at the spring's edge (about 3 deg), not by flexing
+# it; r fell from 0.61 to 0.59 (docs/robustness.md, "A knee cost and the study's ExpTrack").
 include: h1922_gait_track_r.yaml
 objective: {knee_penalty: 3.0}
 optimizer:
