@@ -153,7 +153,7 @@ def test_every_shipped_scenario_and_sweep_config_loads():
                       "h1922_gait_robust": 4, "h1922_gait_placement": 4, "h1922_gait_track": 2,
                       "h1922_gait_track_terms": 1, "h1922_gait_track_r": 1,
                       "h1922_gait_knee": 2, "h1922_gait_exptrack": 3,
-                      "h1922_gait_exptrack_robust": 5,
+                      "h1922_gait_exptrack_robust": 7,
                       "h1922_rigid": 0, "h1922_robust": 2, "h1922_robust_compliant": 2,
                       "h1922_robust_reseed": 2, "h1922_robust_long": 1,
                       "h1922_robust_long_calm": 2, "h1922_robust_steady": 2,
