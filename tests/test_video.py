@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import dataclasses
+import shutil
 import subprocess
 import sys
 
@@ -129,7 +130,9 @@ def test_rendered_muscles_turn_red_when_active():
 
 def test_sweep_stills_stack_best_over_exptrack(tmp_path):
     sweep = ROOT / "results" / "sweep_subset" / "runs"
-    runs = [load_run(sweep / n) for n in ("HeadStab1", "ExpTrack1")]
+    # copies: loading a run may refresh its evaluation.json, never in the repository
+    runs = [load_run(shutil.copytree(sweep / n, tmp_path / "runs" / n))
+            for n in ("HeadStab1", "ExpTrack1")]
     path, why = stacked_filmstrips([("best", runs[0]), ("ExpTrack", runs[1])],
                                    tmp_path / "stills.png")
     assert why == "" and path == tmp_path / "stills.png"
