@@ -307,3 +307,17 @@ def test_a_cached_evaluation_is_used_only_for_the_same_rules(tmp_path):
                   {**cache, "config": {**cache["config"], "min_swing_s": 0.0}}):
         (run / "evaluation.json").write_text(json.dumps(stale))
         assert RunFolder(run).evaluation(config)["overall"]["r"] == fresh["overall"]["r"]
+
+
+def test_shipped_sweep_caches_are_current():
+    """A stale shipped evaluation.json would be rewritten by the first report that loads it."""
+    from gaitopt.evaluation import EvaluationConfig
+    from gaitopt.runfolder import RunFolder
+    runs = sorted((Path(__file__).resolve().parents[1] / "results" / "sweep_subset" /
+                   "runs").iterdir())
+    assert len(runs) == 12
+    for run in runs:
+        folder = RunFolder(run)
+        config = EvaluationConfig.from_mapping(folder.read_scenario().get("evaluation"),
+                                               where=run.name)
+        assert folder.cached_evaluation(config) is not None, run.name
