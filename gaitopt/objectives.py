@@ -133,15 +133,19 @@ def knee_limit_moment(traj: Trajectory) -> np.ndarray:
     knee DOFs is the limit moment (in stance, the extension limit's).
     """
     k = [traj.dof_names.index(f"knee_angle_{s}") for s in "rl"]
-    w = _alive_dt(traj)
-    tau = np.abs(traj.passive_moment[:, :, k]).mean(-1)
-    return (tau * w).sum(1) / np.maximum(w.sum(1), 1e-9)
+    return _time_mean(traj, np.abs(traj.passive_moment[:, :, k]).mean(-1))
 
 
 def _alive_dt(traj: Trajectory) -> np.ndarray:
     """(K x T) integration weights: dt for alive samples, 0 after a world stopped."""
     dt = np.diff(traj.time, prepend=traj.time[0])
     return dt[None, :] * traj.alive
+
+
+def _time_mean(traj: Trajectory, x: np.ndarray) -> np.ndarray:
+    """(K,) time-mean of the (K x T) samples x over each world's walk."""
+    w = _alive_dt(traj)
+    return (x * w).sum(1) / np.maximum(w.sum(1), 1e-9)
 
 
 def distance(traj: Trajectory, *, min_distance: float = 1.0) -> np.ndarray:
@@ -305,9 +309,7 @@ def fitness(model: Model, traj: Trajectory, *, config: ObjectiveConfig, duration
     terms["speed"] = config.speed_penalty * np.maximum(0.0, 1.0 - judged / config.min_speed)
     ankle = np.degrees(np.stack([traj.dof("ankle_angle_r"), traj.dof("ankle_angle_l")], -1))
     excess = np.maximum(np.abs(ankle) - config.ankle_limit, 0.0) ** 2
-    w = _alive_dt(traj)
-    terms["ankle"] = config.ankle_penalty * (excess.sum(-1) * w).sum(1) / np.maximum(
-        w.sum(1), 1e-9)
+    terms["ankle"] = config.ankle_penalty * _time_mean(traj, excess.sum(-1))
     if config.knee_penalty > 0:
         terms["knee"] = config.knee_penalty * knee_limit_moment(traj)
     total = sum(terms.values())

@@ -311,13 +311,10 @@ def test_a_cached_evaluation_is_used_only_for_the_same_rules(tmp_path):
 
 def test_shipped_sweep_caches_are_current():
     """A stale shipped evaluation.json would be rewritten by the first report that loads it."""
-    from gaitopt.evaluation import EvaluationConfig
+    from gaitopt.report.results import _config  # the settings `load_run` checks it against
     from gaitopt.runfolder import RunFolder
     runs = sorted((Path(__file__).resolve().parents[1] / "results" / "sweep_subset" /
                    "runs").iterdir())
     assert len(runs) == 12
     for run in runs:
-        folder = RunFolder(run)
-        config = EvaluationConfig.from_mapping(folder.read_scenario().get("evaluation"),
-                                               where=run.name)
-        assert folder.cached_evaluation(config) is not None, run.name
+        assert RunFolder(run).cached_evaluation(_config(run, None)) is not None, run.name
