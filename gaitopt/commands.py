@@ -123,6 +123,11 @@ def cmd_simulate(args: argparse.Namespace) -> int:
     scn = load_scenario(args.scenario, _scenario_overrides(args, []))
     problem = build_problem(scn)
     theta, skipped = _theta(problem, args.params)
+    if args.params:
+        from gaitopt.fingerprint import platform_note
+        note = platform_note(Path(args.params).resolve().parent)
+        if note:
+            err(note)
     traj = problem.simulate(theta[None], duration=args.duration)
     fit = problem.fitness(traj)
     s = simulation_summary(traj, fit)

@@ -16,9 +16,10 @@ import enum
 import numpy as np
 
 from gaitopt.controller_kernels import (
+    body_angles,
     gait_transition_kernel,
+    leg_load,
     reflex_terms,
-    rotation_terms,
     sum_into_targets,
 )
 from gaitopt.controller_spec import ControllerSpec, ReflexSpec
@@ -41,8 +42,6 @@ class GaitState(enum.IntEnum):
 
 UNKNOWN = -1
 _ALWAYS = -1  # leg index of terms active in every state (trunk)
-# facts frame (y up, z right) from MuJoCo's (z up, y left): v_f = C^T v_mj
-_C = np.array([[1.0, 0, 0], [0, 0, -1.0], [0, 1.0, 0]])
 BODIES = ("torso", "femur_r", "femur_l")
 
 
@@ -79,14 +78,15 @@ def body_euler(quat: np.ndarray, angvel: np.ndarray) -> tuple[np.ndarray, np.nda
     frame: returns (K x B x 3) angles (c, a, b) about (x, y, z), and the angular
     velocity in the y-up frame (K x B x 3).
     """
-    K, B = quat.shape[:2]
-    r10, r20, r00, r12, r11 = rf = np.empty((5, K, B))
-    rotation_terms(np.ascontiguousarray(quat, float).reshape(K, B * 4),
-                   np.arange(0, 4 * B, 4), rf)
-    b = np.arcsin(np.clip(r10, -1.0, 1.0))  # numpy's arcsin/arctan2: see controller_kernels
-    a = np.arctan2(-r20, r00)
-    c = np.arctan2(-r12, r11)
-    return np.stack([c, a, b], -1), angvel @ _C
+    ori, omega = np.empty(quat.shape[:2] + (3,)), np.empty(quat.shape[:2] + (3,))
+    body_angles(np.ascontiguousarray(quat, float), np.ascontiguousarray(angvel, float),
+                ori, omega)
+    return ori, omega
+
+
+def to_facts(v: np.ndarray) -> np.ndarray:
+    """MuJoCo's z-up (x, y, z) as the facts' y-up (x, z, -y), exactly (no matmul)."""
+    return np.stack([v[..., 0], v[..., 2], -v[..., 1]], -1)
 
 
 @dataclasses.dataclass(frozen=True)
@@ -254,8 +254,6 @@ class ReflexController:
         self.buf = np.zeros((self.depth, K, table.nsignal))
         self.n = 0
         self.state = np.full((K, 2), UNKNOWN, np.int8)
-        self.route = np.zeros((len(table.target), model.nmuscle + 3))
-        self.route[np.arange(len(table.target)), table.target] = 1.0
         self.always = table.leg < 0
         self.leg = np.where(self.always, 0, table.leg)
         s, adr = model.sensor, np.arange(model.mj.nsensordata)
@@ -286,14 +284,15 @@ class ReflexController:
         if self._com:  # otherwise those signals stay 0: no term reads them
             com = sd[:, s["com_pos"]]
             rel = np.stack([com - sd[:, s["calcn_l_pos"]], com - sd[:, s["calcn_r_pos"]]], 1)
-            parts["com_vel"] = sd[:, s["com_vel"]] @ _C
-            parts["com_rel"] = (rel @ _C).reshape(K, 6)
+            parts["com_vel"] = to_facts(sd[:, s["com_vel"]])
+            parts["com_rel"] = to_facts(rel).reshape(K, 6)
         for k, x in parts.items():
             row[:, self._rows[k]] = x
 
     def _update_state(self, obs: Observation) -> None:
         m, s, sd = self.model, self.model.sensor, obs.sensordata
-        load = np.linalg.norm(obs.grf, axis=2) / m.body_weight
+        load = np.empty(obs.grf.shape[:2])
+        leg_load(np.ascontiguousarray(obs.grf, float), float(m.body_weight), load)
         pelvis_x = sd[:, s["pelvis_pos"]][:, 0]
         sag = np.stack([sd[:, s["calcn_r_pos"]][:, 0], sd[:, s["calcn_l_pos"]][:, 0]], 1)
         sag = (sag - pelvis_x[:, None]) / m.leg_length
@@ -308,11 +307,8 @@ class ReflexController:
         y = np.empty(self.gain.shape)
         reflex_terms(self.buf, self.n, self.state, t.source, t.delay, t.mirror, t.sign,
                      t.clamp, t.mask, self.leg, self.always, self.gain, self.off, y)
-        if len(y) == 1:
-            out = y @ self.route  # gemv: its own order, in which the shipped results were made
-        else:
-            out = np.empty((len(y), self.route.shape[1]))
-            sum_into_targets(y, t.target, out)
+        out = np.empty((len(y), self.model.nmuscle + 3))
+        sum_into_targets(y, t.target, out)
         nm = self.model.nmuscle
         return np.clip(out[:, :nm], 0.01, 1.0), np.clip(out[:, nm:], -1000.0, 1000.0)
 

@@ -1,18 +1,23 @@
 """Compiled (numba, nogil) loops of the reflex controller, over K worlds.
 
-Each kernel does exactly the arithmetic of the numpy expressions it replaced, in
-the same order, so the numbers are bit-identical (checked against the numpy
-forms in tests/test_controller.py). The transcendental functions stay in numpy:
-numpy's SIMD arcsin/arctan2 differ from libm's in the last bit, and the shipped
-gait is chaotic, so one ulp would change every later number.
+Everything that feeds a world's dynamics is computed here, per world, in a fixed
+order: no BLAS call (whose kernel, and so whose order of additions, depends on the
+CPU and on K) and no numpy SIMD loop (whose transcendental functions round
+differently per CPU, and between an array's vector body and its tail). The
+transcendental functions are libm's scalar ones, as MuJoCo's. So a world's numbers
+depend neither on the other worlds of its batch nor on the CPU's vector units
+(docs/reliability.md, "What reproduces"); the shipped gaits are chaotic, and one ulp
+would change every later number.
 """
 
 from __future__ import annotations
 
+import math
+
 import numba
 import numpy as np
 
-__all__ = ["rotation_terms", "gait_transition_kernel", "reflex_terms", "sum_into_targets"]
+__all__ = ["body_angles", "leg_load", "gait_transition_kernel", "reflex_terms", "sum_into_targets"]
 
 _JIT = {"nogil": True, "cache": True, "error_model": "numpy"}
 
@@ -21,22 +26,38 @@ _EARLY, _LATE, _LIFTOFF, _SWING, _LANDING = 0, 1, 2, 3, 4
 
 
 @numba.njit(**_JIT)
-def rotation_terms(sd: np.ndarray, quat_adr: np.ndarray, out: np.ndarray) -> None:
-    """Rotation-matrix entries that SCONE's y-z-x Euler angles need, in the y-up frame.
+def body_angles(quat: np.ndarray, angvel: np.ndarray, ori: np.ndarray,
+                omega: np.ndarray) -> None:
+    """SCONE's y-z-x Euler angles and the angular velocity of B bodies, in the y-up frame.
 
-    sd (K x nsensordata) holds the (w, x, y, z) quaternion of body b at quat_adr[b];
-    out (5 x K x B) gets Rf[1,0], Rf[2,0], Rf[0,0], Rf[1,2], Rf[1,1] of
+    quat (K x B x 4) MuJoCo world quaternions (w, x, y, z), angvel (K x B x 3); ori gets
+    the angles (c, a, b) about (x, y, z) of R = Ry(a) Rz(b) Rx(c), omega the angular
+    velocity (x, z, -y) of MuJoCo's (x, y, z). The rotation-matrix entries are those of
     Rf = C^T R C (C maps MuJoCo's z-up frame to the facts' y-up frame).
     """
-    for k in range(sd.shape[0]):
-        for b in range(quat_adr.shape[0]):
-            j = quat_adr[b]
-            w, x, y, z = sd[k, j], sd[k, j + 1], sd[k, j + 2], sd[k, j + 3]
-            out[0, k, b] = 2 * (x * z - y * w)  # Rf10 = R20
-            out[1, k, b] = -(2 * (x * y + z * w))  # Rf20 = -R10
-            out[2, k, b] = 1 - 2 * (y * y + z * z)  # Rf00 = R00
-            out[3, k, b] = -(2 * (y * z + x * w))  # Rf12 = -R21
-            out[4, k, b] = 1 - 2 * (x * x + y * y)  # Rf11 = R22
+    for k in range(quat.shape[0]):
+        for b in range(quat.shape[1]):
+            w, x, y, z = quat[k, b, 0], quat[k, b, 1], quat[k, b, 2], quat[k, b, 3]
+            r10 = 2 * (x * z - y * w)  # Rf10 = R20
+            r20 = -(2 * (x * y + z * w))  # Rf20 = -R10
+            r00 = 1 - 2 * (y * y + z * z)  # Rf00 = R00
+            r12 = -(2 * (y * z + x * w))  # Rf12 = -R21
+            r11 = 1 - 2 * (x * x + y * y)  # Rf11 = R22
+            ori[k, b, 0] = math.atan2(-r12, r11)
+            ori[k, b, 1] = math.atan2(-r20, r00)
+            ori[k, b, 2] = math.asin(min(max(r10, -1.0), 1.0))
+            omega[k, b, 0] = angvel[k, b, 0]
+            omega[k, b, 1] = angvel[k, b, 2]
+            omega[k, b, 2] = -angvel[k, b, 1]
+
+
+@numba.njit(**_JIT)
+def leg_load(grf: np.ndarray, body_weight: float, out: np.ndarray) -> None:
+    """|GRF| of each leg in body weights: grf (K x 2 x 3) -> out (K x 2)."""
+    for k in range(grf.shape[0]):
+        for leg in range(2):
+            x, y, z = grf[k, leg, 0], grf[k, leg, 1], grf[k, leg, 2]
+            out[k, leg] = math.sqrt(x * x + y * y + z * z) / body_weight
 
 
 @numba.njit(**_JIT)
@@ -100,12 +121,8 @@ def reflex_terms(buf: np.ndarray, n: int, state: np.ndarray, source: np.ndarray,
 
 @numba.njit(**_JIT)
 def sum_into_targets(y: np.ndarray, target: np.ndarray, out: np.ndarray) -> None:
-    """out (K x targets) = the terms y (K x terms) summed into their targets, in term order.
-
-    This is the order of numpy's `y @ route` for K >= 2 (OpenBLAS gemm; checked in
-    tests/test_controller.py), without BLAS's threads spinning beside the engine. For
-    K = 1 numpy calls gemv, which adds in another order: the caller keeps numpy there.
-    """
+    """out (K x targets) = the terms y (K x terms) summed into their targets, in term order,
+    whatever K (a BLAS `y @ route` adds in the order of the kernel it picks)."""
     for k in range(y.shape[0]):
         for j in range(out.shape[1]):
             out[k, j] = 0.0

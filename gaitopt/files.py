@@ -10,13 +10,13 @@ from __future__ import annotations
 
 import copy
 import os
-import platform
 from collections.abc import Callable
-from importlib import metadata
 from pathlib import Path
 from typing import TYPE_CHECKING
 
 import yaml
+
+from gaitopt.fingerprint import fingerprint
 
 if TYPE_CHECKING:
     from gaitopt.trajectory import Trajectory
@@ -64,14 +64,9 @@ def clean_temporaries(folder: Path) -> list[Path]:
     return left
 
 
-def versions() -> dict[str, str]:
-    out = {"python": platform.python_version()}
-    for pkg in ("gaitopt", "mujoco", "cma", "numpy"):
-        try:
-            out[pkg] = metadata.version(pkg)
-        except metadata.PackageNotFoundError:
-            out[pkg] = "unknown"
-    return out
+def versions() -> dict[str, object]:
+    """versions.json: the package versions and the platform (gaitopt.fingerprint)."""
+    return fingerprint()
 
 
 # ------------------------------------------------------------------ stored paths

@@ -9,6 +9,7 @@ limit springs). Nothing here runs per step.
 from __future__ import annotations
 
 import dataclasses
+import math
 import re
 from importlib import resources
 from pathlib import Path
@@ -158,13 +159,13 @@ def load_model(source: str | Path | dict = "h1922") -> Model:
         lopt = (lr[:, 1] - lr[:, 0]) / (rng[:, 1] - rng[:, 0])
         lslack = lr[:, 0] - rng[:, 0] * lopt
         pennation = m.actuator_user[muscle_ids, 1] if m.nuser_actuator >= 2 else 0 * lopt
-        fmax = m.actuator_gainprm[muscle_ids, 2] / np.cos(pennation)
+        # libm's cos per element, as everywhere that feeds the dynamics (controller_kernels)
+        fmax = m.actuator_gainprm[muscle_ids, 2] / np.array([math.cos(p) for p in pennation])
     d = mujoco.MjData(m)
     mujoco.mj_kinematics(m, d)
     femur, tibia = (mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_BODY, b) for b in ("femur_r",
                                                                                   "tibia_r"))
-    leg = (np.linalg.norm(d.xipos[foot[0]] - d.xipos[tibia])
-           + np.linalg.norm(d.xipos[tibia] - d.xipos[femur]))
+    leg = _length(d.xipos[foot[0]] - d.xipos[tibia]) + _length(d.xipos[tibia] - d.xipos[femur])
     return Model(mj=m, source=src, dof_names=dof_names,
                  muscle_names=tuple(act_names[i] for i in muscle_ids), muscle_ids=muscle_ids,
                  lumbar_ids=lumbar_ids, lumbar_dofs=m.jnt_dofadr[m.actuator_trnid[lumbar_ids, 0]],
@@ -277,6 +278,11 @@ def muscle_shape(model: Model) -> dict[str, np.ndarray]:
     """Per-muscle curve parameters lmin, lmax, vmax, fpmax, fvmax (22,)."""
     g = model.mj.actuator_gainprm[model.muscle_ids]
     return {"lmin": g[:, 4], "lmax": g[:, 5], "vmax": g[:, 6], "fpmax": g[:, 7], "fvmax": g[:, 8]}
+
+
+def _length(v: np.ndarray) -> float:
+    """|v| of a 3-vector in a fixed order (np.linalg.norm calls BLAS's ddot)."""
+    return math.sqrt(float(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]))
 
 
 def fibre_force_length(model: Model, L: np.ndarray) -> np.ndarray:

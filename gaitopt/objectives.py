@@ -25,6 +25,7 @@ import math
 from collections.abc import Callable
 from importlib import resources
 
+import numba
 import numpy as np
 
 from gaitopt.config import build, setting, split_at, values
@@ -177,6 +178,20 @@ def final_speed(traj: Trajectory, window: float) -> np.ndarray:
     return (x[k, last] - x[k, first]) / np.maximum(span, 1e-9)
 
 
+@numba.vectorize(["float64(float64, float64)"], cache=True)
+def _slow_twitch_recruitment(u: float, r: float) -> float:
+    """Uchida's slow-twitch share of the recruited fibres at excitation u (libm's sin and
+    cos per element: numpy's SIMD forms round per CPU, see controller_kernels)."""
+    s, c = r * math.sin(0.5 * math.pi * u), (1.0 - r) * (1.0 - math.cos(0.5 * math.pi * u))
+    return s / max(s + c, 1e-12)
+
+
+@numba.vectorize(["float64(float64, float64)"], cache=True)
+def _pow(x: float, y: float) -> float:
+    """x ** y by libm's pow per element (numpy's SIMD power rounds per CPU)."""
+    return x ** y
+
+
 def metabolic_power(model: Model, u: np.ndarray, a: np.ndarray, L: np.ndarray, V: np.ndarray,
                     *, slow_twitch_ratio: float = 0.5) -> np.ndarray:
     """Umberger/Uchida 2016 metabolic power of each muscle [W] (... x 22).
@@ -187,13 +202,12 @@ def metabolic_power(model: Model, u: np.ndarray, a: np.ndarray, L: np.ndarray, V
     S, r = 1.5, slow_twitch_ratio
     mass = model.fmax / SPECIFIC_TENSION * MUSCLE_DENSITY * model.lopt
     A = np.where(u > a, u, 0.5 * (u + a))
-    s, c = np.sin(0.5 * math.pi * u), 1.0 - np.cos(0.5 * math.pi * u)
-    rr = r * s / np.maximum(r * s + (1.0 - r) * c, 1e-12)
+    rr = _slow_twitch_recruitment(u, r)
     vmax = 10.0
     alpha_s, alpha_f = 100.0 / (vmax / 2.5), 153.0 / vmax
     fl = fibre_force_length(model, L)  # MuJoCo's curve, or Millard's (compliant)
     long = L > 1.0
-    am = S * A ** 0.6 * (128.0 * (1.0 - rr) + 25.0)
+    am = S * _pow(A, 0.6) * (128.0 * (1.0 - rr) + 25.0)
     am = np.where(long, am * (0.4 + 0.6 * fl), am)
     short = S * A ** 2 * (np.minimum(-alpha_s * V, 100.0) * rr - alpha_f * V * (1.0 - rr))
     lengthen = S * A * 4.0 * alpha_s * V

@@ -25,18 +25,42 @@ from pathlib import Path
 import cma
 import numpy as np
 from cma.logger import CMADataLogger
+from threadpoolctl import ThreadpoolController
 
 from gaitopt import checkpoint as ckpt
 from gaitopt.config import build, check, setting, split_at
 from gaitopt.errors import ScenarioError, on_interrupt
 
-__all__ = ["OptimizerConfig", "StopReason", "GenerationLog", "LockstepCMA", "Cost"]
+__all__ = ["OptimizerConfig", "RacingConfig", "StopReason", "GenerationLog", "LockstepCMA",
+           "Cost", "verdict", "seed_diagnostics"]
 
 # cost(X (K x P)) -> (cost (K,), failed (K,) bool, extras dict of (K,) arrays)
 Cost = Callable[[np.ndarray], tuple[np.ndarray, np.ndarray, dict[str, np.ndarray]]]
 
 
 MAX_SEEDS = 100_000
+CONVERGED_STD = 2e-3  # median std/|mean| of a converged seed (SCONE's H1922 .par: 1.3e-3)
+STALL = 100  # generations without a new best that make a seed at its limit 'stalled'
+
+
+@dataclasses.dataclass(frozen=True)
+class RacingConfig:
+    """`optimizer.racing`: successive halving of the seeds. At each generation of `at`,
+    the running seeds are ranked and the best `keep` fraction (at least `min_seeds`)
+    run on; the others stop as 'raced'. rank 'best': best fitness so far; 'recent': the
+    mean of each generation's best over the last `window` generations."""
+
+    at: tuple[int, ...] = setting(lo=1, shape="a non-empty list of generations")
+    keep: float = setting(0.5, gt=0, lt=1, what="between 0 and 1")
+    rank: str = setting("best", choices=("best", "recent"), what="'best' or 'recent'")
+    window: int = setting(10, lo=1)
+    min_seeds: int = setting(1, lo=1)
+
+    def __post_init__(self) -> None:
+        check(self, "optimizer.racing", name_types=True)
+        if list(self.at) != sorted(set(self.at)):
+            raise ScenarioError(f"optimizer.racing.at: expected increasing generations, got "
+                                f"{list(self.at)}")
 
 
 @dataclasses.dataclass(frozen=True)
@@ -57,6 +81,7 @@ class OptimizerConfig:
     # stop when relative improvement per generation is below
     min_progress: float = setting(1e-5, lo=0, what=">= 0")
     checkpoint_every: int = setting(10, lo=1)  # generations
+    racing: RacingConfig | None = None  # successive halving of the seeds (None: off)
 
     def __post_init__(self) -> None:
         check(self, "optimizer", name_types=True)
@@ -80,6 +105,7 @@ class StopReason(enum.Enum):
     MAX_GENERATIONS = "max_generations"
     NO_PROGRESS = "no_progress"
     CMA = "cma"  # one of pycma's own termination criteria (tolfun, tolx, ...)
+    RACED = "raced"  # ranked out by optimizer.racing
 
 
 @dataclasses.dataclass(frozen=True)
@@ -94,6 +120,47 @@ class GenerationLog:
     sigma: float
     evaluations: int
     failed: int  # failed simulations in this generation
+    # convergence diagnostics (-1: not recorded, in checkpoints of gaitopt < 0.2)
+    axis_ratio: float = -1.0  # the covariance's longest / shortest axis (sqrt of its cond.)
+    std_ratio: float = -1.0  # median over parameters of std / |mean|
+    fell: float = -1.0  # fraction of the candidates that fell
+    since_best: int = -1  # generations since best_so_far last improved
+
+
+def seed_diagnostics(opt: LockstepCMA, s: int) -> dict[str, object]:
+    """Seed s of `opt` for summary.json: best, stop reason, verdict, generations,
+    evaluations and the last generation's convergence diagnostics."""
+    h = opt.history[s]
+    last = h[-1] if h else None
+    out: dict[str, object] = {"best": opt.best_f[s], "stop": opt.stop_reason[s].value,
+                              "verdict": verdict(opt.stop_reason[s], last),
+                              "generations": len(h), "evaluations": len(h) * opt.lam}
+    if last is not None:
+        out.update(sigma=last.sigma, axis_ratio=last.axis_ratio, std_ratio=last.std_ratio,
+                   fell=last.fell, since_best=last.since_best)
+    return out
+
+
+def verdict(reason: StopReason, last: GenerationLog | None) -> str:
+    """A seed's one word (docs/optimiser.md, "Verdicts"): 'converged' (pycma's own
+    criteria stopped it, or its median std/|mean| is at most CONVERGED_STD), 'stalled'
+    (the progress rule stopped it, or it reached its generation limit STALL or more
+    generations after its last new best), 'budget' (the limit stopped it while it still
+    improved), 'raced' (ranked out), 'running'.
+
+    >>> log = GenerationLog(1, 50, 2.0, 3.0, 2.0, 0.1, 850, 0, 1.5, 0.01, 0.2, 3)
+    >>> verdict(StopReason.MAX_GENERATIONS, log), verdict(StopReason.NO_PROGRESS, log)
+    ('budget', 'stalled')
+    """
+    if reason is StopReason.RACED:
+        return "raced"
+    if reason is StopReason.CMA or (last is not None and 0 <= last.std_ratio <= CONVERGED_STD):
+        return "converged"
+    if reason is StopReason.NO_PROGRESS:
+        return "stalled"
+    if reason is StopReason.MAX_GENERATIONS:
+        return "stalled" if last is not None and last.since_best >= STALL else "budget"
+    return "running"
 
 
 class _Randn:
@@ -106,13 +173,26 @@ class _Randn:
         return self.rng.standard_normal(shape)
 
 
+# pycma's linear algebra runs on one BLAS thread: OpenBLAS splits a product by its thread
+# count, which changes the last bits of the candidates (and a Dask worker has one thread).
+_BLAS = ThreadpoolController()
+
+
 @contextlib.contextmanager
 def _interrupts_held() -> Iterator[None]:
     """Ctrl-C and SIGTERM (where Python handles them) wait until the block is done, so
-    that pycma's ask and tell are never left half done; a no-op outside the main thread."""
-    if threading.current_thread() is not threading.main_thread():
-        yield
-        return
+    that pycma's ask and tell are never left half done (a no-op outside the main thread);
+    BLAS runs on one thread inside."""
+    with _BLAS.limit(limits=1, user_api="blas"):
+        if threading.current_thread() is not threading.main_thread():
+            yield
+            return
+        with _signals_held():
+            yield
+
+
+@contextlib.contextmanager
+def _signals_held() -> Iterator[None]:
     held: list[int] = []
     old = {n: h for n in (signal.SIGINT, signal.SIGTERM)
            if callable(h := signal.getsignal(n))}
@@ -155,7 +235,8 @@ class LockstepCMA:
                     "verb_log": 0, "verb_disp": 0}
             if bounded:
                 opts["bounds"] = [_bounds(lower), _bounds(upper)]
-            self.es[s] = cma.CMAEvolutionStrategy(mean, config.sigma, opts)
+            with _BLAS.limit(limits=1, user_api="blas"):
+                self.es[s] = cma.CMAEvolutionStrategy(mean, config.sigma, opts)
         self.generation = 0
         self.history: dict[int, list[GenerationLog]] = {s: [] for s in self.seeds}
         self.best_x = {s: np.array(mean, float) for s in self.seeds}
@@ -209,7 +290,25 @@ class LockstepCMA:
             logs = [self._tell_seed(s, slice(i * self.lam, (i + 1) * self.lam), cost,
                                     np.asarray(failed), extras) for i, s in enumerate(run)]
             self.asked = {}
+            self._race()
         return logs
+
+    def _race(self) -> None:
+        """optimizer.racing: at its generations, the worst running seeds stop (ties by seed)."""
+        r = self.config.racing
+        if r is None or self.generation not in r.at:
+            return
+        running = self.running
+        n = max(r.min_seeds, math.ceil(r.keep * len(running)))
+        for s in sorted(running, key=lambda s: (self.race_score(s), s))[n:]:
+            self.stop_reason[s] = StopReason.RACED
+
+    def race_score(self, s: int) -> float:
+        """Seed s's rank value under optimizer.racing.rank (lower is better)."""
+        r, h = self.config.racing, self.history[s]
+        if r is None or r.rank == "best":
+            return self.best_f[s]
+        return float(np.mean([g.best for g in h[-r.window:]])) if h else math.inf
 
     def _tell_seed(self, s: int, sl: slice, cost: np.ndarray, failed: np.ndarray,
                    extras: dict[str, np.ndarray]) -> GenerationLog:
@@ -221,10 +320,17 @@ class LockstepCMA:
             self.best_extras[s] = {k: v[sl][j].item() for k, v in extras.items()}
         nfail = int(failed[sl].sum())
         self.failed_total += nfail
+        es, h = self.es[s], self.history[s]
+        improved = not h or self.best_f[s] < h[-1].best_so_far
+        D = np.asarray(es.sm.D, float)
+        std_ratio = np.median(es.stds / np.maximum(np.abs(es.mean), 1e-12))
+        fell = np.asarray(extras["fell"][sl], float).mean() if "fell" in extras else -1.0
         log = GenerationLog(seed=s, generation=self.generation, best=float(f[j]),
                             median=float(np.median(f)), best_so_far=self.best_f[s],
-                            sigma=float(self.es[s].sigma),
-                            evaluations=self.generation * self.lam, failed=nfail)
+                            sigma=float(es.sigma), evaluations=self.generation * self.lam,
+                            failed=nfail, axis_ratio=float(D.max() / D.min()),
+                            std_ratio=float(std_ratio), fell=float(fell),
+                            since_best=0 if improved else h[-1].since_best + 1)
         self.history[s].append(log)
         self._check_stop(s)
         return log

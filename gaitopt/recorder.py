@@ -59,20 +59,23 @@ class Recorder:
         """Per channel: rows -> values (rows x ...), arguments (rows, u, state)."""
         s, mi, m = model.sensor, model.muscle_ids, model.mj
         adr = m.actuator_actadr[mi]
-        limit = np.zeros((len(model.limit_ids), m.nv))
-        limit[np.arange(len(model.limit_ids)), model.limit_dofs] = 1.0
-        damping, lim = m.dof_damping.copy(), model.limit_ids
+        damping, lim, lim_dofs = m.dof_damping.copy(), model.limit_ids, model.limit_dofs
+
+        def limit_moment(r):  # noqa: ANN001, ANN202 (a scatter, not a BLAS matmul)
+            out = np.zeros((len(b.qvel[r]), m.nv))
+            np.add.at(out, (slice(None), lim_dofs), b.actuator_force[r][:, lim])
+            return out
 
         def fibre(r):  # noqa: ANN001, ANN202 (compliant muscles: gaitopt.muscle's state)
             from gaitopt.muscle import muscle_signals
             return muscle_signals(model, b.act[r], b.act_dot[r], b.actuator_length[r])
 
         def passive(r, u, st):  # noqa: ANN001, ANN202
-            lim_f, joint_damping = b.actuator_force[r][:, lim] @ limit, -damping * b.qvel[r]
+            lim_f, joint_damping = limit_moment(r), -damping * b.qvel[r]
             return lim_f + b.qfrc_spring[r] + joint_damping
 
         def actuated(r, u, st):  # noqa: ANN001, ANN202
-            lim_f, joint_damping = b.actuator_force[r][:, lim] @ limit, -damping * b.qvel[r]
+            lim_f, joint_damping = limit_moment(r), -damping * b.qvel[r]
             return b.qfrc_actuator[r] - lim_f + b.qfrc_damper[r] - joint_damping
 
         return {

@@ -7,7 +7,7 @@ a stage, a USDEID solve) holds::
     source.txt       the scenario file it came from (relative to this folder)
     overrides.txt    the overrides (paths relative to the folder of the scenario they apply
                      to: source.txt's, or this folder without one)
-    versions.json    python, gaitopt, mujoco, cma, numpy
+    versions.json    the platform: CPU, libc, package versions (gaitopt.fingerprint)
     checkpoint.json  the optimiser's state (data only: gaitopt.checkpoint)
     seeds/NNN/       history.csv and best.par per seed
     run.log          one line per generation

@@ -79,12 +79,11 @@ def world_groups(nworld: int, config: SimConfig) -> list[np.ndarray]:
 
     With `config.overlap`, one contiguous group per thread (nthread 0: every core), so
     the Python part of one group's control step overlaps the physics of the others and
-    both cores stay busy. Each group has at least 2 worlds: numpy sums the reflexes of
-    one world (gemv) in another order than those of several (gemm), and a group of one
-    would change the last bits of its numbers.
+    both cores stay busy. A world's numbers do not depend on its group
+    (gaitopt/controller_kernels.py), so the grouping is free.
     """
     threads = config.nthread or os.cpu_count() or 1
-    n = min(threads, nworld // 2) if config.overlap else 1
+    n = min(threads, nworld) if config.overlap else 1
     return np.array_split(np.arange(nworld), max(n, 1))
 
 
@@ -204,9 +203,8 @@ def _observe(model: Model, bound: BatchViews, t: float,
 
 class _Active:
     """The worlds whose controller still runs: all of them until at most half are
-    alive, then the alive ones, if the controller can `select`. At least two are
-    kept (a dead one joins a lone survivor): numpy sums the reflexes of one world in
-    another order than those of several, and the survivor's numbers must not change.
+    alive, then the alive ones, if the controller can `select` (a lone survivor's
+    numbers are those it has among others: gaitopt/controller_kernels.py).
     Outputs are scattered into (K x ...) arrays, which is what the batch reads.
     """
 
@@ -219,11 +217,9 @@ class _Active:
 
     def update(self, alive: np.ndarray, controller: Controller) -> None:
         rows = np.arange(len(alive)) if self.rows is None else self.rows
-        if not self.can or len(rows) <= 2 or 2 * alive.sum() > len(rows):
+        if not self.can or not alive.any() or 2 * alive.sum() > len(rows):
             return
         keep = np.flatnonzero(alive)
-        if len(keep) < 2:
-            keep = np.union1d(keep, rows[~alive[rows]][:2 - len(keep)])
         controller.select(np.searchsorted(rows, keep))
         self.rows = keep
 

@@ -1,5 +1,7 @@
 """Gait state machine and reflexes: scripted inputs against hand computations."""
 
+import math
+
 import numpy as np
 import pytest
 
@@ -159,13 +161,14 @@ def test_symmetric_parameters_are_shared(model):
     assert set(table2.params.names) == {"S11111.soleus_r.KL", "S11111.soleus_l.KL"}
 
 
-def test_compiled_loops_match_the_numpy_forms_bit_for_bit(model):
-    """The numba kernels against the numpy expressions they replaced (same numbers)."""
+def test_compiled_loops_match_scalar_forms_in_any_layout(model):
+    """The numba kernels against plain scalar Python (libm's trig, sums in term order), and
+    a world's numbers alone equal to its numbers among others: no BLAS, no SIMD rounding."""
     from gaitopt.controller_kernels import reflex_terms, sum_into_targets
     rng = np.random.default_rng(0)
-    # body Euler angles: R from the quaternion, Rf = C^T R C, then numpy's trig
+    # body Euler angles: R from the quaternion, Rf = C^T R C (exact: C permutes), math's trig
     q = rng.standard_normal((50, 3, 4))
-    q /= np.linalg.norm(q, axis=2, keepdims=True)
+    q /= np.sqrt((q * q).sum(axis=2, keepdims=True))
     w, x, y, z = np.moveaxis(q, -1, 0)
     R = np.stack([
         np.stack([1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w)], -1),
@@ -173,11 +176,15 @@ def test_compiled_loops_match_the_numpy_forms_bit_for_bit(model):
         np.stack([2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y)], -1)], -2)
     C = np.array([[1.0, 0, 0], [0, 0, -1.0], [0, 1.0, 0]])
     Rf = C.T @ R @ C
-    expected = np.stack([np.arctan2(-Rf[..., 1, 2], Rf[..., 1, 1]),
-                         np.arctan2(-Rf[..., 2, 0], Rf[..., 0, 0]),
-                         np.arcsin(np.clip(Rf[..., 1, 0], -1, 1))], -1)
-    np.testing.assert_array_equal(body_euler(q, np.zeros((50, 3, 3)))[0], expected)
-    # reflex terms and their sum into targets, against the numpy form and `y @ route`
+    expected = np.array([[[math.atan2(-r[1, 2], r[1, 1]), math.atan2(-r[2, 0], r[0, 0]),
+                           math.asin(min(max(r[1, 0], -1.0), 1.0))] for r in row] for row in Rf])
+    omega = rng.standard_normal((50, 3, 3))
+    ori, om = body_euler(q, omega)
+    np.testing.assert_array_equal(ori, expected)
+    np.testing.assert_array_equal(om, np.stack([omega[..., 0], omega[..., 2], -omega[..., 1]], -1))
+    for k in (0, 7, 49):  # one world alone, as in a batch of 50
+        np.testing.assert_array_equal(body_euler(q[k:k + 1], omega[k:k + 1])[0], ori[k:k + 1])
+    # reflex terms against the numpy form
     from gaitopt.problem import build_problem
     from gaitopt.scenario import load_scenario
     from tests.shared import SCENARIO
@@ -194,13 +201,19 @@ def test_compiled_loops_match_the_numpy_forms_bit_for_bit(model):
     xs = np.where(t.clamp, np.maximum(xs, 0.0), xs)
     yn = gain * xs * (always | (((t.mask >> state[:, leg]) & 1) == 1))
     np.testing.assert_array_equal(yk, yn)
-    route = np.zeros((T, 25))
-    route[np.arange(T), t.target] = 1.0
-    for k in (2, 3, 17, 102):  # numpy's gemm adds in term order for K >= 2
-        y = rng.standard_normal((k, T)) * np.exp(rng.uniform(-20, 20, (k, T)))
-        out = np.empty((k, 25))
-        sum_into_targets(y, t.target, out)
-        np.testing.assert_array_equal(out, y @ route)
+    # the sum into targets: term order, the same for a world alone (K = 1) and among 102
+    y = rng.standard_normal((102, T)) * np.exp(rng.uniform(-20, 20, (102, T)))
+    out = np.empty((102, 25))
+    sum_into_targets(y, t.target, out)
+    ref = np.zeros((102, 25))
+    for k in range(102):
+        for i in range(T):
+            ref[k, t.target[i]] = float(ref[k, t.target[i]]) + float(y[k, i])
+    np.testing.assert_array_equal(out, ref)
+    for k in (0, 1, 101):
+        one = np.empty((1, 25))
+        sum_into_targets(y[k:k + 1], t.target, one)
+        np.testing.assert_array_equal(one[0], out[k])
 
 
 def test_com_placement_reflex_reads_the_other_foot_and_mirrors_sideways(model):

@@ -6,6 +6,8 @@ from pathlib import Path
 import pytest
 
 from gaitopt.cli import main
+from gaitopt.fingerprint import REPRODUCTION, describe_difference
+from tests.reproductions import ROBUST, ROBUST_GAITS, TRACK, TRACK_R, reproduced_fitness
 from tests.shared import ROOT, SHIPPED
 
 
@@ -22,21 +24,9 @@ def test_shipped_gait_walks_the_full_10_s(capsys):
     assert s["skipped_parameters"] == []
 
 
-def test_shipped_gait_reproduces_the_optimisers_fitness(capsys):
-    summary = json.loads((SHIPPED / "summary.json").read_text())
-    s = _simulate(SHIPPED / "scenario.yaml", capsys)
-    # the .par holds every double exactly (17 digits), so the numbers are the optimiser's
-    assert s["fitness"] == summary["fitness"]
-    assert s["distance"] == summary["distance"]
-    assert s["fell"] == summary["fell"]
-
-
-ROBUST = ROOT / "results" / "h1922_gait_robust"  # `gaitopt run scenarios/h1922_gait_robust.yaml`
-TRACK = ROOT / "results" / "h1922_gait_track"  # `gaitopt run scenarios/h1922_gait_track.yaml`
-TRACK_R = ROOT / "results" / "h1922_gait_track_r"  # `... scenarios/h1922_gait_track_r.yaml`
 GAITS = [(ROBUST, "h1922.yaml"), (TRACK, "h1922.yaml"),
          (TRACK_R, "h1922_gait_track_r.yaml")]  # the scenario that has the gait's controller
-IDS = ["robust", "track", "track_r"]
+IDS = list(ROBUST_GAITS)
 
 
 @pytest.mark.parametrize(("folder", "scenario"), GAITS, ids=IDS)
@@ -49,12 +39,35 @@ def test_robust_gaits_walk_30_s_without_noise(capsys, folder, scenario):
     assert s["speed"] >= 0.75 and s["skipped_parameters"] == []
 
 
-@pytest.mark.parametrize("folder", [g for g, _ in GAITS], ids=IDS)
-def test_robust_gaits_reproduce_their_validated_fitness(capsys, folder):
+# Two kinds of reproduction (docs/reliability.md, "What reproduces"):
+# - bit for bit, against reproduction.json, where this platform is the one it was recorded
+#   on (gaitopt.fingerprint: CPU, flags, libc, compiled packages), skipped elsewhere;
+# - within a tolerance, against the optimiser's own record (summary.json), anywhere. A
+#   difference of one ulp grows about 2.7x per simulated second in these chaotic gaits:
+#   from 1e-16, about 2e-12 after 10 s (1.6e-12 measured between an AVX-512 and an AVX2
+#   machine) and 1e-3 after 30 s (3e-5 measured). So 1e-6 for the 10 s gait and 1e-2 for
+#   the 30 s ones, below what any fall costs (100 x the time cut off: a fall in the last
+#   1 % of 30 s adds 1, 12 % of the robust gait's 8.2).
+ALL = [SHIPPED, *ROBUST_GAITS.values()]
+ALL_IDS = ["rigid", *ROBUST_GAITS]
+TOLERANCE = {SHIPPED: 1e-6, ROBUST: 1e-2, TRACK: 1e-2, TRACK_R: 1e-2}
+
+
+def _recorded(folder: Path) -> dict:
+    return json.loads((folder / REPRODUCTION).read_text())
+
+
+@pytest.mark.parametrize("folder", ALL, ids=ALL_IDS)
+def test_shipped_fitness_reproduces_bit_for_bit_on_its_platform(folder):
+    rec = _recorded(folder)
+    diff = describe_difference(rec["platform"])
+    if diff:
+        pytest.skip(f"recorded on another platform: {'; '.join(diff)}")
+    assert reproduced_fitness(folder) == rec["fitness"]
+
+
+@pytest.mark.parametrize("folder", ALL, ids=ALL_IDS)
+def test_shipped_fitness_reproduces_within_tolerance_anywhere(folder):
     summary = json.loads((folder / "summary.json").read_text())
-    sets = [a for kv in summary["reproduce"] for a in ("--set", kv)]
-    assert main(["simulate", str(folder / summary["reproduce_scenario"]), "--params",
-                 str(folder / "best.par"), *sets, "--json", "--quiet"]) == 0
-    s = json.loads(capsys.readouterr().out.strip().splitlines()[-1])
-    assert s["draws"]["objective"] == summary["fitness"]
-    assert summary["stages"][-1]["validated"]
+    assert reproduced_fitness(folder) == pytest.approx(summary["fitness"], rel=TOLERANCE[folder])
+    assert summary.get("stages", [{"validated": True}])[-1]["validated"]

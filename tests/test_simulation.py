@@ -172,20 +172,20 @@ def test_engine_settings_apply_to_a_copy_and_are_checked(model):
 
 def test_world_groups_side_by_side_change_no_number():
     """Problem.simulate's groups (one per thread, run side by side) give the numbers of
-    one batch bit for bit; groups never hold a single world."""
+    one batch bit for bit, a group of a single world included."""
     from gaitopt.problem import build_problem
     from gaitopt.scenario import load_scenario
     from gaitopt.simulation import world_groups
     from tests.shared import SCENARIO
     assert [len(g) for g in world_groups(5, SimConfig(nthread=2))] == [3, 2]
-    assert len(world_groups(3, SimConfig(nthread=2))) == 1  # 2 + 1 would leave one alone
+    assert [len(g) for g in world_groups(3, SimConfig(nthread=3))] == [1, 1, 1]
     assert len(world_groups(8, SimConfig(nthread=2, overlap=False))) == 1
     p = build_problem(load_scenario(SCENARIO, ["simulation.duration=0.3"]))
     theta = p.params.mean + 0.3 * p.params.std * np.random.default_rng(3).standard_normal(
-        (5, len(p.params)))
+        (3, len(p.params)))
     runs = []
-    for overlap in (True, False):
-        sim = dataclasses.replace(p.scenario.simulation, nthread=2, overlap=overlap)
+    for overlap in (True, False):  # three groups of one world, then one group of three
+        sim = dataclasses.replace(p.scenario.simulation, nthread=3, overlap=overlap)
         q = dataclasses.replace(p, scenario=dataclasses.replace(p.scenario, simulation=sim))
         runs.append(q.simulate(theta))
     for f in ("qpos", "excitation", "grf", "gait_state", "alive", "end_time"):
@@ -202,7 +202,7 @@ def test_dropping_fallen_worlds_from_the_controller_changes_no_number(monkeypatc
                                                "simulation.overlap=false"]))
     par = read_par(SHIPPED / "best.par")
     theta = np.tile([par.best[n] for n in p.params.names], (6, 1))
-    theta[1:] += 3.0 * p.params.std * np.random.default_rng(2).standard_normal((5, theta.shape[1]))
+    theta[1:] += 5.0 * p.params.std * np.random.default_rng(3).standard_normal((5, theta.shape[1]))
     selected = []
     select = ReflexController.select
     monkeypatch.setattr(ReflexController, "select",
@@ -210,8 +210,8 @@ def test_dropping_fallen_worlds_from_the_controller_changes_no_number(monkeypatc
     fast = p.simulate(theta)
     monkeypatch.delattr(ReflexController, "select")
     full = p.simulate(theta)
-    assert selected and selected[-1] >= 2  # it did drop worlds, never below two
-    assert full.fell.sum() >= 3 and not full.fell[0]
+    assert selected and selected[-1] == 1  # it did drop worlds, down to the lone walker
+    assert full.fell.tolist() == [False] + [True] * 5
     for f in ("qpos", "excitation", "activation", "gait_state", "alive", "end_time"):
         np.testing.assert_array_equal(getattr(fast, f), getattr(full, f))
 
