@@ -29,6 +29,7 @@ from __future__ import annotations
 
 import base64
 import copyreg
+import dataclasses
 import enum
 import hashlib
 import json
@@ -325,10 +326,16 @@ class Decoder:
             cls, keys = self.data[name]
             self.memo[i] = None
             attrs = self(None, rec.get("a"))
-            if (not isinstance(attrs, dict) or set(attrs) != keys
+            # fields added since (with defaults) may be missing from an older file
+            defaults = {f.name: f.default for f in dataclasses.fields(cls)
+                        if f.default is not dataclasses.MISSING} if dataclasses.is_dataclass(
+                            cls) else {}
+            if (not isinstance(attrs, dict) or not set(attrs) <= keys
+                    or not keys - set(attrs) <= set(defaults)
                     or not all(type(v) in (int, float) for v in attrs.values())):
                 raise self._fail(f"{name}: expected the numbers {sorted(keys)}")
             out = object.__new__(cls)
+            out.__dict__.update({k: defaults[k] for k in keys - set(attrs)})
             out.__dict__.update(attrs)
             self.memo[i] = out
             return out

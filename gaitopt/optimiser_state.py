@@ -62,8 +62,8 @@ def _twin(init: dict, where: str | Path) -> LockstepCMA:
 def _check_restored(opt: LockstepCMA, init: dict) -> None:
     """The restored optimiser is one `init` describes, with consistent tables."""
     bad = ckpt.CheckpointFormatError
-    if not isinstance(opt.config, OptimizerConfig) or dataclasses.asdict(
-            opt.config) != init["config"]:
+    if not isinstance(opt.config, OptimizerConfig) or opt.config != OptimizerConfig.from_mapping(
+            init["config"], where="init.config"):
         raise bad("state.config differs from init.config")
     c = opt.config
     if opt.seeds != list(range(c.first_seed, c.first_seed + c.seeds)):

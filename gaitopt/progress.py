@@ -8,7 +8,7 @@ from pathlib import Path
 
 import numpy as np
 
-from gaitopt.optimiser import GenerationLog, LockstepCMA
+from gaitopt.optimiser import GenerationLog, LockstepCMA, seed_diagnostics
 
 __all__ = ["Progress"]
 
@@ -36,9 +36,25 @@ class Progress:
                 f"median {med:10.4f}  sigma {np.mean([g.sigma for g in logs]):.3g}  "
                 f"seeds {len(o.running):2d}/{len(o.seeds)}  {nev / wall:6.1f} ev/s  "
                 f"<= {nev * self.sim_seconds / wall:5.0f}x real-time  "
-                f"fail {fails}  left <= {left / 60:.1f} min")
+                f"fail {fails}  left <= {left / 60:.1f} min  "
+                f"axes {max(g.axis_ratio for g in logs):.3g}  "
+                f"std/|mean| {np.median([g.std_ratio for g in logs]):.2g}  "
+                f"fell {np.mean([g.fell for g in logs]):.2f}")
         self.log(line)
         self.file.write(line + "\n")
+        self.file.flush()
+
+    def verdicts(self) -> None:
+        """One line per seed once the run ended: its verdict, stop reason and diagnostics."""
+        for s in self.opt.seeds:
+            d = seed_diagnostics(self.opt, s)
+            line = (f"seed {s}: {d['verdict']} ({d['stop']}) best {d['best']:.6g} after "
+                    f"{d['generations']} generations, {d['evaluations']} evaluations")
+            if "sigma" in d:
+                line += (f"; sigma {d['sigma']:.3g}, axes {d['axis_ratio']:.3g}, std/|mean| "
+                         f"{d['std_ratio']:.2g}, {d['since_best']} since its best")
+            self.log(line)
+            self.file.write(line + "\n")
         self.file.flush()
 
     def close(self) -> None:

@@ -18,7 +18,7 @@ from gaitopt import selection
 from gaitopt.errors import GaitoptError, Interrupted, ResumeError, on_interrupt
 from gaitopt.files import clean_temporaries, write_text
 from gaitopt.noise import aggregate
-from gaitopt.optimiser import LockstepCMA
+from gaitopt.optimiser import LockstepCMA, seed_diagnostics
 from gaitopt.params import write_par
 from gaitopt.problem import Problem, build_problem
 from gaitopt.progress import Progress
@@ -97,8 +97,7 @@ def _write_results(problem: Problem, opt: LockstepCMA, folder: Path) -> dict:
         "generations": opt.generation,
         "evaluations": opt.lam * sum(len(h) for h in opt.history.values()),
         "failed_simulations": opt.failed_total,
-        "seeds": {str(k): {"best": opt.best_f[k], "stop": opt.stop_reason[k].value,
-                           "generations": len(opt.history[k])} for k in opt.seeds},
+        "seeds": {str(k): seed_diagnostics(opt, k) for k in opt.seeds},
         "skipped_init_names": list(problem.skipped),
         "out_dir": str(folder),
     }
@@ -141,6 +140,7 @@ def _optimise(problem: Problem, opt: LockstepCMA, folder: Path, log: Callable[[s
         try:
             opt.run(problem.generation_cost(lambda: opt.generation), on_generation=progress,
                     checkpoint=save)
+            progress.verdicts()
         finally:
             write_seed_files(folder, opt, problem.params)
             progress.close()
@@ -161,7 +161,7 @@ def run_scenario(path: Path, *, overrides: list[str], out_root: Path | None = No
     """Optimise a scenario into a new results folder; returns the summary."""
     scenario = load_scenario(path, overrides)
     if out_dir is None:
-        out_dir = RunFolder.fresh(out_root or Path("results"), scenario.name).path
+        out_dir = RunFolder.fresh(out_root or Path("runs"), scenario.name).path  # git-ignored
     if scenario.stages:
         from gaitopt.stages import run_stages
         return run_stages(scenario, overrides=overrides, out_dir=out_dir, log=log)

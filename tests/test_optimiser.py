@@ -266,3 +266,65 @@ def test_sigterm_writes_the_checkpoint_and_exits_130(tmp_path):
     assert "checkpoint was written" in err
     opt = LockstepCMA.load(tmp_path / "r" / "checkpoint.json")
     assert opt.generation >= 2 and (tmp_path / "r" / "seeds" / "001" / "history.csv").is_file()
+
+
+def _shifted(X):
+    """rosenbrock plus a per-candidate offset that makes seeds differ in a known way."""
+    f, failed, extras = rosenbrock(X)
+    return f, failed, {**extras, "fell": X[:, 0] > 2.0}
+
+
+def test_racing_off_or_late_equals_a_plain_run_and_survivors_keep_their_history():
+    from gaitopt.optimiser import RacingConfig
+    plain = _opt(seeds=8, generations=30)
+    plain.run(_shifted)
+    late = _opt(seeds=8, generations=30, racing=RacingConfig(at=(40,)))  # never reached
+    late.run(_shifted)
+    for s in plain.seeds:
+        assert [h.best for h in late.history[s]] == [h.best for h in plain.history[s]]
+        np.testing.assert_array_equal(late.best_x[s], plain.best_x[s])
+    raced = _opt(seeds=8, generations=30, racing=RacingConfig(at=(5, 10), keep=0.5))
+    raced.run(_shifted)
+    stops = [raced.stop_reason[s] for s in raced.seeds]
+    assert stops.count(StopReason.RACED) == 6  # 8 -> 4 at generation 5 -> 2 at 10
+    # the raced-out seeds at 5 are the 4 worst by best-so-far after 5 generations
+    at5 = sorted(plain.seeds, key=lambda s: (plain.history[s][4].best_so_far, s))
+    assert {s for s in raced.seeds if len(raced.history[s]) == 5} == set(at5[4:])
+    for s in raced.seeds:  # a seed's history does not depend on who raced beside it
+        n = len(raced.history[s])
+        assert n in (5, 10, 30)
+        assert [h.best for h in raced.history[s]] == [h.best for h in plain.history[s][:n]]
+    assert sum(len(h) for h in raced.history.values()) * raced.lam == (4 * 5 + 2 * 10 + 2 * 30
+                                                                        ) * raced.lam
+
+
+def test_racing_resumes_exactly_and_seeds_get_diagnostics_and_verdicts(tmp_path):
+    from gaitopt.optimiser import RacingConfig, seed_diagnostics
+    cfg = {"seeds": 4, "generations": 12, "racing": RacingConfig(at=(4,), rank="recent",
+                                                                 window=3)}
+    full = _opt(**cfg)
+    full.run(_shifted)
+    part = _opt(**cfg)
+    for _ in range(3):  # checkpointed before the race, resumed through it
+        part.step(_shifted)
+    (tmp_path / "c.json").write_bytes(part.dumps())
+    resumed = LockstepCMA.load(tmp_path / "c.json")
+    resumed.run(_shifted)
+    assert resumed.stop_reason == full.stop_reason
+    for s in full.seeds:
+        assert resumed.history[s] == full.history[s]
+    d = {s: seed_diagnostics(full, s) for s in full.seeds}
+    assert sorted(v["verdict"] for v in d.values()) == ["budget", "budget", "raced", "raced"]
+    h = full.history[full.best_seed][-1]
+    assert h.axis_ratio >= 1.0 and 0 < h.std_ratio and 0.0 <= h.fell <= 1.0
+    es = full.es[full.best_seed]  # the recorded ratio is pycma's covariance axes
+    assert h.axis_ratio == pytest.approx(np.sqrt(es.sm.condition_number))
+
+
+def test_racing_config_is_checked():
+    from gaitopt.errors import ScenarioError
+    from gaitopt.optimiser import RacingConfig
+    with pytest.raises(ScenarioError, match=r"optimizer.racing.at: expected increasing"):
+        RacingConfig(at=(10, 5))
+    with pytest.raises(ScenarioError, match=r"optimizer.racing.keep"):
+        RacingConfig(at=(10,), keep=1.5)
