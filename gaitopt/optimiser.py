@@ -39,7 +39,7 @@ Cost = Callable[[np.ndarray], tuple[np.ndarray, np.ndarray, dict[str, np.ndarray
 
 
 MAX_SEEDS = 100_000
-CONVERGED_STD = 2e-3  # median std/|mean| of a converged seed (SCONE's H1922 .par: 1.3e-3)
+CONVERGED = 0.1  # a seed whose median coordinate std shrank to this fraction of its start
 STALL = 100  # generations without a new best that make a seed at its limit 'stalled'
 
 
@@ -125,6 +125,7 @@ class GenerationLog:
     std_ratio: float = -1.0  # median over parameters of std / |mean|
     fell: float = -1.0  # fraction of the candidates that fell
     since_best: int = -1  # generations since best_so_far last improved
+    shrink: float = -1.0  # median over parameters of std / its initial std
 
 
 def seed_diagnostics(opt: LockstepCMA, s: int) -> dict[str, object]:
@@ -137,24 +138,28 @@ def seed_diagnostics(opt: LockstepCMA, s: int) -> dict[str, object]:
                               "generations": len(h), "evaluations": len(h) * opt.lam}
     if last is not None:
         out.update(sigma=last.sigma, axis_ratio=last.axis_ratio, std_ratio=last.std_ratio,
-                   fell=last.fell, since_best=last.since_best)
+                   shrink=last.shrink, fell=last.fell, since_best=last.since_best)
     return out
 
 
 def verdict(reason: StopReason, last: GenerationLog | None) -> str:
     """A seed's one word (docs/optimiser.md, "Verdicts"): 'converged' (pycma's own
-    criteria stopped it, or its median std/|mean| is at most CONVERGED_STD), 'stalled'
+    criteria stopped it, or its median coordinate std shrank to CONVERGED of its start:
+    a distribution that collapsed), 'stalled'
     (the progress rule stopped it, or it reached its generation limit STALL or more
     generations after its last new best), 'budget' (the limit stopped it while it still
     improved), 'raced' (ranked out), 'running'.
 
-    >>> log = GenerationLog(1, 50, 2.0, 3.0, 2.0, 0.1, 850, 0, 1.5, 0.01, 0.2, 3)
+    >>> log = GenerationLog(1, 50, 2.0, 3.0, 2.0, 0.1, 850, 0, 1.5, 0.01, 0.2, 3, 0.5)
     >>> verdict(StopReason.MAX_GENERATIONS, log), verdict(StopReason.NO_PROGRESS, log)
     ('budget', 'stalled')
+    >>> verdict(StopReason.MAX_GENERATIONS, dataclasses.replace(log, shrink=0.05))
+    'converged'
+
     """
     if reason is StopReason.RACED:
         return "raced"
-    if reason is StopReason.CMA or (last is not None and 0 <= last.std_ratio <= CONVERGED_STD):
+    if reason is StopReason.CMA or (last is not None and 0 <= last.shrink <= CONVERGED):
         return "converged"
     if reason is StopReason.NO_PROGRESS:
         return "stalled"
@@ -323,14 +328,17 @@ class LockstepCMA:
         es, h = self.es[s], self.history[s]
         improved = not h or self.best_f[s] < h[-1].best_so_far
         D = np.asarray(es.sm.D, float)
-        std_ratio = np.median(es.stds / np.maximum(np.abs(es.mean), 1e-12))
+        stds = es.stds
+        std_ratio = np.median(stds / np.maximum(np.abs(es.mean), 1e-12))
+        shrink = np.median(stds / (es.sigma0 * np.asarray(es.opts["CMA_stds"], float)))
         fell = np.asarray(extras["fell"][sl], float).mean() if "fell" in extras else -1.0
         log = GenerationLog(seed=s, generation=self.generation, best=float(f[j]),
                             median=float(np.median(f)), best_so_far=self.best_f[s],
                             sigma=float(es.sigma), evaluations=self.generation * self.lam,
                             failed=nfail, axis_ratio=float(D.max() / D.min()),
                             std_ratio=float(std_ratio), fell=float(fell),
-                            since_best=0 if improved else h[-1].since_best + 1)
+                            since_best=0 if improved else h[-1].since_best + 1,
+                            shrink=float(shrink))
         self.history[s].append(log)
         self._check_stop(s)
         return log

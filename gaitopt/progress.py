@@ -39,6 +39,7 @@ class Progress:
                 f"fail {fails}  left <= {left / 60:.1f} min  "
                 f"axes {max(g.axis_ratio for g in logs):.3g}  "
                 f"std/|mean| {np.median([g.std_ratio for g in logs]):.2g}  "
+                f"shrink {np.median([g.shrink for g in logs]):.2g}  "
                 f"fell {np.mean([g.fell for g in logs]):.2f}")
         self.log(line)
         self.file.write(line + "\n")
@@ -52,7 +53,8 @@ class Progress:
                     f"{d['generations']} generations, {d['evaluations']} evaluations")
             if "sigma" in d:
                 line += (f"; sigma {d['sigma']:.3g}, axes {d['axis_ratio']:.3g}, std/|mean| "
-                         f"{d['std_ratio']:.2g}, {d['since_best']} since its best")
+                         f"{d['std_ratio']:.2g}, shrink {d['shrink']:.2g}, "
+                         f"{d['since_best']} since its best")
             self.log(line)
             self.file.write(line + "\n")
         self.file.flush()

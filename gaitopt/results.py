@@ -30,11 +30,12 @@ def write_seed_files(path: Path, opt: LockstepCMA, spec: ParamSpec) -> None:
         buf = io.StringIO()
         w = csv.writer(buf)
         w.writerow(["generation", "best", "median", "best_so_far", "sigma", "evaluations",
-                    "failed", "axis_ratio", "std_ratio", "fell", "since_best"])
+                    "failed", "axis_ratio", "std_ratio", "shrink", "fell", "since_best"])
         for h in opt.history[s]:
             w.writerow([h.generation, f"{h.best:.10g}", f"{h.median:.10g}",
                         f"{h.best_so_far:.10g}", f"{h.sigma:.6g}", h.evaluations, h.failed,
-                        f"{h.axis_ratio:.6g}", f"{h.std_ratio:.6g}", f"{h.fell:.4g}",
+                        f"{h.axis_ratio:.6g}", f"{h.std_ratio:.6g}", f"{h.shrink:.6g}",
+                        f"{h.fell:.4g}",
                         h.since_best])
         write_text(d / "history.csv", buf.getvalue())
         es = opt.es[s]

@@ -316,7 +316,7 @@ def test_racing_resumes_exactly_and_seeds_get_diagnostics_and_verdicts(tmp_path)
     d = {s: seed_diagnostics(full, s) for s in full.seeds}
     assert sorted(v["verdict"] for v in d.values()) == ["budget", "budget", "raced", "raced"]
     h = full.history[full.best_seed][-1]
-    assert h.axis_ratio >= 1.0 and 0 < h.std_ratio and 0.0 <= h.fell <= 1.0
+    assert h.axis_ratio >= 1.0 and 0 < h.std_ratio and 0 < h.shrink < 1 and 0.0 <= h.fell <= 1.0
     es = full.es[full.best_seed]  # the recorded ratio is pycma's covariance axes
     assert h.axis_ratio == pytest.approx(np.sqrt(es.sm.condition_number))
 
