@@ -335,8 +335,8 @@ class Decoder:
                     or not all(type(v) in (int, float) for v in attrs.values())):
                 raise self._fail(f"{name}: expected the numbers {sorted(keys)}")
             out = object.__new__(cls)
-            out.__dict__.update({k: defaults[k] for k in keys - set(attrs)})
             out.__dict__.update(attrs)
+            out.__dict__.update({k: v for k, v in defaults.items() if k not in attrs})
             self.memo[i] = out
             return out
         if twin is None or _qualname(twin) != name:

@@ -112,7 +112,7 @@ def _parser() -> argparse.ArgumentParser:
                     help="max generations (optimizer.generations); the one setting "
                     "--resume may change")
     sp.add_argument("--init", help="SCONE .par for the initial means (optimizer.init_file)")
-    sp.add_argument("--out", help="results folder (default results/<scenario>/<date.time>)")
+    sp.add_argument("--out", help="results folder (default runs/<scenario>/<date.time>)")
     sp.add_argument("--resume", metavar="DIR", help="continue a run folder from its checkpoint")
     sp.add_argument("--stages-from", metavar="SCENARIO", help="with --resume of a staged run: "
                     "add the stages this scenario lists after the run's own, then continue "

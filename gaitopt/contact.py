@@ -1,6 +1,6 @@
 """Hyfydy's contact law and the sphere-on-plane tests that calibrate MuJoCo's to it.
 
-Hyfydy (h1922-facts.md section 1.5): Hunt-Crossley normal force
+Hyfydy (docs/facts.md section 1.5): Hunt-Crossley normal force
 F_n = (k d)^1.5 (1 + 1.5 c d'), k = 5503.2 (two default materials), c = 1 s/m, with
 the Simbody/Hollars friction mu(v) = min(v/v_t, 1) (mu_d + 2 (mu_s - mu_d) / (1 + (v/v_t)^2)),
 mu_s 0.9, mu_d 0.6, v_t 0.15 m/s. A loaded foot therefore creeps at a slip speed set by

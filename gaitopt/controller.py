@@ -5,7 +5,7 @@ arrays (`ReflexTable`): per term a source signal, delay, sign, offset, gain, cla
 rule, gait-state mask and target. A control step is then a few numpy operations on
 (K x terms) arrays: no Python loop over worlds or reflexes (SCONE's
 GaitStateController, MuscleReflex, DofReflex and BodyOrientationReflex; facts in
-h1922-facts.md section 2).
+docs/facts.md section 2).
 """
 
 from __future__ import annotations

@@ -3,7 +3,7 @@
 Each reflex names its gait states, type, target, source, delay and its gains and
 offsets. A number is fixed; `{mean, std, min, max}` or SCONE's `~mean<min,max>`
 makes it a free parameter (see params.parse_param). Defaults follow SCONE's
-MuscleReflex / DofReflex / BodyOrientationReflex (h1922-facts.md section 2.2).
+MuscleReflex / DofReflex / BodyOrientationReflex (docs/facts.md section 2.2).
 The `com` type is not SCONE's: a foot-placement term on the body's centre of mass
 (its position relative to the other foot, KP, and its velocity, KV), as in SIMBICON
 (Yin et al. 2007) and Song & Geyer's 3D reflex model (2015); README.md, "Controller

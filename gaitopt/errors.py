@@ -12,6 +12,7 @@ __all__ = [
     "ModelError",
     "DataError",
     "ResumeError",
+    "LockedError",
     "Interrupted",
     "did_you_mean",
     "is_interrupt",
@@ -34,6 +35,10 @@ class ModelError(GaitoptError):
 
 class DataError(GaitoptError):
     """Missing or malformed data (reference curves, trajectories, results)."""
+
+
+class LockedError(GaitoptError):
+    """A run folder that another writer holds (gaitopt.runfolder.RunFolder.lock)."""
 
 
 class ResumeError(GaitoptError):

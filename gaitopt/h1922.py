@@ -4,8 +4,8 @@ This module is the single place where the model's numbers live. The committed
 `models/h1922.xml` is its output (`python -m gaitopt.h1922 > models/h1922.xml`);
 a test checks that the two agree.
 
-Sources: SCONE's H1922v2n (h1922-facts.md sections 1.1-1.7, muscle table
-h1922-muscles.csv). The facts use a y-up frame (x forward, z right) with body frames
+Sources: SCONE's H1922v2n (docs/facts.md sections 1.1-1.7 and its muscle
+table). The facts use a y-up frame (x forward, z right) with body frames
 at the COM; MuJoCo is z-up. `_mj` maps a facts point (x, y, z) to (x, -z, y), and
 every MJCF body frame sits at its parent joint, so a point p given in a body's COM
 frame is placed at p + c, with c the COM relative to the joint.

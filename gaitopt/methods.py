@@ -57,7 +57,7 @@ def _run_reflex(path: Path, opts: RunOptions) -> dict:
     overrides = list(opts.overrides)
     if opts.executor == "dask":
         from gaitopt.sweep import run_seed_groups
-        out = opts.out_dir or RunFolder.fresh(Path("results"), path.stem).path  # made once valid
+        out = opts.out_dir or RunFolder.fresh(Path("runs"), path.stem).path  # made once valid
         return run_seed_groups(path.resolve(), overrides=overrides, out_dir=out,
                                group_size=opts.seed_group, address=opts.scheduler,
                                security=opts.security, log=opts.log)

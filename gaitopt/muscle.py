@@ -10,7 +10,7 @@ Python per substep):
   length x solves F_T(l_mt + h v_mt - x cos(alpha(x))) = F_M(x, (x - l_ce)/h) cos(alpha(x))
   by safeguarded Newton, so the stiff tendon-fibre system is stable at any timestep
   (MuJoCo then integrates act += h act_dot, which lands on x exactly).
-Curves and constants: h1922-facts.md section 3 (Millard 2012 as Hyfydy writes them;
+Curves and constants: docs/facts.md section 3 (Millard 2012 as Hyfydy writes them;
 damping xi = 0.1; constant-width pennation; v_max = 10 l_opt/s).
 Actuator parameters live in `dynprm` (see `DYNPRM`); `dynprm[9] == MAGIC` marks a
 gaitopt muscle, and the callbacks leave any other user actuator at zero.

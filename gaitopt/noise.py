@@ -5,7 +5,7 @@ A robust gait must walk under noise, so the objective can simulate each candidat
 aggregate the draws' fitness into one value per candidate.
 
 - **Motor noise** (SCONE's ``NoiseController``, ``base_noise 0, proportional_noise 0.01``
-  in the stock Gait3D scenario; ../shared/spec/h1922-facts.md 2.2): every control step,
+  in the stock Gait3D scenario; docs/facts.md 2.2): every control step,
   each muscle's excitation u gets N(0, (base + proportional x u)^2) added, and the sum is
   clamped to SCONE's muscle input range [0.01, 1].
 - **Initial-state perturbation**: N(0, initial^2) [rad] added to every hinge coordinate's

@@ -4,7 +4,7 @@ Each criterion is a pure function of a `Trajectory` returning a raw cost (K,);
 `fitness` applies the normalisation, weights and penalties in one place (SCONE's
 Measure split). Criteria (the study's section 2.3; Veerkamp et al. 2021):
 
-- CoT: Umberger metabolic energy (Uchida 2016 form, h1922-facts.md section 4.3)
+- CoT: Umberger metabolic energy (Uchida 2016 form, docs/facts.md section 4.3)
   integrated over time / (distance x body mass) [J/(kg m)].
 - MusAct: integral of the sum of squared activations / distance [s/m].
 - HeadStab: integral of |a_x| + |a_y| + |a_z| at the head centre / distance [m/s / m].

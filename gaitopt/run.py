@@ -172,24 +172,34 @@ def run_loaded(scenario: Scenario, *, overrides: list[str], out_dir: Path,
                log: Callable[[str], None] = print) -> dict:
     """Optimise a loaded scenario into ``out_dir``; returns the summary."""
     problem = build_problem(scenario)
-    RunFolder.open_new(out_dir).write_header(scenario.mapping, overrides, source=scenario.path)
-    opt = _start(problem, scenario)
-    log(f"{scenario.path}: {len(problem.params)} parameters, {len(opt.seeds)} seeds x "
-        f"lambda {opt.lam}, up to {scenario.optimizer.generations} generations -> {out_dir}")
-    if problem.skipped:
-        log(f"init file: skipped {len(problem.skipped)} unknown names: "
-            + ", ".join(problem.skipped))
-    return _optimise(problem, opt, out_dir, log)
+    rf = RunFolder.open_new(out_dir)
+    with rf.lock():
+        rf.write_header(scenario.mapping, overrides, source=scenario.path)
+        opt = _start(problem, scenario)
+        log(f"{scenario.path}: {len(problem.params)} parameters, {len(opt.seeds)} seeds x "
+            f"lambda {opt.lam}, up to {scenario.optimizer.generations} generations -> {out_dir}")
+        if problem.skipped:
+            log(f"init file: skipped {len(problem.skipped)} unknown names: "
+                + ", ".join(problem.skipped))
+        return _optimise(problem, opt, out_dir, log)
 
 
 def resume_run(folder: Path, *, log: Callable[[str], None] = print,
                generations: int | None = None) -> dict:
     """Continue an interrupted run from its checkpoint; same result as uninterrupted.
 
-    generations: a new generation limit (the only setting a resume may change).
+    generations: a new generation limit (the only setting a resume may change). The
+    folder is held as its one writer (RunFolder.lock) from the first read on.
     """
     if generations is not None and (type(generations) is not int or generations < 1):
         raise ResumeError(f"--generations: expected a positive integer, got {generations!r}")
+    if not Path(folder).is_dir():
+        raise ResumeError(f"{folder}: no such results folder")
+    with RunFolder(folder).lock():
+        return _resume(folder, log, generations)
+
+
+def _resume(folder: Path, log: Callable[[str], None], generations: int | None) -> dict:
     from gaitopt.stages import STAGES_FILE, resume_stages
     if (folder / STAGES_FILE).is_file():
         if generations is not None:

@@ -20,17 +20,21 @@ still resumes and reports; `read_scenario` gives them back as absolute paths.
 
 from __future__ import annotations
 
+import contextlib
 import dataclasses
 import datetime
 import enum
 import json
 import os
+import socket
+import threading
+from collections.abc import Iterator
 from pathlib import Path
 from typing import TYPE_CHECKING, Any, ClassVar
 
 import yaml
 
-from gaitopt.errors import DataError, ResumeError
+from gaitopt.errors import DataError, LockedError, ResumeError
 from gaitopt.files import (
     absolute_path,
     map_paths,
@@ -51,6 +55,14 @@ __all__ = ["RunFolder", "Status", "EVALUATOR"]
 EVALUATOR = 2  # scoring-rule version of a cached evaluation (2: heel strikes need min_swing_s)
 MSG_EXISTS = "{path}: holds a finished run (summary.json); give a new --out folder"
 MSG_BAD_JSON = "{file}: not valid JSON ({err}); rerun `gaitopt run` to rewrite it"
+MSG_LOCKED = ("{path}: another writer holds it (pid {pid} on {host}, since {since}); wait for "
+              "it to finish or stop it")
+try:  # POSIX advisory locks: the kernel drops them when their process dies, even by kill -9
+    import fcntl
+except ImportError:  # pragma: no cover (Windows: no writer lock)
+    fcntl = None  # type: ignore[assignment]
+_HELD: dict[Path, int] = {}  # the folders this process holds: their lock's depth
+_HELD_GUARD = threading.Lock()
 
 
 class Status(enum.StrEnum):
@@ -60,6 +72,16 @@ class Status(enum.StrEnum):
     STARTED = "started"  # a folder, no checkpoint yet
     INTERRUPTED = "interrupted"  # a checkpoint, no summary
     DONE = "done"  # summary.json written
+
+
+def _read_holder(fd: int) -> dict[str, object]:
+    """The pid, host and start time a held `writer.lock` names ('?' where unreadable)."""
+    try:
+        d = json.loads(os.pread(fd, 4096, 0).decode())
+    except (OSError, ValueError):
+        d = {}
+    d = d if isinstance(d, dict) else {}
+    return {k: d.get(k, "?") for k in ("pid", "host", "since")}
 
 
 # ------------------------------------------------------------------ the folder
@@ -83,6 +105,8 @@ class RunFolder:
     CHANNELS: ClassVar[str] = "channels.csv"
     LOG: ClassVar[str] = "run.log"
     SEEDS: ClassVar[str] = "seeds"
+    LOCK: ClassVar[str] = "writer.lock"
+    STAGES: ClassVar[str] = "stages.json"
 
     def __post_init__(self) -> None:
         object.__setattr__(self, "path", Path(self.path))
@@ -139,15 +163,91 @@ class RunFolder:
     def has_checkpoint(self) -> bool:
         return self.checkpoint_file.is_file()
 
+    def stage_names(self) -> list[str]:
+        """The stage folders a staged run's stages.json lists ([] for a plain run)."""
+        try:
+            d = json.loads((self / self.STAGES).read_text())
+        except (OSError, ValueError):
+            return []
+        names = d.get("stages") if isinstance(d, dict) else None
+        return [n for n in names if isinstance(n, str)] if isinstance(names, list) else []
+
     def status(self) -> Status:
-        """DONE, else INTERRUPTED where it (or a stage or Dask seed group inside) has a
-        checkpoint, else STARTED where the folder exists, else PENDING."""
-        if self.is_finished():
+        """DONE (a staged run: every stage it lists too), else INTERRUPTED where it (or a
+        stage or Dask seed group inside) has a checkpoint, else STARTED where the folder
+        exists, else PENDING."""
+        if self.is_finished() and all(RunFolder(self / s).is_finished()
+                                      for s in self.stage_names()):
             return Status.DONE
         parts = (f"*/{self.CHECKPOINT}", f"groups/*/{self.CHECKPOINT}")  # stages, seed groups
         if self.has_checkpoint() or any(p for g in parts for p in self.path.glob(g)):
             return Status.INTERRUPTED
         return Status.STARTED if self.path.is_dir() else Status.PENDING
+
+    # ---------------------------------------------------------------- writer's lock
+    @contextlib.contextmanager
+    def lock(self) -> Iterator[None]:
+        """Hold the folder as its one writer (created if missing): a second writer, in
+        another process, gets LockedError naming the holder (pid, host, start time).
+
+        The lock is `flock` on `writer.lock`, which the kernel releases when its process
+        ends however it ends, so a folder left by a killed run is taken over at once. The
+        file holds the holder's pid, host and start time and is removed on release.
+        Nested holds in one process (a staged run and its stages) are one lock. Readers
+        take no lock: every file is written whole and renamed (gaitopt.files).
+        """
+        key = self.path.resolve()
+        with _HELD_GUARD:
+            if key in _HELD:
+                _HELD[key] += 1
+                reentered = True
+            else:
+                reentered = False
+        if reentered:
+            try:
+                yield
+            finally:
+                with _HELD_GUARD:
+                    _HELD[key] -= 1
+            return
+        self.path.mkdir(parents=True, exist_ok=True)
+        fd = self._acquire() if fcntl is not None else None
+        with _HELD_GUARD:
+            _HELD[key] = 1
+        try:
+            yield
+        finally:
+            with _HELD_GUARD:
+                del _HELD[key]
+            if fd is not None:
+                with contextlib.suppress(OSError):
+                    os.unlink(self / self.LOCK)
+                fcntl.flock(fd, fcntl.LOCK_UN)
+                os.close(fd)
+
+    def _acquire(self) -> int:
+        """flock `writer.lock` (the file at the path now, not one a releaser unlinked)."""
+        path = self / self.LOCK
+        while True:
+            fd = os.open(path, os.O_RDWR | os.O_CREAT, 0o644)
+            try:
+                fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
+            except BlockingIOError:
+                holder = _read_holder(fd)
+                os.close(fd)
+                raise LockedError(MSG_LOCKED.format(path=self.path, **holder)) from None
+            try:
+                same = os.path.samestat(os.fstat(fd), os.stat(path))
+            except FileNotFoundError:
+                same = False
+            if same:
+                break
+            os.close(fd)  # released and removed between our open and our flock: again
+        info = {"pid": os.getpid(), "host": socket.gethostname(),
+                "since": datetime.datetime.now().isoformat(timespec="seconds")}
+        os.ftruncate(fd, 0)
+        os.write(fd, (json.dumps(info) + "\n").encode())
+        return fd
 
     # ---------------------------------------------------------------- header
     def write_header(self, mapping: dict, overrides: list[str], *,

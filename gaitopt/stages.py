@@ -128,9 +128,11 @@ def run_stages(scenario, *, overrides: list[str], out_dir: Path,  # noqa: ANN001
     """Run a staged scenario into the new folder ``out_dir``; returns the final summary."""
     from gaitopt.runfolder import RunFolder
     _stage_scenarios(scenario.mapping, scenario.path, scenario.stages)  # fail before running
-    RunFolder.open_new(out_dir).write_header(scenario.mapping, overrides, source=scenario.path)
-    _write_record(out_dir, scenario.mapping["stages"], scenario.stages)
-    return _continue(out_dir, scenario.mapping, scenario.path, scenario.stages, log)
+    rf = RunFolder.open_new(out_dir)
+    with rf.lock():
+        rf.write_header(scenario.mapping, overrides, source=scenario.path)
+        _write_record(out_dir, scenario.mapping["stages"], scenario.stages)
+        return _continue(out_dir, scenario.mapping, scenario.path, scenario.stages, log)
 
 
 def _write_record(folder: Path, stages_mapping: object, stages: tuple[Stage, ...]) -> None:
@@ -148,13 +150,19 @@ def extend_stages(folder: Path, path: Path, *, into: Path | None = None,
     With ``into`` (a new folder), a copy of the run is extended and ``folder`` is left as
     it is: a branch, to try a stage without giving up the run."""
     from gaitopt.runfolder import RunFolder
-    from gaitopt.scenario import load_scenario
     if into is not None and into.exists():
         raise ResumeError(f"{into}: already exists; give a new folder to copy the run into")
-    rf = RunFolder(folder)
     if not (folder / STAGES_FILE).is_file():
         raise ResumeError(f"{folder}: not a staged run (no {STAGES_FILE}); --stages-from "
                           "adds stages to a staged run")
+    with RunFolder(folder).lock():
+        return _extend(folder, path, into, log)
+
+
+def _extend(folder: Path, path: Path, into: Path | None, log: Callable[[str], None]) -> dict:
+    from gaitopt.runfolder import RunFolder
+    from gaitopt.scenario import load_scenario
+    rf = RunFolder(folder)
     ours, theirs = rf.read_scenario(), load_scenario(path).mapping  # paths absolute in both
     for key in sorted((set(ours) | set(theirs)) - {"stages"}):
         if ours.get(key) != theirs.get(key):
@@ -173,11 +181,14 @@ def extend_stages(folder: Path, path: Path, *, into: Path | None = None,
     if into is not None:
         _branch(folder, into, stages[:len(old)])
         rf, folder = RunFolder(into), into
-    rf.write_scenario(theirs)
-    rf.write_source(path)
-    _write_record(folder, rf.read_scenario()["stages"], stages)
-    log(f"{folder}: added stage(s) {', '.join(s.name for s in stages[len(old):])} from {path}")
-    return resume_stages(folder, log=log)
+    with rf.lock():
+        rf.write_scenario(theirs)
+        rf.write_source(path)
+        _write_record(folder, rf.read_scenario()["stages"], stages)
+        rf.summary_file.unlink(missing_ok=True)  # no longer finished: its new stages are not
+        log(f"{folder}: added stage(s) {', '.join(s.name for s in stages[len(old):])} from "
+            f"{path}")
+        return resume_stages(folder, log=log)
 
 
 def _branch(folder: Path, into: Path, stages: tuple[Stage, ...]) -> None:
@@ -186,7 +197,7 @@ def _branch(folder: Path, into: Path, stages: tuple[Stage, ...]) -> None:
     import shutil
 
     from gaitopt.runfolder import RunFolder
-    shutil.copytree(folder, into, symlinks=True)
+    shutil.copytree(folder, into, symlinks=True, ignore=shutil.ignore_patterns(RunFolder.LOCK))
     for i, st in enumerate(stages):
         old, new = RunFolder(_folder(folder, i, st)), RunFolder(_folder(into, i, st))
         if old.scenario_file.is_file():
@@ -196,6 +207,12 @@ def _branch(folder: Path, into: Path, stages: tuple[Stage, ...]) -> None:
 
 def resume_stages(folder: Path, *, log: Callable[[str], None] = print) -> dict:
     """Continue a staged run: inside the stage that was running, then the rest."""
+    from gaitopt.runfolder import RunFolder
+    with RunFolder(folder).lock():
+        return _resume_stages(folder, log)
+
+
+def _resume_stages(folder: Path, log: Callable[[str], None]) -> dict:
     from gaitopt.runfolder import RunFolder
     rf = RunFolder(folder)
     mapping, source = rf.read_scenario(), rf.source()

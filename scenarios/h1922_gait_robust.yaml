@@ -1,6 +1,6 @@
 # A robust walk from SCONE's published parameters: h1922_gait.yaml's curriculum, with the
 # horizon and the noise of a robust gait built in from the 10 s stage on, instead of added to a
-# finished 10 s walk (the attempts in results/h1922_robust/README.md refined such walks, and
+# finished 10 s walk (the attempts in experiments/robust_refinement/README.md refined such walks, and
 # every one stayed as fragile as its start). The speed floor (the study's 0.75 m/s) applies
 # to the last 5 s walked, so a walk cannot pass on its fast start and then coast down.
 #   short4s   4 s, no noise: a first walk (as h1922_gait.yaml)

@@ -49,14 +49,28 @@ def test_the_local_cluster_serves_no_http(cluster):
     assert not [p for p in ports if _speaks_http(p)]
 
 
-def _kill_when(log: Path, generation: int, pid: int, killed: list) -> None:
-    deadline = time.time() + 120
-    while time.time() < deadline:
-        if log.is_file() and f"gen {generation:5d}/" in log.read_text():
-            os.kill(pid, signal.SIGKILL)
-            killed.append(pid)
-            return
-        time.sleep(0.02)
+def _kill_when(log: Path, generation: int, pid: int, killed: list, timeout: float = 120) -> None:
+    """Follow `log` as it grows (tail -f: only new bytes, whole lines) and kill `pid` at the first
+    line of `generation`. With nothing new it naps 5 ms: that sets only how soon after the line
+    the kill lands, and any generation from there to the last passes (the checkpoint is >= 2)."""
+    want, buf, f = f"gen {generation:5d}/".encode(), b"", None
+    deadline = time.monotonic() + timeout
+    try:
+        while time.monotonic() < deadline:
+            if f is None and log.is_file():
+                f = open(log, "rb")  # noqa: SIM115 (closed below)
+            chunk = f.read() if f is not None else b""
+            if not chunk:
+                time.sleep(0.005)
+                continue
+            *lines, buf = (buf + chunk).split(b"\n")  # a partial last line waits for its end
+            if any(ln.startswith(want) for ln in lines):
+                os.kill(pid, signal.SIGKILL)
+                killed.append(pid)
+                return
+    finally:
+        if f is not None:
+            f.close()
 
 
 def test_a_killed_workers_seed_group_resumes_from_its_checkpoint(cluster, tmp_path):

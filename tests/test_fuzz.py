@@ -31,7 +31,7 @@ EXAMPLES = int(os.environ.get("GAITOPT_FUZZ_EXAMPLES", "12"))
 FUZZ = settings(max_examples=EXAMPLES, deadline=None, derandomize=EXAMPLES <= 12,
                 database=None, suppress_health_check=[HealthCheck.function_scoped_fixture,
                                                       HealthCheck.too_slow])
-SCENARIOS = ("h1922.yaml", "quickstart.yaml", "h1922_robust.yaml",
+SCENARIOS = ("h1922.yaml", "quickstart.yaml", "h1922_gait_robust.yaml",
              "h1922_curriculum.yaml")
 POISON = [math.nan, math.inf, -math.inf, "", "abc", [], {}, [1.0], {"mean": 1}]
 ANY = POISON + [None, 0, -1, 1, 0.5, -1e300, 1e300, 10**30, True, False, "~1<0,2>",

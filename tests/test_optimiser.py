@@ -302,8 +302,8 @@ def test_racing_resumes_exactly_and_seeds_get_diagnostics_and_verdicts(tmp_path)
     from gaitopt.optimiser import RacingConfig, seed_diagnostics
     cfg = {"seeds": 4, "generations": 12, "racing": RacingConfig(at=(4,), rank="recent",
                                                                  window=3)}
-    full = _opt(**cfg)
-    full.run(_shifted)
+    full, first3 = _opt(**cfg), []
+    full.run(lambda X: (first3.append(X[:full.lam]) if len(first3) < 3 else None) or _shifted(X))
     part = _opt(**cfg)
     for _ in range(3):  # checkpointed before the race, resumed through it
         part.step(_shifted)
@@ -316,7 +316,8 @@ def test_racing_resumes_exactly_and_seeds_get_diagnostics_and_verdicts(tmp_path)
     d = {s: seed_diagnostics(full, s) for s in full.seeds}
     assert sorted(v["verdict"] for v in d.values()) == ["budget", "budget", "raced", "raced"]
     h = full.history[full.best_seed][-1]
-    assert h.axis_ratio >= 1.0 and 0 < h.std_ratio and 0 < h.shrink < 1 and 0.0 <= h.fell <= 1.0
+    assert h.axis_ratio >= 1.0 and 0 < h.std_ratio and 0 < h.shrink < 1
+    assert [g.fell for g in full.history[1][:3]] == [np.mean(x[:, 0] > 2.0) for x in first3]
     es = full.es[full.best_seed]  # the recorded ratio is pycma's covariance axes
     assert h.axis_ratio == pytest.approx(np.sqrt(es.sm.condition_number))
 

@@ -55,9 +55,17 @@ def test_defaults_follow_the_readme():
 def test_choosing_falisse_keeps_a_between_subject_sd_only_when_asked():
     own = reference_set(("knee_flexion",), sources={"knee_flexion": "falisse2019_subject1_3d"})
     assert own["knee_flexion"].sd_source == "falisse2019_subject1_3d"
+    assert not own["knee_flexion"].between_subject_sd
+    # gaitopt/data/reference/falisse2019_subject1_3d.csv, first knee_flexion row (0 %):
+    # mean 12.24917, sd 1.07866
+    assert own["knee_flexion"].mean[0] == 12.24917 and own["knee_flexion"].sd[0] == 1.07866
     mixed = reference_set(("knee_flexion",), sources={"knee_flexion": "falisse2019_subject1_3d"},
                           sd_sources={"knee_flexion": "winter1991_biomac_2d"})
-    assert mixed["knee_flexion"].sd_source in BETWEEN_SUBJECT_SOURCES
+    knee = mixed["knee_flexion"]
+    assert knee.source == "falisse2019_subject1_3d" and knee.sd_source == "winter1991_biomac_2d"
+    assert "winter1991_biomac_2d" in BETWEEN_SUBJECT_SOURCES and knee.between_subject_sd
+    # the mean stays Falisse's; the SD is winter1991_biomac_2d.csv's first knee_flexion row, 4.19
+    assert knee.mean[0] == 12.24917 and knee.sd[0] == 4.19
 
 
 def test_user_csv_is_resampled_and_takes_precedence(tmp_path):

@@ -8,9 +8,12 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from gaitopt.errors import DataError
+from gaitopt.errors import DataError, ScenarioError
+from gaitopt.evaluation import EvaluationConfig, references
+from gaitopt.evaluation.metrics import pearson_r
 from gaitopt.report import report
 from gaitopt.report.video import render_video
+from gaitopt.trajectory import Trajectory
 from tests.shared import SHIPPED
 from tests.walks import make_run
 
@@ -18,6 +21,41 @@ EXPECTED = {"metrics.csv", "metrics.md", "metrics.json", "index.md", "index.html
             "waveforms_kinematics.png", "waveforms_grf.png", "waveforms_moments.png",
             "waveforms_powers.png", "waveforms_pelvis.png", "bars_r.png", "bars_rmse_sd.png",
             "bars_categories.png", "emg_waveforms.png", "emg_bars.png"}
+
+
+def _r_by_hand(run: Path) -> tuple[float, float]:
+    """Overall and kinematics r of a `make_run` walk, computed here, not by gaitopt: right heel
+    strikes where the vertical GRF crosses 0.02 BW upward (linear between samples), cycles
+    3-7 resampled to 101 points and averaged, Pearson r against the default reference means,
+    averaged per category, then over the four scored ones (pelvis is not)."""
+    tr = Trajectory.load(run / "trajectory.npz")
+    t, d = tr.time, {n: i for i, n in enumerate(tr.dof_names)}
+    deg = np.degrees(tr.qpos[0])
+    mom = tr.actuator_moment[0] / tr.body_mass  # passive moments are zero here
+    pw = mom * tr.qvel[0]
+    f = tr.grf[0, :, 0] / tr.body_weight  # right foot
+    j = np.flatnonzero((f[:-1, 2] < 0.02) & (f[1:, 2] >= 0.02))
+    strikes = t[j] + (0.02 - f[j, 2]) / (f[j + 1, 2] - f[j, 2]) * (t[j + 1] - t[j])
+    hip = [d[f"hip_{n}_r"] for n in ("flexion", "adduction", "rotation")]
+    k, a = d["knee_angle_r"], d["ankle_angle_r"]
+    signals = {  # reference names and signs
+        "kinematics": [deg[:, hip[0]], deg[:, hip[1]], deg[:, hip[2]], -deg[:, k], deg[:, a]],
+        "grf": [f[:, 2], f[:, 0], -f[:, 1]],
+        "moments": [mom[:, hip[0]], mom[:, hip[1]], mom[:, hip[2]], -mom[:, k], mom[:, a]],
+        "powers": [pw[:, hip].sum(axis=1), pw[:, k], pw[:, a]]}
+    names = {"kinematics": ["hip_flexion", "hip_adduction", "hip_rotation", "knee_flexion",
+                            "ankle_dorsiflexion"],
+             "grf": ["grf_vertical", "grf_ap", "grf_ml"],
+             "moments": ["hip_flexion_moment", "hip_adduction_moment", "hip_rotation_moment",
+                         "knee_flexion_moment", "ankle_dorsiflexion_moment"],
+             "powers": ["hip_power", "knee_power", "ankle_power"]}
+    refs = references(EvaluationConfig())
+    cycles = [s0 + np.linspace(0, 1, 101) * (s1 - s0) for s0, s1 in zip(strikes[2:7],
+                                                                        strikes[3:8])]
+    cat = {c: np.mean([pearson_r(np.mean([np.interp(ts, t, x) for ts in cycles], axis=0),
+                                 refs[v].mean) for x, v in zip(xs, names[c], strict=True)])
+           for c, xs in signals.items()}
+    return float(np.mean(list(cat.values()))), float(cat["kinematics"])
 
 
 def test_report_two_runs_writes_every_file(tmp_path):
@@ -28,14 +66,20 @@ def test_report_two_runs_writes_every_file(tmp_path):
                  video_size=(320, 180))
     names = {Path(f).name for f in out["files"]}
     assert EXPECTED <= names
+    # headless GL is installed (.ci/run): the video must be made, not skipped
     video = [n for n in out["notes"] if n.startswith("video")]
-    assert len(video) == 1
-    assert ("gait.gif" in names or "gait.mp4" in names) != video[0].startswith("video skipped")
+    assert len(video) == 1 and video[0].startswith("video: gait.mp4, 320x180, 4 fps"), video
+    assert "gait.mp4" in names
     for f in out["files"]:
         assert Path(f).stat().st_size > 0
     assert out["best"] == "walk_a"
     heads = {h["label"]: h for h in out["results"]}
     assert heads["walk_a"]["overall_r"] > heads["walk_b"]["overall_r"]
+    for label, run in (("walk_a", a), ("walk_b", b)):
+        overall, kinematics = _r_by_hand(run)
+        assert heads[label]["overall_r"] == pytest.approx(overall, abs=1e-9), label
+        assert heads[label]["categories"]["kinematics"]["r"] == pytest.approx(kinematics,
+                                                                              abs=1e-9), label
     assert heads["walk_a"]["overall_rmse_sd"] < heads["walk_b"]["overall_rmse_sd"]
     md = (tmp_path / "rep" / "metrics.md").read_text()
     assert "walk_a r" in md and "walk_b RMSE/SD" in md and "**overall**" in md
@@ -83,8 +127,8 @@ def test_report_rejects_a_folder_that_is_not_a_result(tmp_path):
 def test_report_scenario_errors_name_the_file(tmp_path):
     run = make_run(tmp_path / "bad", model=False)
     (run / "scenario.yaml").write_text("evaluation:\n  legz: right\n")
-    with pytest.raises(Exception, match=r"bad/scenario.yaml: evaluation.legz: unknown key "
-                       r"\(did you mean 'legs'\?\)"):
+    with pytest.raises(ScenarioError, match=r"^.*/bad/scenario.yaml: evaluation.legz: unknown key "
+                       r"\(did you mean 'legs'\?\)$"):
         report([run], out_dir=tmp_path / "rep", video=False)
 
 

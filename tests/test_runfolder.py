@@ -1,6 +1,7 @@
 """The run folder: its layout, its status, relative stored paths, and a moved folder."""
 
 import json
+import os
 import shutil
 import subprocess
 import sys
@@ -124,3 +125,54 @@ def test_a_relative_reference_csv_is_found_from_the_run_folder(tmp_path, capsys)
     assert main(["run", "--resume", str(run), "--generations", "2", "--quiet"]) == 0
     capsys.readouterr()
     assert main(["report", str(run), "--no-video", "--quiet", "--json"]) == 0
+
+
+def test_status_of_a_staged_run_needs_every_stage(tmp_path):
+    """An extended staged run keeps its old summary.json beside stages not yet run: not DONE
+    (it was reported DONE before the stage check)."""
+    rf = RunFolder(tmp_path / "run")
+    (rf.path / "01_a").mkdir(parents=True)
+    (rf.path / "02_b").mkdir()
+    (rf / "stages.json").write_text(json.dumps({"version": 1, "fingerprint": "x",
+                                                "stages": ["01_a", "02_b"]}))
+    rf.write_summary({"fitness": 1.0})
+    RunFolder(rf / "01_a").write_summary({"fitness": 1.0})
+    (rf / "02_b" / "checkpoint.json").write_text("{}")
+    assert rf.status() is Status.INTERRUPTED
+    RunFolder(rf / "02_b").write_summary({"fitness": 0.5})
+    assert rf.status() is Status.DONE
+
+
+_HOLD = """
+import sys
+from pathlib import Path
+from gaitopt.runfolder import RunFolder
+with RunFolder(Path(sys.argv[1])).lock():
+    print("held", flush=True)
+    sys.stdin.read()
+"""
+
+
+def test_a_second_writer_exits_2_naming_the_holder_and_a_killed_holders_lock_is_taken(
+        tmp_path, capsys):
+    folder = tmp_path / "run"
+    holder = subprocess.Popen([sys.executable, "-c", _HOLD, str(folder)], cwd=ROOT,
+                              stdin=subprocess.PIPE, stdout=subprocess.PIPE, text=True)
+    try:
+        assert holder.stdout.readline() == "held\n"  # waits for the holder, no sleep
+        argv = ["run", str(SCENARIO), "--out", str(folder), "--seeds", "1",
+                "--generations", "1", "--set", "simulation.duration=0.05"]
+        assert main(argv) == 2
+        err = capsys.readouterr().err
+        assert err.count("\n") == 1 and f"pid {holder.pid} on " in err, err
+        assert "another writer holds it" in err and "since 20" in err
+        assert not (folder / "scenario.yaml").exists()  # the refused writer wrote nothing
+    finally:
+        holder.kill()  # SIGKILL: no cleanup runs; the kernel drops the flock
+        holder.wait()
+    assert (folder / RunFolder.LOCK).is_file()  # left behind by the killed holder
+    with RunFolder(folder).lock():
+        assert json.loads((folder / RunFolder.LOCK).read_text())["pid"] == os.getpid()
+        with RunFolder(folder).lock():  # nested in one process: the same hold
+            pass
+    assert not (folder / RunFolder.LOCK).exists()

@@ -23,7 +23,7 @@ import pytest
 from gaitopt import checkpoint as ckpt
 from gaitopt.cli import main
 from gaitopt.errors import ResumeError
-from gaitopt.optimiser import LockstepCMA, OptimizerConfig
+from gaitopt.optimiser import GenerationLog, LockstepCMA, OptimizerConfig
 from tests.graph_equal import graph_diff
 from tests.shared import ROOT
 
@@ -176,13 +176,24 @@ def test_shipped_checkpoints_read_back_exactly(stage):
     # so another checksum
     last = max(r["i"] for kind in ("obj", "dict", "list", "tuple", "nd", "rng", "set")
                for r in _records(old["state"], kind))
+    # fields added since, at their defaults: the generations' convergence diagnostics
+    # (not recorded then) and optimizer.racing (off)
+    added = {"gaitopt.optimiser.GenerationLog": {
+        f.name: f.default for f in dataclasses.fields(GenerationLog)
+        if f.default is not dataclasses.MISSING}, "gaitopt.optimiser.OptimizerConfig": {
+            "racing": None}}
     for rec in _records(old["state"], "obj"):
         if rec["c"] == "cma.logger.CMADataLogger":
             del rec["a"]
         if rec["c"] == "gaitopt.optimiser.OptimizerConfig":
             a = rec["a"]
             a["v"][a["k"].index("init_file")] = ""
+        for k, v in added.get(rec["c"], {}).items():
+            if k not in rec["a"]["k"]:
+                rec["a"]["k"].append(k)
+                rec["a"]["v"].append(v)
     old["init"]["config"]["init_file"] = ""
+    old["init"]["config"].setdefault("racing", None)
     old["state"]["a"]["k"].append("asked")
     old["state"]["a"]["v"].append({"$": "dict", "i": last + 1, "k": [], "v": []})
     old["version"], old["sha256"], new["sha256"] = 2, "", ""

@@ -6,6 +6,7 @@ import os
 import shutil
 import subprocess
 import sys
+import threading
 import time
 
 import numpy as np
@@ -57,42 +58,59 @@ def test_par_without_a_scenario(capsys, tmp_path):
                                "beside the file)"]
 
 
+def _drawn(shot: Image.Image) -> tuple[int, int]:
+    """Pixels of resting muscles (blue; the sky is greyer) and of the stance foot's GRF
+    vector (green) in a screenshot."""
+    r, g, b = np.moveaxis(np.asarray(shot.convert("RGB")).astype(int), -1, 0)
+    return int(((b > 2 * r) & (b > 60)).sum()), int(((g > 2 * r) & (g > 2 * b) & (g > 80)).sum())
+
+
 @pytest.mark.skipif(shutil.which("Xvfb") is None, reason="Xvfb not installed: apt-get install "
                     "xvfb (.ci/run installs it)")
 def test_viewer_plays_under_xvfb(tmp_path):
-    """Opens the viewer on a virtual X display, takes a screenshot, closes by itself."""
+    """Opens the viewer on a virtual X display, sees the gait drawn, closes by itself.
+
+    No fixed sleeps: it waits for the viewer's "viewer open" line on stderr, then takes
+    screenshots until the muscles and the GRF vector show (or the viewer has exited)."""
     read, write = os.pipe()
     xvfb = subprocess.Popen(["Xvfb", "-displayfd", str(write), "-screen", "0", "1280x800x24",
                              "-nolisten", "tcp"], pass_fds=[write], stderr=subprocess.DEVNULL)
     os.close(write)
-    view = None
+    view, err, opened = None, [], threading.Event()
+
+    def follow(stream) -> None:  # drains stderr so the viewer never blocks on it
+        for line in stream:
+            err.append(line)
+            if "viewer open" in line:
+                opened.set()
+
     try:
         display = ":" + os.read(read, 16).decode().strip()
         env = {k: v for k, v in os.environ.items() if k not in ("MUJOCO_GL",
                                                                  "PYOPENGL_PLATFORM")}
         env["DISPLAY"] = display
-        log = tmp_path / "view.log"
-        with open(log, "w") as f:
-            view = subprocess.Popen([sys.executable, "-m", "gaitopt.cli", "view", str(SHIPPED),
-                                     "--close-after", "8"], env=env, cwd=ROOT, stderr=f)
-        deadline = time.monotonic() + 60
-        while "viewer open" not in log.read_text() and time.monotonic() < deadline:
-            time.sleep(0.2)
-        time.sleep(2.5)  # a few frames drawn
-        shot = ImageGrab.grab(xdisplay=display)
-        shot.save(tmp_path / "viewer.png")
-        assert view.wait(timeout=60) == 0, log.read_text()
+        view = subprocess.Popen([sys.executable, "-m", "gaitopt.cli", "view", str(SHIPPED),
+                                 "--close-after", "8"], env=env, cwd=ROOT,
+                                stderr=subprocess.PIPE, text=True)
+        reader = threading.Thread(target=follow, args=(view.stderr,), daemon=True)
+        reader.start()
+        assert opened.wait(timeout=60), "".join(err)
+        drawn, shot = (0, 0), None
+        while view.poll() is None and not (drawn[0] > 300 and drawn[1] > 50):
+            shot = ImageGrab.grab(xdisplay=display)
+            drawn = _drawn(shot)
+            time.sleep(0.05)  # spares the CPU only: every shot is checked
+        if shot is not None:
+            shot.save(tmp_path / "viewer.png")
+        assert view.wait(timeout=60) == 0, "".join(err)
+        reader.join(timeout=10)
     finally:
         if view is not None and view.poll() is None:  # hung: leave nothing running
             view.kill()
             view.wait()
         xvfb.kill()
         xvfb.wait()
-    r, g, b = np.moveaxis(np.asarray(Image.open(tmp_path / "viewer.png").convert("RGB"))
-                          .astype(int), -1, 0)
-    muscles = ((b > 2 * r) & (b > 60)).sum()  # resting muscles (the sky is greyer)
-    grf = ((g > 2 * r) & (g > 2 * b) & (g > 80)).sum()  # the stance foot's force vector
-    assert muscles > 300 and grf > 50, f"muscle paths {muscles} px, GRF {grf} px"
+    assert drawn[0] > 300 and drawn[1] > 50, f"muscle paths {drawn[0]} px, GRF {drawn[1]} px"
 
 
 def test_keys_play_pause_step_speed_and_home():

@@ -192,7 +192,7 @@ def cli_sweep(args: argparse.Namespace, *, log: Callable[[str], None]
     if args.dry_run:
         return _dry_run(plan)
     name = Path(args.config).stem if args.config else "sweep_weights"
-    out = Path(args.out) if args.out else Path("results") / "sweeps" / name
+    out = Path(args.out) if args.out else Path("runs") / "sweeps" / name  # git-ignored
     res = run_sweep(plan, out_dir=out, executor=args.executor, scheduler=args.scheduler,
                     security=security, log=log)
     human = format_table(res["table"], res["selection"])

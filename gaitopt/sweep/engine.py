@@ -15,6 +15,7 @@ seeds/, run.log and, when finished, summary.json, best.par, trajectory.npz, ...)
 from __future__ import annotations
 
 import collections
+import contextlib
 import dataclasses
 import time
 from collections.abc import Callable
@@ -61,6 +62,7 @@ class _Active:
     problem: Problem
     opt: LockstepCMA
     progress: Progress
+    hold: contextlib.ExitStack  # the run folder's writer's lock (RunFolder.lock)
 
 
 def is_finished(folder: Path) -> bool:
@@ -86,9 +88,21 @@ def check_folder(job: RunJob, folder: Path) -> None:
 
 
 def _open(base: Problem, job: RunJob, folder: Path, log: Callable[[str], None]) -> _Active:
-    """Resume a run folder from its checkpoint, or start it."""
+    """Resume a run folder from its checkpoint, or start it, holding it as its writer."""
     problem = dataclasses.replace(base, scenario=job.scenario)
     check_folder(job, folder)
+    rf = RunFolder(folder)
+    hold = contextlib.ExitStack()
+    hold.enter_context(rf.lock())
+    try:
+        return _open_held(problem, job, folder, log, hold)
+    except BaseException:
+        hold.close()
+        raise
+
+
+def _open_held(problem: Problem, job: RunJob, folder: Path, log: Callable[[str], None],
+               hold: contextlib.ExitStack) -> _Active:
     rf = RunFolder(folder)
     if rf.has_checkpoint():
         clean_temporaries(folder)
@@ -102,7 +116,7 @@ def _open(base: Problem, job: RunJob, folder: Path, log: Callable[[str], None]) 
                           config=job.scenario.optimizer)
     progress = Progress(opt, RunFolder(folder).log_file, lambda m: None,
                         job.scenario.simulation.duration)
-    return _Active(job, folder, problem, opt, progress)
+    return _Active(job, folder, problem, opt, progress, hold)
 
 
 def _generation(base: Problem, active: list[_Active]) -> tuple[int, float]:
@@ -123,8 +137,11 @@ def _generation(base: Problem, active: list[_Active]) -> tuple[int, float]:
 
 
 def _close(a: _Active) -> None:
-    write_seed_files(a.folder, a.opt, a.problem.params)
-    a.progress.close()
+    try:
+        write_seed_files(a.folder, a.opt, a.problem.params)
+        a.progress.close()
+    finally:
+        a.hold.close()
 
 
 def run_group(base: Problem, jobs: list[RunJob], *, root: Path, max_parallel: int,
@@ -168,9 +185,11 @@ def run_group(base: Problem, jobs: list[RunJob], *, root: Path, max_parallel: in
                         f"({k / wall:.0f} ev/s); gen/best: "
                         + ", ".join(f"{a.opt.generation}" for a in running) + f" | {best}")
                 for a in [a for a in active if not a.opt.running]:
-                    _close(a)
                     active.remove(a)
-                    summary = finish(a.problem, a.opt, a.folder)
+                    with a.hold:  # released once its results are written
+                        a.progress.close()
+                        write_seed_files(a.folder, a.opt, a.problem.params)
+                        summary = finish(a.problem, a.opt, a.folder)
                     log(f"{a.job.run_id}: finished, fitness {summary['fitness']:.4f}"
                         f"{' (fell)' if summary['fell'] else ''}")
                     on_finished(a.job, a.folder)

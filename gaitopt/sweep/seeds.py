@@ -14,12 +14,16 @@ from __future__ import annotations
 import contextlib
 from collections.abc import Callable, Iterator
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 from gaitopt.errors import Interrupted, ScenarioError
 from gaitopt.files import clean_temporaries, write_text
 from gaitopt.optimiser import LockstepCMA
 from gaitopt.runfolder import RunFolder
-from gaitopt.scenario import load_scenario
+from gaitopt.scenario import Scenario, load_scenario
+
+if TYPE_CHECKING:
+    from gaitopt.problem import Problem
 
 __all__ = ["run_seed_groups"]
 
@@ -35,12 +39,19 @@ def _seed_group_task(path: str, overrides: list[str], folder: str) -> bytes:
     """Worker side: optimise one seed group in its run folder, from its checkpoint if it
     has one (a lost worker's group resumes there); the final checkpoint's bytes."""
     from gaitopt.problem import build_problem
-    from gaitopt.progress import Progress
     from gaitopt.sweep.engine import RunJob, check_folder
     d = Path(folder)
     scenario = load_scenario(Path(path), overrides)
     check_folder(RunJob(d.name, scenario, tuple(overrides)), d)
     problem = build_problem(scenario)
+    rf = RunFolder(d)
+    with rf.lock():  # a lost worker's lock goes with its process
+        return _seed_group_held(path, overrides, d, scenario, problem)
+
+
+def _seed_group_held(path: str, overrides: list[str], d: Path, scenario: Scenario,
+                     problem: Problem) -> bytes:
+    from gaitopt.progress import Progress
     rf = RunFolder(d)
     if rf.has_checkpoint():
         clean_temporaries(d)
@@ -99,6 +110,10 @@ def run_seed_groups(path: Path, *, overrides: list[str], out_dir: Path, group_si
         raise ScenarioError(f"{path}: stages: a staged scenario runs with the local "
                             "executor; --executor dask takes a single-stage scenario")
     opt = scenario.optimizer
+    if opt.racing is not None and group_size < opt.seeds:
+        raise ScenarioError(f"{path}: optimizer.racing: seed groups on Dask race each group on "
+                            "its own, not the run's seeds together; use the local executor, or "
+                            f"--seed-group {opt.seeds} (one group)")
     firsts = range(opt.first_seed, opt.first_seed + opt.seeds, group_size)
     groups = [[*overrides, f"optimizer.first_seed={f}",
                f"optimizer.seeds={min(group_size, opt.first_seed + opt.seeds - f)}"]

@@ -1,8 +1,8 @@
 """Planar seven-segment, 9-DOF, 16-muscle model (``models/planar7.xml``).
 
-The MJCF is generated from the tables below (Winter anthropometrics as used by gait2d, usdeid-facts
-section 3.2; Hill parameters of Gerritsen 1998 / gait2dc, section 4.1; constant moment arms of
-gait2d, section 2.2). The committed ``models/planar7.xml`` equals ``build_mjcf()`` (tested).
+The MJCF is generated from the tables below (docs/facts.md section 6: Winter anthropometrics
+as used by gait2d; Hill parameters of Gerritsen 1998 / gait2dc; constant moment arms of
+gait2d). The committed ``models/planar7.xml`` equals ``build_mjcf()`` (tested).
 
 Frames: MuJoCo world, x forward, z up; the model walks towards +x in the x-z plane. Coordinates
 (``COORD_NAMES``) and their signs:
@@ -48,7 +48,7 @@ REF_MASS, REF_HEIGHT = 75.0, 1.80
 JOINT_NAMES = ("hip_r", "knee_r", "ankle_r", "hip_l", "knee_l", "ankle_l")
 COORD_NAMES = ("hat_x", "hat_z", "hat_tilt") + JOINT_NAMES
 
-# Segment table for 75 kg / 1.80 m (usdeid-facts 3.2; Winter Table 4.1 fractions). Per segment:
+# Segment table for 75 kg / 1.80 m (docs/facts.md 6.3.2; Winter Table 4.1 fractions). Per segment:
 # mass [kg], I_com [kg m^2], com (x, z) in the segment frame [m], length [m] (proximal joint to
 # distal joint; the foot's is heel-to-toe). Scaled by mass/75 and height/1.8.
 _SEGMENTS = {

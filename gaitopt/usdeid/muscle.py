@@ -1,6 +1,6 @@
 """Muscular side of USDEID: lengths, the dependent-force solve and inverse contraction dynamics.
 
-Hill model of McLean, Su & van den Bogert 2003 as used by gait2d (usdeid-facts 4.2), normalised
+Hill model of McLean, Su & van den Bogert 2003 as used by gait2d (docs/facts.md 6.4.2), normalised
 to Fmax and Lce_opt, no pennation. Forces are inverted to activations (facts 4.5).
 """
 

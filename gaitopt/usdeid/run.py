@@ -177,7 +177,7 @@ def run(path: Path, *, overrides: list[str], out_dir: Path | None,
         log: Callable[[str], None]) -> dict:
     """Load, validate and solve a ``method: usdeid`` scenario; write and return the summary.
 
-    The run folder (`gaitopt.runfolder`; default ``results/<scenario stem>/<YYMMDD.HHMMSS>/``)
+    The run folder (`gaitopt.runfolder`; default ``runs/<scenario stem>/<YYMMDD.HHMMSS>/``)
     holds ``scenario.yaml`` (resolved), ``source.txt``, ``overrides.txt``, ``versions.json``,
     ``speed_<v>.npz`` per speed and ``summary.json`` (``method: usdeid``).
     """
@@ -189,7 +189,7 @@ def run(path: Path, *, overrides: list[str], out_dir: Path | None,
                             "use models/planar7.xml")
     pm = load_model(model_path, fmax_source=sc.model.fmax, dependent=sc.model.dependent)
     if out_dir is None:  # in the working directory
-        rf = RunFolder.create(Path("results"), path.stem)
+        rf = RunFolder.create(Path("runs"), path.stem)  # runs/ is git-ignored
     else:
         rf = RunFolder(out_dir)
         if rf.path.exists() and any(rf.path.iterdir()):

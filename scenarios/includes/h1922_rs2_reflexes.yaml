@@ -1,4 +1,4 @@
-# SCONE's H1922RS2v3 reflex controller and TorsoBO1v3 trunk PD (h1922-facts.md 2.3-2.4),
+# SCONE's H1922RS2v3 reflex controller and TorsoBO1v3 trunk PD (docs/facts.md 2.3-2.4),
 # as data. Gains: a number is fixed; "mean~std<min,max>" or "~mean<min,max>" is free
 # (std = max(auto_std_factor x |mean|, auto_std_minimum)). Delays in seconds.
 controller:

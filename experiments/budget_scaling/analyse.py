@@ -1,0 +1,145 @@
+"""The budget study's table, JSON and figure from its finished arms (docs/budget-scaling.md).
+
+    python experiments/budget_scaling/analyse.py        (from the repository root)
+
+Reads results/budget_scaling/<arm>/ (summary.json, trajectory.npz, seeds/*/history.csv),
+scores each best gait as `gaitopt report` does (10 s, 2 cycles dropped, 5 averaged),
+simulates it for 30 s, and replays the racing rules on the largest plain arm's per-seed
+histories: seeds are independent (each has its own generator), so a raced run's
+survivors are exactly those seeds of the plain run, stopped at the rungs (tested in
+tests/test_optimiser.py). Writes docs/budget-scaling.json and docs/budget-scaling.png.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import csv
+import io
+import json
+import math
+import sys
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[2]
+sys.path.insert(0, str(ROOT))
+
+from gaitopt.cli import main  # noqa: E402
+from gaitopt.report.results import load_run  # noqa: E402
+
+ARMS = ROOT / "results" / "budget_scaling"
+OBJECTIVE = {"CoT": 1, "MusAct": 1.5, "HeadStab": 1.5, "FGImpact": 1}
+SCENARIO = "scenarios/h1922_predictive.yaml"
+
+
+def _walks_30s(par: Path) -> bool:
+    out = io.StringIO()
+    with contextlib.redirect_stdout(out), contextlib.redirect_stderr(io.StringIO()):
+        assert main(["simulate", str(ROOT / "scenarios" / "h1922.yaml"), "--params", str(par),
+                     "--duration", "30", "--json", "--quiet"]) == 0
+    s = json.loads(out.getvalue().strip().splitlines()[-1])
+    return not s["fell"]
+
+
+def _histories(arm: Path) -> dict[int, list[dict]]:
+    out = {}
+    for d in sorted((arm / "seeds").iterdir()):
+        with open(d / "history.csv", newline="") as f:
+            out[int(d.name)] = [{k: float(v) for k, v in r.items()} for r in csv.DictReader(f)]
+    return out
+
+
+def replay_racing(hist: dict[int, list[dict]], at: tuple[int, ...], keep: float,
+                  rank: str, window: int = 10) -> tuple[float, int]:
+    """(best objective, seed-generations) of racing the plain arm's seeds."""
+    alive, used = list(hist), {}
+    for g in at:
+        def score(s: int) -> float:
+            h = hist[s][:g]
+            return h[-1]["best_so_far"] if rank == "best" else (
+                sum(r["best"] for r in h[-window:]) / len(h[-window:]))
+        alive.sort(key=lambda s: (score(s), s))
+        n = max(1, math.ceil(keep * len(alive)))
+        for s in alive[n:]:
+            used[s] = g
+        alive = alive[:n]
+    for s in alive:
+        used[s] = len(hist[s])
+    best = min(hist[s][used[s] - 1]["best_so_far"] for s in hist)
+    return best, sum(used.values())
+
+
+def arm_record(arm: Path) -> dict:
+    s = json.loads((arm / "summary.json").read_text())
+    run = load_run(arm)
+    ev = run.evaluation
+    best = str(s["best_seed"])
+    wall = (arm / "summary.json").stat().st_mtime - (arm / "versions.json").stat().st_mtime
+    overrides = (arm / "overrides.txt").read_text()
+    return {"name": arm.name, "seeds": len(s["seeds"]), "generations": s["generations"],
+            "evaluations": s["evaluations"], "racing": "racing" in overrides,
+            "best_objective": s["fitness"], "overall_r": ev.overall_r,
+            "overall_rmse_sd": ev.overall_rmse_sd,
+            "category_r": {k: v for k, v in ev.category_r.items() if not math.isnan(v)},
+            "speed": s["speed"], "walks_30s": _walks_30s(arm / "best.par"),
+            "verdict": s["seeds"][best].get("verdict", "?"), "wall_s": round(wall),
+            "run": str(arm.relative_to(ROOT))}
+
+
+def figure(arms: list[dict], out: Path) -> None:
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    fig, (a, b) = plt.subplots(1, 2, figsize=(9, 3.6))
+    for racing, mark in ((False, "o-"), (True, "s")):
+        xs = [r for r in arms if r["racing"] == racing]
+        xs.sort(key=lambda r: r["evaluations"])
+        label = "racing" if racing else "plain"
+        a.plot([r["evaluations"] for r in xs], [r["best_objective"] for r in xs], mark,
+               label=label)
+        b.plot([r["evaluations"] for r in xs], [r["overall_r"] for r in xs], mark, label=label)
+    for ax, y in ((a, "best objective"), (b, "overall r")):
+        ax.set_xscale("log")
+        ax.set_xlabel("evaluations")
+        ax.set_ylabel(y)
+        ax.grid(alpha=0.3)
+    b.axhline(0.74, color="grey", ls="--", lw=1, label="study's optimum (0.74)")
+    b.legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(out, dpi=120)
+
+
+def main_() -> None:
+    done = [d for d in sorted(ARMS.iterdir()) if (d / "summary.json").is_file()]
+    arms = [arm_record(d) for d in done]
+    replay = {}
+    plain = [d for d in done if d.name.startswith("plain_s") and "par" not in d.name]
+    if plain:
+        big = max(plain, key=lambda d: json.loads((d / "summary.json").read_text())[
+            "evaluations"])
+        hist = _histories(big)
+        lam = json.loads((big / "summary.json").read_text())["evaluations"] // sum(
+            len(h) for h in hist.values())
+        for rank in ("best", "recent"):
+            for keep in (0.5, 0.25):
+                b, sg = replay_racing(hist, (10, 20, 30), keep, rank)
+                replay[f"{rank} keep {keep}"] = {"best_objective": b,
+                                                 "evaluations": sg * lam,
+                                                 "of": big.name}
+    best = min((r for r in arms if r["walks_30s"] and not r["name"].endswith("parstd")),
+               key=lambda r: r["best_objective"], default=None)
+    doc = {"objective": OBJECTIVE, "arms": arms, "racing_replay": replay,
+           "shipped": {"scenario": SCENARIO,
+                       "params": f"{best['run']}/best.par" if best else None}}
+    (ROOT / "docs" / "budget-scaling.json").write_text(json.dumps(doc, indent=1) + "\n")
+    figure(arms, ROOT / "docs" / "budget-scaling.png")
+    for r in arms:
+        print(f"{r['name']:18} {r['seeds']:3d} x {r['generations']:3d}  {r['evaluations']:6d} ev  "
+              f"J {r['best_objective']:.4f}  r {r['overall_r']:.3f}  RMSE/SD "
+              f"{r['overall_rmse_sd']:.2f}  30 s {r['walks_30s']}  {r['verdict']}  "
+              f"{r['wall_s'] / 60:.0f} min")
+    for k, v in replay.items():
+        print(f"replay {k}: J {v['best_objective']:.4f} at {v['evaluations']} ev of {v['of']}")
+
+
+if __name__ == "__main__":
+    main_()
