@@ -78,7 +78,7 @@ def _parser() -> argparse.ArgumentParser:
     sp.add_argument("model", nargs="?", default="h1922", help="MJCF path or 'h1922' (default)")
     sp.add_argument("--init", help="SCONE .zml initial state (default InitStateH1922Gait10)")
     sp.add_argument("--check", action="store_true", help="measure the compliant muscle and "
-                    "hunt_crossley contact against their analytic laws (gaitopt.checks)")
+                    "hunt_crossley contact against their analytic laws (gaitopt.tools.calibration)")
 
     sp = add("simulate", cmd_simulate, "Simulate a scenario from its parameter means or a "
              ".par file's best values and summarise the gait.")

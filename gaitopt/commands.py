@@ -48,7 +48,7 @@ def _scenario_overrides(args: argparse.Namespace, extra: list[str]) -> list[str]
 # ---------------------------------------------------------------- model
 def cmd_model(args: argparse.Namespace) -> int:
     if args.check:
-        from gaitopt.checks import run_check
+        from gaitopt.tools.calibration import run_check
         return run_check(args, emit)
     from gaitopt.model import default_init_state, load_model, model_facts, read_zml_state
     model = load_model(args.model)
@@ -96,7 +96,7 @@ def simulation_summary(traj, fit) -> dict:  # noqa: ANN001 (Trajectory, Fitness)
 
 def _theta(problem, path: str | None) -> tuple[np.ndarray, list[str]]:  # noqa: ANN001 (Problem)
     """A .par file's best values as the parameter vector (means where it has none)."""
-    from gaitopt.params import read_par
+    from gaitopt.controller.params import read_par
     theta = problem.params.mean.copy()
     if not path:
         return theta, []
@@ -117,14 +117,14 @@ def _theta(problem, path: str | None) -> tuple[np.ndarray, list[str]]:  # noqa: 
 
 def cmd_simulate(args: argparse.Namespace) -> int:
     from gaitopt.problem import build_problem
-    from gaitopt.results import write_channels_csv, write_sto
+    from gaitopt.problem.scenario import load_scenario
     from gaitopt.runfolder import RunFolder
-    from gaitopt.scenario import load_scenario
+    from gaitopt.runfolder.output import write_channels_csv, write_sto
     scn = load_scenario(args.scenario, _scenario_overrides(args, []))
     problem = build_problem(scn)
     theta, skipped = _theta(problem, args.params)
     if args.params:
-        from gaitopt.fingerprint import platform_note
+        from gaitopt.runfolder.fingerprint import platform_note
         note = platform_note(Path(args.params).resolve().parent)
         if note:
             err(note)
@@ -141,7 +141,7 @@ def cmd_simulate(args: argparse.Namespace) -> int:
         err(f"{args.scenario}: {why}; to reproduce a run's fitness, add --set KEY=VALUE for "
             "each entry of its summary.json 'reproduce'")
     if obj.draws > 1 and args.duration is None:  # the optimiser's fitness: all the draws
-        from gaitopt.noise import aggregate
+        from gaitopt.controller.noise import aggregate
         fd = problem.draw_fitness(theta[None])
         s["draws"] = {"n": obj.draws, "aggregate": obj.aggregate, "fitness": fd.total.tolist(),
                       "end_time": fd.end_time.tolist(), "fell": fd.fell.tolist(),
@@ -176,8 +176,8 @@ ROBUSTNESS_JSON, ROBUSTNESS_PNG = "robustness.json", "robustness.png"
 
 def cmd_robustness(args: argparse.Namespace) -> int:
     from gaitopt.problem import build_problem
-    from gaitopt.robustness import CHECKS, standard_checks
-    from gaitopt.scenario import load_scenario
+    from gaitopt.problem.scenario import load_scenario
+    from gaitopt.tools.robustness import CHECKS, standard_checks
     checks = tuple(c.strip() for c in args.checks.split(",") if c.strip())
     if not checks or any(c not in CHECKS for c in checks):
         raise GaitoptError(f"gaitopt robustness: --checks: expected some of {','.join(CHECKS)}"
@@ -226,8 +226,8 @@ def cmd_robustness(args: argparse.Namespace) -> int:
 
 
 def _write_robustness(out: Path, args: argparse.Namespace, res: dict, summary: dict) -> None:
-    from gaitopt.files import write_text
     from gaitopt.report.robustness_figure import survival_figure
+    from gaitopt.runfolder.files import write_text
     out.mkdir(parents=True, exist_ok=True)
     record = {"scenario": str(args.scenario), "params": args.params,
               "overrides": list(args.set or []), **summary}
@@ -260,7 +260,7 @@ def cmd_run(args: argparse.Namespace) -> int:
         _refuse_on_resume(args)
         method = result_method(Path(args.resume))
         if args.stages_from:
-            from gaitopt.stages import extend_stages
+            from gaitopt.runfolder.stages import extend_stages
             if method.name != "reflex":
                 raise GaitoptError(f"--stages-from: a {method.name} run has no stages")
             if args.generations is not None:
@@ -296,9 +296,9 @@ def cmd_run(args: argparse.Namespace) -> int:
 
 # ---------------------------------------------------------------- bench, report
 def cmd_bench(args: argparse.Namespace) -> int:
-    from gaitopt.bench import format_bench, run_bench
+    from gaitopt.tools.bench import format_bench, run_bench
     if args.physics:
-        from gaitopt.bench_physics import format_physics, physics_table
+        from gaitopt.tools.bench_physics import format_physics, physics_table
         res = physics_table(worlds=args.worlds[0], seconds=args.seconds,
                             model=args.muscles[0])
         emit(args, format_physics(res), res)
@@ -343,14 +343,14 @@ def cmd_sweep(args: argparse.Namespace) -> int:
 
 
 def cmd_view(args: argparse.Namespace) -> int:
-    from gaitopt.view import view
+    from gaitopt.report.view import view
     return view(Path(args.target), scenario=Path(args.scenario) if args.scenario else None,
                 speed=args.speed, close_after=args.close_after,
                 log=(lambda m: None) if args.quiet else err)
 
 
 def cmd_convert_checkpoint(args: argparse.Namespace) -> int:
-    from gaitopt.results import convert_legacy_checkpoint
+    from gaitopt.runfolder.output import convert_legacy_checkpoint
     done = [str(convert_legacy_checkpoint(Path(f))) for f in args.folders]
     emit(args, "\n".join(f"wrote {p}" for p in done), {"converted": done})
     return 0

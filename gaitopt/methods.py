@@ -61,13 +61,24 @@ def _run_reflex(path: Path, opts: RunOptions) -> dict:
         return run_seed_groups(path.resolve(), overrides=overrides, out_dir=out,
                                group_size=opts.seed_group, address=opts.scheduler,
                                security=opts.security, log=opts.log)
-    from gaitopt.run import run_scenario
-    return run_scenario(path, overrides=overrides, out_dir=opts.out_dir, log=opts.log)
+    from gaitopt.problem.scenario import load_scenario
+    from gaitopt.runfolder.run import default_out_dir, run_loaded
+    from gaitopt.runfolder.stages import run_stages
+    scenario = load_scenario(path, overrides)
+    out = opts.out_dir or default_out_dir(scenario)
+    run = run_stages if scenario.stages else run_loaded  # a staged run: its stages' runner
+    return run(scenario, overrides=overrides, out_dir=out, log=opts.log)
 
 
 def _resume_reflex(folder: Path, *, log: Callable[[str], None], generations: int | None
                    ) -> dict:
-    from gaitopt.run import resume_run
+    from gaitopt.runfolder.run import resume_run
+    from gaitopt.runfolder.stages import is_staged, resume_stages
+    if is_staged(folder):
+        if generations is not None:
+            raise ResumeError(f"{folder}: --generations sets one stage's limit; resume the "
+                              "stage's own folder with it, or edit the stage list")
+        return resume_stages(folder, log=log)
     return resume_run(folder, log=log, generations=generations)
 
 

@@ -4,8 +4,8 @@ from pathlib import Path
 
 import pytest
 
-from gaitopt.h1922 import RIGID
 from gaitopt.model import load_model
+from gaitopt.model.h1922 import RIGID
 from tests.shared import SHIPPED
 
 

@@ -1,7 +1,7 @@
 """The shipped gaits' fitness as `gaitopt simulate` reproduces it, and its record.
 
 Each shipped gait folder holds `reproduction.json`: the fitness that `gaitopt simulate`
-gives for its best.par, the command's arguments and the platform (gaitopt.fingerprint)
+gives for its best.par, the command's arguments and the platform (gaitopt.runfolder.fingerprint)
 it ran on. tests/test_shipped.py compares bit for bit where the platform is the same, and
 within a stated tolerance against the optimiser's own record (summary.json) anywhere.
 After a change that moves the last digits, record them anew on one machine:
@@ -18,7 +18,7 @@ import sys
 from pathlib import Path
 
 from gaitopt.cli import main
-from gaitopt.fingerprint import REPRODUCTION, fingerprint
+from gaitopt.runfolder.fingerprint import REPRODUCTION, fingerprint
 from tests.shared import ROOT, SHIPPED
 
 ROBUST = ROOT / "results" / "h1922_gait_robust"  # `gaitopt run scenarios/h1922_gait_robust.yaml`

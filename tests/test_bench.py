@@ -4,8 +4,8 @@ import json
 
 import pytest
 
-from gaitopt.bench import run_bench
 from gaitopt.errors import DataError
+from gaitopt.tools.bench import run_bench
 from tests.shared import ROOT
 
 
@@ -41,7 +41,7 @@ def test_bench_rejects_bad_baselines_before_measuring(tmp_path):
 
 
 def test_physics_table_measures_cost_and_deviation():
-    from gaitopt.bench_physics import physics_table
+    from gaitopt.tools.bench_physics import physics_table
     res = physics_table(worlds=2, seconds=0.1, gait_duration=0.5,
                         settings={"shipped": {}, "5 ms": {"timestep": 0.005}})
     same, coarse = res["rows"]
@@ -53,8 +53,8 @@ def test_physics_table_measures_cost_and_deviation():
 def test_physics_rows_leave_out_the_default_models_own_cone():
     import mujoco
 
-    from gaitopt.bench_physics import SETTINGS, settings_for
     from gaitopt.model import load_model
+    from gaitopt.tools.bench_physics import SETTINGS, settings_for
     cone = load_model("h1922").mj.opt.cone
     assert cone == mujoco.mjtCone.mjCONE_ELLIPTIC  # so an "elliptic cone" row would be a copy
     assert "elliptic cone" in settings_for("rigid")
@@ -65,7 +65,7 @@ def test_physics_rows_leave_out_the_default_models_own_cone():
 def test_bench_needs_a_checkout_not_the_package_folder(tmp_path):
     """The shipped scenario is found in the working directory (or the given root), never
     next to the installed package."""
-    from gaitopt.bench import SCENARIO, checkout
+    from gaitopt.tools.bench import SCENARIO, checkout
     assert checkout(ROOT) == ROOT
     with pytest.raises(DataError) as e:
         checkout(tmp_path)

@@ -5,8 +5,8 @@ from __future__ import annotations
 import mujoco
 import pytest
 
-from gaitopt import contact
-from gaitopt.h1922 import GROUND_CONTACT, HC_CONTACT
+from gaitopt.model import contact
+from gaitopt.model.h1922 import GROUND_CONTACT, HC_CONTACT
 
 
 def _sphere(c: dict, srf: str | None = None) -> mujoco.MjModel:

@@ -6,8 +6,8 @@ import numpy as np
 import pytest
 
 from gaitopt.controller import GaitState, ReflexController, body_euler, build_table, gait_transition
-from gaitopt.controller_spec import ControllerSpec
-from gaitopt.trajectory import Observation
+from gaitopt.controller.protocol import Observation
+from gaitopt.controller.spec import ControllerSpec
 
 S = GaitState
 
@@ -164,7 +164,7 @@ def test_symmetric_parameters_are_shared(model):
 def test_compiled_loops_match_scalar_forms_in_any_layout(model):
     """The numba kernels against plain scalar Python (libm's trig, sums in term order), and
     a world's numbers alone equal to its numbers among others: no BLAS, no SIMD rounding."""
-    from gaitopt.controller_kernels import reflex_terms, sum_into_targets
+    from gaitopt.controller.kernels import reflex_terms, sum_into_targets
     rng = np.random.default_rng(0)
     # body Euler angles: R from the quaternion, Rf = C^T R C (exact: C permutes), math's trig
     q = rng.standard_normal((50, 3, 4))
@@ -186,7 +186,7 @@ def test_compiled_loops_match_scalar_forms_in_any_layout(model):
         np.testing.assert_array_equal(body_euler(q[k:k + 1], omega[k:k + 1])[0], ori[k:k + 1])
     # reflex terms against the numpy form
     from gaitopt.problem import build_problem
-    from gaitopt.scenario import load_scenario
+    from gaitopt.problem.scenario import load_scenario
     from tests.shared import SCENARIO
     t = build_problem(load_scenario(SCENARIO)).table
     K, T = 17, len(t.target)

@@ -74,7 +74,7 @@ def _kill_when(log: Path, generation: int, pid: int, killed: list, timeout: floa
 
 
 def test_a_killed_workers_seed_group_resumes_from_its_checkpoint(cluster, tmp_path):
-    from gaitopt.run import run_scenario
+    from gaitopt.runfolder.run import run_scenario
     from gaitopt.sweep.seeds import run_seed_groups
     out = tmp_path / "split"
     group = out / "groups" / "seeds_001-001"

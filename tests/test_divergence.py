@@ -10,9 +10,10 @@ import dataclasses
 import numpy as np
 import pytest
 
+from gaitopt.controller.protocol import ConstantController
 from gaitopt.model import default_init_state
-from gaitopt.simulation import QVEL_LIMIT, ConstantController, initial_state, simulate
-from gaitopt.simulation_config import SimConfig
+from gaitopt.simulation import QVEL_LIMIT, initial_state, simulate
+from gaitopt.simulation.config import SimConfig
 
 _CFG = SimConfig(duration=0.1)
 

@@ -25,7 +25,7 @@ from gaitopt.evaluation import (
     rmse_sd,
 )
 from gaitopt.evaluation.reference import PERCENT, load_source
-from gaitopt.trajectory import Trajectory
+from gaitopt.simulation.trajectory import Trajectory
 from tests.walks import DOFS, blank_trajectory, synthetic_walk
 
 # --- metrics -------------------------------------------------------------------------------

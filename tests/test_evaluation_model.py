@@ -5,9 +5,10 @@ import dataclasses
 import numpy as np
 import pytest
 
+from gaitopt.controller.protocol import ConstantController
 from gaitopt.evaluation import VARIABLES, extract_variables
-from gaitopt.simulation import ConstantController, initial_state, simulate
-from gaitopt.simulation_config import SimConfig
+from gaitopt.simulation import initial_state, simulate
+from gaitopt.simulation.config import SimConfig
 
 
 def _posed(model, pose):

@@ -23,8 +23,8 @@ import yaml
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
-from gaitopt import checkpoint as ckpt
 from gaitopt.cli import main
+from gaitopt.optimiser import checkpoint as ckpt
 from tests.shared import ROOT
 
 EXAMPLES = int(os.environ.get("GAITOPT_FUZZ_EXAMPLES", "12"))
@@ -105,7 +105,7 @@ def _mutation(data, draw):
     """(mutated tree, must_fail): a poison leaf, or any value at any node.
 
     A stage's `set:` values are checked when `run` starts that stage's list
-    (gaitopt.stages), so other commands may accept them.
+    (gaitopt.runfolder.stages), so other commands may accept them.
     """
     leaves = [p for p in _leaves(data) if not p or p[0] != "stages"]
     if leaves and draw(st.booleans()):

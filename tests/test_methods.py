@@ -30,7 +30,8 @@ def test_a_reflex_run_does_not_import_usdeid(tmp_path):
     out = json.loads(r.stdout.strip().splitlines()[-1])
     assert out["rc"] == 0, r.stderr
     mods = out["modules"]
-    assert "gaitopt.run" in mods and "gaitopt.methods" in mods  # it ran through the registry
+    # it ran through the registry
+    assert "gaitopt.runfolder.run" in mods and "gaitopt.methods" in mods
     assert [m for m in mods if m.startswith(("gaitopt.usdeid", "casadi"))] == []
 
 

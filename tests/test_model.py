@@ -9,9 +9,8 @@ import mujoco
 import numpy as np
 import pytest
 
-from gaitopt import h1922
 from gaitopt.errors import ModelError
-from gaitopt.model import MUSCLE_BASE_NAMES, default_init_state, load_model, model_facts
+from gaitopt.model import MUSCLE_BASE_NAMES, default_init_state, h1922, load_model, model_facts
 from tests.shared import ROOT
 
 

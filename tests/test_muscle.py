@@ -9,10 +9,10 @@ import mujoco.batch
 import numpy as np
 import pytest
 
-from gaitopt import checks
-from gaitopt import muscle as hill
-from gaitopt.h1922 import build_xml
 from gaitopt.model import default_init_state, load_model, set_pose
+from gaitopt.model import muscle as hill
+from gaitopt.model.h1922 import build_xml
+from gaitopt.tools import calibration as checks
 
 
 def test_curves_match_the_facts() -> None:
@@ -144,7 +144,7 @@ def test_equilibrium_at_the_initial_pose_balances_every_muscle() -> None:
 def test_simulated_compliant_gait_reads_and_records_the_fibre_state() -> None:
     from pathlib import Path
 
-    from gaitopt.checks import _scone_problem
+    from gaitopt.tools.calibration import _scone_problem
     root = Path(__file__).resolve().parents[1]
     problem, theta = _scone_problem(root)
     traj = problem.simulate(theta[None], duration=0.3)

@@ -1,10 +1,10 @@
-"""Motor noise, initial perturbations and draws (gaitopt.noise)."""
+"""Motor noise, initial perturbations and draws (gaitopt.controller.noise)."""
 
 import numpy as np
 import pytest
 
-from gaitopt.noise import NoiseSpec, NoisyController, aggregate
-from gaitopt.simulation import ConstantController
+from gaitopt.controller.noise import NoiseSpec, NoisyController, aggregate
+from gaitopt.controller.protocol import ConstantController
 
 
 def _excitations(spec: NoiseSpec, draw: np.ndarray, nstep: int = 400, u: float = 0.5):
@@ -48,9 +48,9 @@ def test_aggregate_quantile_between_mean_and_worst():
 
 
 def test_draws_are_extra_worlds_and_reproduce():
-    from gaitopt.params import read_par
+    from gaitopt.controller.params import read_par
     from gaitopt.problem import build_problem
-    from gaitopt.scenario import load_scenario
+    from gaitopt.problem.scenario import load_scenario
     from tests.shared import SCENARIO, SHIPPED
 
     over = ["simulation.duration=2.0"]
@@ -136,9 +136,9 @@ def test_robustness_command_counts_walking_draws(capsys):
 
 
 def test_initial_perturbation_moves_the_hinges_only():
-    from gaitopt.params import read_par
+    from gaitopt.controller.params import read_par
     from gaitopt.problem import build_problem
-    from gaitopt.scenario import load_scenario
+    from gaitopt.problem.scenario import load_scenario
     from tests.shared import SCENARIO, SHIPPED
 
     plain = build_problem(load_scenario(SCENARIO))
@@ -158,9 +158,9 @@ def test_initial_perturbation_moves_the_hinges_only():
 
 
 def test_reseed_by_generation_derives_new_fixed_draws():
-    from gaitopt.params import read_par
+    from gaitopt.controller.params import read_par
     from gaitopt.problem import build_problem
-    from gaitopt.scenario import load_scenario
+    from gaitopt.problem.scenario import load_scenario
     from tests.shared import SCENARIO, SHIPPED
 
     over = ["simulation.duration=1.0", "objective.draws=2"]
@@ -187,7 +187,7 @@ def test_reseed_by_generation_derives_new_fixed_draws():
 def test_reseed_is_checked_and_refused_by_a_sweep(tmp_path):
     from gaitopt.errors import ScenarioError
     from gaitopt.problem import build_problem
-    from gaitopt.scenario import load_scenario
+    from gaitopt.problem.scenario import load_scenario
     from gaitopt.sweep.engine import run_group
     from tests.shared import SCENARIO
 
@@ -216,7 +216,7 @@ def test_run_with_reseed_books_the_best_generations_seed(tmp_path):
 
 def test_validation_is_checked():
     from gaitopt.errors import ScenarioError
-    from gaitopt.scenario import load_scenario
+    from gaitopt.problem.scenario import load_scenario
     from tests.shared import SCENARIO
 
     with pytest.raises(ScenarioError, match=r"objective\.noise\.validate: fresh draws need noise"):
@@ -226,7 +226,7 @@ def test_validation_is_checked():
 
 
 def test_run_with_validation_keeps_the_best_on_fresh_draws(tmp_path):
-    from gaitopt.params import read_par
+    from gaitopt.controller.params import read_par
     rc, err, s = _tiny_run(tmp_path, 2, "{motor: 0.05, reseed: generation, validate: 3}")
     assert rc == 0, err
     v = s["validation"]
@@ -250,11 +250,11 @@ def test_run_with_validation_keeps_the_best_on_fresh_draws(tmp_path):
 
 
 def test_validation_chooses_the_lower_of_best_and_mean():
+    from gaitopt.controller.params import read_par
     from gaitopt.optimiser import LockstepCMA, OptimizerConfig
-    from gaitopt.params import read_par
+    from gaitopt.optimiser.validation import choose
     from gaitopt.problem import build_problem
-    from gaitopt.scenario import load_scenario
-    from gaitopt.selection import choose
+    from gaitopt.problem.scenario import load_scenario
     from tests.shared import SCENARIO, SHIPPED
 
     problem = build_problem(load_scenario(SCENARIO, [

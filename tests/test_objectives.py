@@ -5,7 +5,7 @@ import dataclasses
 import numpy as np
 import pytest
 
-from gaitopt.objectives import (
+from gaitopt.problem.objectives import (
     BASAL,
     ObjectiveConfig,
     cost_of_transport,
@@ -17,7 +17,7 @@ from gaitopt.objectives import (
     metabolic_power,
     muscle_activity,
 )
-from gaitopt.trajectory import Trajectory
+from gaitopt.simulation.trajectory import Trajectory
 
 
 def synthetic(model, K=2, T=101, dt=0.01, speed=1.2):

@@ -9,7 +9,7 @@ import sys
 import numpy as np
 import pytest
 
-from gaitopt.optimiser import LockstepCMA, OptimizerConfig, StopReason
+from gaitopt.optimiser import LockstepCMA, OptimizerConfig, StopReason, state
 
 
 def rosenbrock(X):
@@ -89,7 +89,7 @@ def test_ctrl_c_during_ask_waits_until_ask_is_done(tmp_path):
         opt.ask()
     del opt.es[1].ask
     assert sorted(opt.asked) == [1, 2] and opt.generation == 2  # both seeds asked
-    resumed = LockstepCMA.loads(opt.dumps(), where="c.json")
+    resumed = state.loads(opt.dumps(), where="c.json")
     resumed.run(rosenbrock)
     for s in full.seeds:
         assert resumed.history[s] == full.history[s]
@@ -108,7 +108,7 @@ def test_merge_and_extend_equal_one_longer_lockstep_run():
     assert merged.seeds == [1, 2, 3] and merged.config == _opt(seeds=3, generations=6).config
     merged.extend(9)
     assert merged.running == [1, 2, 3]
-    merged = LockstepCMA.loads(merged.dumps(), where="m.json")
+    merged = state.loads(merged.dumps(), where="m.json")
     merged.run(rosenbrock)
     for s in full.seeds:
         assert merged.history[s] == full.history[s]
@@ -124,7 +124,7 @@ def test_resume_3_plus_3_equals_6(tmp_path):
     for _ in range(3):
         part.step(rosenbrock)
     (tmp_path / "c.pkl").write_bytes(part.dumps())
-    resumed = LockstepCMA.load(tmp_path / "c.pkl")
+    resumed = state.load(tmp_path / "c.pkl")
     resumed.run(rosenbrock)
     for s in full.seeds:
         assert [h.best for h in resumed.history[s]] == [h.best for h in full.history[s]]
@@ -150,7 +150,7 @@ def _checkpoint_on_interrupt(cost, tmp_path) -> LockstepCMA:
     with pytest.raises(KeyboardInterrupt):
         opt.run(cost, checkpoint=lambda b: saved.update(b=b))
     (tmp_path / "c.pkl").write_bytes(saved["b"])
-    return LockstepCMA.load(tmp_path / "c.pkl")
+    return state.load(tmp_path / "c.pkl")
 
 
 def test_interrupt_checkpoints_the_last_finished_generation(tmp_path):
@@ -264,7 +264,7 @@ def test_sigterm_writes_the_checkpoint_and_exits_130(tmp_path):
     _, err = p.communicate(timeout=60)
     assert gens == 3 and p.returncode == 130, err
     assert "checkpoint was written" in err
-    opt = LockstepCMA.load(tmp_path / "r" / "checkpoint.json")
+    opt = state.load(tmp_path / "r" / "checkpoint.json")
     assert opt.generation >= 2 and (tmp_path / "r" / "seeds" / "001" / "history.csv").is_file()
 
 
@@ -299,7 +299,8 @@ def test_racing_off_or_late_equals_a_plain_run_and_survivors_keep_their_history(
 
 
 def test_racing_resumes_exactly_and_seeds_get_diagnostics_and_verdicts(tmp_path):
-    from gaitopt.optimiser import RacingConfig, seed_diagnostics
+    from gaitopt.optimiser import RacingConfig
+    from gaitopt.optimiser.diagnostics import seed_diagnostics
     cfg = {"seeds": 4, "generations": 12, "racing": RacingConfig(at=(4,), rank="recent",
                                                                  window=3)}
     full, first3 = _opt(**cfg), []
@@ -308,7 +309,7 @@ def test_racing_resumes_exactly_and_seeds_get_diagnostics_and_verdicts(tmp_path)
     for _ in range(3):  # checkpointed before the race, resumed through it
         part.step(_shifted)
     (tmp_path / "c.json").write_bytes(part.dumps())
-    resumed = LockstepCMA.load(tmp_path / "c.json")
+    resumed = state.load(tmp_path / "c.json")
     resumed.run(_shifted)
     assert resumed.stop_reason == full.stop_reason
     for s in full.seeds:

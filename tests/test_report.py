@@ -13,7 +13,7 @@ from gaitopt.evaluation import EvaluationConfig, references
 from gaitopt.evaluation.metrics import pearson_r
 from gaitopt.report import report
 from gaitopt.report.video import render_video
-from gaitopt.trajectory import Trajectory
+from gaitopt.simulation.trajectory import Trajectory
 from tests.shared import SHIPPED
 from tests.walks import make_run
 

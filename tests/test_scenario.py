@@ -8,10 +8,10 @@ import numpy as np
 import pytest
 
 from gaitopt.config import load_mapping
+from gaitopt.controller.params import parse_param, read_par, write_par
 from gaitopt.errors import ScenarioError
-from gaitopt.params import parse_param, read_par, write_par
 from gaitopt.problem import build_problem
-from gaitopt.scenario import load_scenario
+from gaitopt.problem.scenario import load_scenario
 from tests.shared import ROOT, SCENARIO, SCONE_PAR
 
 
@@ -125,7 +125,7 @@ def test_include_and_overrides(tmp_path):
 
 def test_every_shipped_scenario_and_sweep_config_loads():
     from gaitopt.methods import scenario_method
-    from gaitopt.stages import _stage_scenarios
+    from gaitopt.runfolder.stages import _stage_scenarios
     from gaitopt.sweep import plan_sweep
     from gaitopt.sweep.config import load_sweep_config
     from gaitopt.usdeid.scenario import scenario_from_mapping as usdeid_scenario

@@ -20,10 +20,10 @@ import sys
 import numpy as np
 import pytest
 
-from gaitopt import checkpoint as ckpt
 from gaitopt.cli import main
 from gaitopt.errors import ResumeError
-from gaitopt.optimiser import GenerationLog, LockstepCMA, OptimizerConfig
+from gaitopt.optimiser import GenerationLog, LockstepCMA, OptimizerConfig, state
+from gaitopt.optimiser import checkpoint as ckpt
 from tests.graph_equal import graph_diff
 from tests.shared import ROOT
 
@@ -129,7 +129,7 @@ def _set_attr(d, name, value):
 ])
 def test_crafted_checkpoints_with_a_valid_checksum_hold_only_data(tmp_path, change, message):
     with pytest.raises(ResumeError, match="unusable checkpoint") as e:
-        LockstepCMA.loads(_crafted(change), where="c.json")
+        state.loads(_crafted(change), where="c.json")
     assert message in str(e.value) and "\n" not in str(e.value)
 
 
@@ -149,13 +149,13 @@ def test_convert_checkpoint_needs_trust_and_keeps_the_state(tmp_path, capsys):
     legacy.config = dataclasses.replace(opt.config, init_file=str(tmp_path / "init.par"))
     (d / "checkpoint.pkl").write_bytes(pickle.dumps(legacy))
     with pytest.raises(ResumeError, match="convert-checkpoint --trusted"):
-        LockstepCMA.load(d / "checkpoint.json")
+        state.load(d / "checkpoint.json")
     with pytest.raises(SystemExit) as e:
         main(["convert-checkpoint", str(d)])  # --trusted is required
     assert e.value.code == 2 and "--trusted" in capsys.readouterr().err
     assert main(["convert-checkpoint", "--trusted", str(d)]) == 0
     assert not (d / "checkpoint.pkl").exists()
-    new = LockstepCMA.load(d / "checkpoint.json")
+    new = state.load(d / "checkpoint.json")
     assert graph_diff(opt, new) is None
     opt.run(rosenbrock)
     new.run(rosenbrock)
@@ -168,7 +168,7 @@ def test_convert_checkpoint_needs_trust_and_keeps_the_state(tmp_path, capsys):
 def test_shipped_checkpoints_read_back_exactly(stage):
     old = json.loads((stage / "checkpoint.json").read_bytes())
     assert old["version"] == 1
-    opt = LockstepCMA.load(stage / "checkpoint.json")
+    opt = state.load(stage / "checkpoint.json")
     new = json.loads(opt.dumps())
     # every value and every shared object, as stored, in the version 2 layout: without the
     # state of pycma's data logger (it held the absolute path of the working directory it
@@ -192,6 +192,7 @@ def test_shipped_checkpoints_read_back_exactly(stage):
             if k not in rec["a"]["k"]:
                 rec["a"]["k"].append(k)
                 rec["a"]["v"].append(v)
+        rec["c"] = ckpt.RENAMED.get(rec["c"], rec["c"])  # a class moved since: its name now
     old["init"]["config"]["init_file"] = ""
     old["init"]["config"].setdefault("racing", None)
     old["state"]["a"]["k"].append("asked")
@@ -222,6 +223,6 @@ def test_roundtrip_is_exact(seeds, popsize, P, bounded, gens):
     for _ in range(gens):
         if opt.running:
             opt.step(sphere)
-    new = LockstepCMA.loads(opt.dumps(), where="x")
+    new = state.loads(opt.dumps(), where="x")
     assert graph_diff(opt, new) is None
     assert new.dumps() == opt.dumps()

@@ -6,7 +6,7 @@ from pathlib import Path
 import pytest
 
 from gaitopt.cli import main
-from gaitopt.fingerprint import REPRODUCTION, describe_difference
+from gaitopt.runfolder.fingerprint import REPRODUCTION, describe_difference
 from tests.reproductions import ROBUST, ROBUST_GAITS, TRACK, TRACK_R, reproduced_fitness
 from tests.shared import ROOT, SHIPPED
 
@@ -41,7 +41,7 @@ def test_robust_gaits_walk_30_s_without_noise(capsys, folder, scenario):
 
 # Two kinds of reproduction (docs/reliability.md, "What reproduces"):
 # - bit for bit, against reproduction.json, where this platform is the one it was recorded
-#   on (gaitopt.fingerprint: CPU, flags, libc, compiled packages), skipped elsewhere;
+#   on (gaitopt.runfolder.fingerprint: CPU, flags, libc, compiled packages), skipped elsewhere;
 # - within a tolerance, against the optimiser's own record (summary.json), anywhere. A
 #   difference of one ulp grows about 2.7x per simulated second in these chaotic gaits:
 #   from 1e-16, about 2e-12 after 10 s (1.6e-12 measured between an AVX-512 and an AVX2

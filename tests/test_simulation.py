@@ -5,10 +5,11 @@ import dataclasses
 import numpy as np
 import pytest
 
+from gaitopt.controller.protocol import ConstantController
 from gaitopt.errors import GaitoptError
 from gaitopt.model import default_init_state
-from gaitopt.simulation import ConstantController, initial_state, simulate
-from gaitopt.simulation_config import SimConfig
+from gaitopt.simulation import initial_state, simulate
+from gaitopt.simulation.config import SimConfig
 
 
 def _stiff_joints(model):
@@ -116,7 +117,7 @@ def test_bad_rates_fail_when_the_scenario_loads(overrides, message):
     """Rates are checked against the timestep (the model's or `simulation.timestep`) by
     the loader, before any model is compiled, and the error names the file."""
     from gaitopt.errors import ScenarioError
-    from gaitopt.scenario import load_scenario
+    from gaitopt.problem.scenario import load_scenario
     from tests.shared import SCENARIO
     with pytest.raises(ScenarioError) as e:
         load_scenario(SCENARIO, overrides)
@@ -149,7 +150,7 @@ def test_selected_channels_match_a_full_recording(model):
 
 def test_engine_settings_apply_to_a_copy_and_are_checked(model):
     from gaitopt.errors import ScenarioError
-    from gaitopt.scenario import load_scenario
+    from gaitopt.problem.scenario import load_scenario
     from tests.shared import SCENARIO
     cfg = SimConfig(solver_tolerance=1e-5, solver_iterations=10, integrator="euler",
                     cone="elliptic", timestep=0.005)
@@ -174,7 +175,7 @@ def test_world_groups_side_by_side_change_no_number():
     """Problem.simulate's groups (one per thread, run side by side) give the numbers of
     one batch bit for bit, a group of a single world included."""
     from gaitopt.problem import build_problem
-    from gaitopt.scenario import load_scenario
+    from gaitopt.problem.scenario import load_scenario
     from gaitopt.simulation import world_groups
     from tests.shared import SCENARIO
     assert [len(g) for g in world_groups(5, SimConfig(nthread=2))] == [3, 2]
@@ -194,9 +195,9 @@ def test_world_groups_side_by_side_change_no_number():
 
 def test_dropping_fallen_worlds_from_the_controller_changes_no_number(monkeypatch):
     from gaitopt.controller import ReflexController
-    from gaitopt.params import read_par
+    from gaitopt.controller.params import read_par
     from gaitopt.problem import build_problem
-    from gaitopt.scenario import load_scenario
+    from gaitopt.problem.scenario import load_scenario
     from tests.shared import SCENARIO, SHIPPED
     p = build_problem(load_scenario(SCENARIO, ["simulation.duration=1.2",
                                                "simulation.overlap=false"]))
@@ -220,7 +221,7 @@ def test_pyramidal_cone_is_refused_with_hunt_crossley_contact():
     """The fitted creep (solreffriction) acts on elliptic cones only (docs/physics.md)."""
     from gaitopt.errors import ScenarioError
     from gaitopt.problem import build_problem
-    from gaitopt.scenario import load_scenario
+    from gaitopt.problem.scenario import load_scenario
     from tests.shared import ROOT, SCENARIO
 
     default = load_scenario(ROOT / "scenarios" / "h1922.yaml", ["simulation.cone=pyramidal"])

@@ -60,7 +60,7 @@ def test_stages_chain_restarts_and_resume_is_identical(tmp_path):
 
 
 def test_a_later_stage_with_new_draws_every_generation_gets_its_own_seed(tmp_path):
-    from gaitopt.noise import NoiseSpec
+    from gaitopt.controller.noise import NoiseSpec
     (tmp_path / "staged.yaml").write_text(
         STAGED.replace("simulation: {duration: 0.5}", "simulation: {duration: 0.2}")
         .replace("simulation.duration: 0.6, ", "")

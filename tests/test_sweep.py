@@ -157,7 +157,7 @@ def test_a_sweep_run_equals_gaitopt_run(tiny_sweep, tmp_path):
     out, _ = tiny_sweep
     folder = out / "runs" / "CoT1+MusAct0.5"
     sets = [a for o in (folder / "overrides.txt").read_text().split() for a in ("--set", o)]
-    from gaitopt.run import run_scenario
+    from gaitopt.runfolder.run import run_scenario
     summary = run_scenario(SCENARIOS / "h1922.yaml", overrides=sets[1::2],
                            out_dir=tmp_path / "alone", log=lambda m: None)
     assert summary["fitness"] == json.loads((folder / "summary.json").read_text())["fitness"]
@@ -239,7 +239,7 @@ def test_tiny_sweep_on_a_dask_local_cluster(tiny_sweep, cluster_address, tmp_pat
 
 
 def test_seed_groups_of_one_run_on_dask_equal_the_lockstep_run(cluster_address, tmp_path):
-    from gaitopt.run import run_scenario
+    from gaitopt.runfolder.run import run_scenario
     from gaitopt.sweep.seeds import run_seed_groups
     ov = [f"{k}={v}" for k, v in TINY["set"].items() if k != "optimizer.seeds"]
     ov += ["optimizer.seeds=3", "objective.weights={CoT: 1}"]
@@ -311,7 +311,7 @@ def test_a_cached_evaluation_is_used_only_for_the_same_rules(tmp_path):
 
 def test_shipped_sweep_caches_are_current():
     """A stale shipped evaluation.json would be rewritten by the first report that loads it."""
-    from gaitopt.report.results import _config  # the settings `load_run` checks it against
+    from gaitopt.report.load import _config  # the settings `load_run` checks it against
     from gaitopt.runfolder import RunFolder
     runs = sorted((Path(__file__).resolve().parents[1] / "results" / "sweep_subset" /
                    "runs").iterdir())

@@ -10,7 +10,6 @@ import pytest
 
 from gaitopt import cli
 from gaitopt.errors import ScenarioError
-from gaitopt.usdeid import scenario as S
 from gaitopt.usdeid.model import load_model
 from gaitopt.usdeid.nlp import build_nlp, parameters
 from gaitopt.usdeid.problem import Problem
@@ -102,11 +101,15 @@ def test_unknown_solver_names_the_valid_ones(tmp_path, capsys):
     assert rc == 2 and err == [f"gaitopt: {msg}"]
 
 
-def test_missing_ipopt_is_a_one_line_error(monkeypatch):
-    monkeypatch.setattr(S, "installed", lambda: False)
+def test_missing_ipopt_is_a_one_line_error_when_a_run_starts(monkeypatch, tmp_path):
+    """The scenario loads without probing the solver; the run says it is missing."""
+    import gaitopt.usdeid.run as usdeid_run
+    monkeypatch.setattr(usdeid_run, "installed", lambda: False)
+    load_scenario(TINY, overrides=["optimizer.method=ipopt"])  # the schema does not probe
     with pytest.raises(ScenarioError) as e:
-        load_scenario(TINY, overrides=["optimizer.method=ipopt"])
+        usdeid_run.run(TINY, overrides=["optimizer.method=ipopt"], out_dir=tmp_path / "o",
+                       log=lambda m: None)
     assert str(e.value) == (
         f"{TINY}: optimizer.method: solver 'ipopt' is not installed (needs casadi with its "
         "IPOPT plugin: pip install casadi); valid: ipopt, slsqp, trust-constr, cma")
-    load_scenario(TINY, overrides=["optimizer.method=slsqp"])  # the others still load
+    assert not (tmp_path / "o").exists()  # nothing written

@@ -8,11 +8,11 @@ import pytest
 
 from gaitopt.methods import METHODS, result_method
 from gaitopt.usdeid.model import load_model
-from gaitopt.usdeid.problem import Problem
+from gaitopt.usdeid.problem import Problem, violation
 from gaitopt.usdeid.report import report
 from gaitopt.usdeid.run import run
 from gaitopt.usdeid.scenario import load_scenario
-from gaitopt.usdeid.solve import jacobian, violation
+from gaitopt.usdeid.solve import jacobian
 
 TINY = Path(__file__).resolve().parent / "data" / "usdeid_tiny.yaml"
 # IPOPT (the default solver) on 10 nodes and 3 harmonics, the same SSP duration as TINY

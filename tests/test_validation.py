@@ -6,6 +6,7 @@ import shutil
 import pytest
 
 from gaitopt.cli import main
+from gaitopt.optimiser import state
 from tests.shared import ROOT, SCENARIO, SCONE_PAR
 
 STAGE = ROOT / "results" / "h1922_gait" / "stage1_4s"
@@ -164,7 +165,6 @@ def tiny_run(tmp_path_factory):
 
 
 def test_resume_removes_half_written_files(capsys, tiny_run, tmp_path):
-    from gaitopt.optimiser import LockstepCMA
     d = tmp_path / "run"
     shutil.copytree(tiny_run, d)
     (d / "checkpoint.json.tmp").write_bytes(b'{"format": "gaitopt-chec')  # a killed write
@@ -172,13 +172,13 @@ def test_resume_removes_half_written_files(capsys, tiny_run, tmp_path):
     assert main(["run", "--resume", str(d), "--generations", "3"]) == 0
     assert "removed 2 half-written files" in capsys.readouterr().err
     assert not list(d.rglob("*.tmp"))
-    assert LockstepCMA.load(d / "checkpoint.json").generation == 3
+    assert state.load(d / "checkpoint.json").generation == 3
     assert "generations: 3" in (d / "scenario.yaml").read_text()
 
 
 def test_trajectory_npz_is_replaced_whole(tiny_run, tmp_path, monkeypatch):
-    from gaitopt.files import write_npz
-    from gaitopt.trajectory import Trajectory
+    from gaitopt.runfolder.files import write_npz
+    from gaitopt.simulation.trajectory import Trajectory
     path = tmp_path / "trajectory.npz"
     shutil.copy(tiny_run / "trajectory.npz", path)
     before = path.read_bytes()
@@ -194,11 +194,11 @@ def test_trajectory_npz_is_replaced_whole(tiny_run, tmp_path, monkeypatch):
 
 
 def test_an_interrupt_during_start_up_says_nothing_was_written(capsys, tmp_path, monkeypatch):
-    import gaitopt.run
+    import gaitopt.runfolder.run
 
     def interrupted(*a, **k):
         raise KeyboardInterrupt
-    monkeypatch.setattr(gaitopt.run, "build_problem", interrupted)
+    monkeypatch.setattr(gaitopt.runfolder.run, "build_problem", interrupted)
     assert main(["run", str(SCENARIO), "--out", str(tmp_path / "r")]) == 130
     err = capsys.readouterr().err.strip()
     assert err == ("gaitopt: interrupted; no checkpoint was written (nothing to resume; start "
@@ -208,25 +208,25 @@ def test_an_interrupt_during_start_up_says_nothing_was_written(capsys, tmp_path,
 
 def test_an_interrupt_inside_a_compiled_function_is_an_interrupt(capsys, tmp_path,
                                                                  monkeypatch):
-    import gaitopt.run
+    import gaitopt.runfolder.run
 
     def interrupted(*a, **k):  # numba's form of a Ctrl-C during a callback into Python
         raise SystemError("returned a result with an exception set") from KeyboardInterrupt()
-    monkeypatch.setattr(gaitopt.run, "build_problem", interrupted)
+    monkeypatch.setattr(gaitopt.runfolder.run, "build_problem", interrupted)
     assert main(["run", str(SCENARIO), "--out", str(tmp_path / "r")]) == 130
     assert capsys.readouterr().err.strip().startswith("gaitopt: interrupted; ")
 
 
 def test_an_interrupt_while_the_results_are_written_says_that_resuming_writes_them(
         tmp_path, monkeypatch):
-    import gaitopt.run
+    import gaitopt.runfolder.run
     from gaitopt.errors import Interrupted
 
     def interrupted(*a, **k):
         raise SystemError("returned a result with an exception set") from KeyboardInterrupt()
-    monkeypatch.setattr(gaitopt.run, "_write_results", interrupted)
+    monkeypatch.setattr(gaitopt.runfolder.run, "_write_results", interrupted)
     with pytest.raises(Interrupted) as e:
-        gaitopt.run.finish(None, None, tmp_path / "r")
+        gaitopt.runfolder.run.finish(None, None, tmp_path / "r")
     assert e.value.saved == ("while writing the results; the checkpoint was written (continue "
                              f"with --resume {tmp_path / 'r'} to write them)")
 

@@ -13,11 +13,11 @@ import numpy as np
 import pytest
 from PIL import Image
 
+from gaitopt.report.load import load_run
 from gaitopt.report.render import GRF_SCALE, GaitPlayback, muscle_rgba, render_model
-from gaitopt.report.results import load_run
 from gaitopt.report.stills import BAR, stacked_filmstrips
 from gaitopt.report.video import FPS, HEIGHT, WIDTH, render_gait
-from gaitopt.trajectory import Trajectory
+from gaitopt.simulation.trajectory import Trajectory
 from tests.shared import ROOT, SHIPPED
 
 MODEL, TRAJ = SHIPPED / "model.xml", SHIPPED / "trajectory.npz"
@@ -108,7 +108,7 @@ import dataclasses, sys
 import numpy as np
 from gaitopt.report.frames import Views
 from gaitopt.report.render import SIDE, GaitPlayback, render_model
-from gaitopt.trajectory import Trajectory
+from gaitopt.simulation.trajectory import Trajectory
 traj = Trajectory.load(sys.argv[1])
 for a in (0.0, 1.0):
     t = dataclasses.replace(traj, activation=np.full_like(traj.activation, a))

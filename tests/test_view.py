@@ -114,7 +114,7 @@ def test_viewer_plays_under_xvfb(tmp_path):
 
 
 def test_keys_play_pause_step_speed_and_home():
-    from gaitopt.view import FRAME, KEYS, _Clock
+    from gaitopt.report.view import FRAME, KEYS, _Clock
     code = {action: key for key, action in KEYS.items()}
     c = _Clock(1.0, 3.0, 1.0)
     c.advance(0.5)
@@ -140,7 +140,7 @@ def test_keys_play_pause_step_speed_and_home():
 
 
 def test_folder_without_model_takes_the_scenarios(capsys, tmp_path):
-    from gaitopt.view import load_target
+    from gaitopt.report.view import load_target
     shutil.copy(SHIPPED / "trajectory.npz", tmp_path / "trajectory.npz")
     rc, err = _run(capsys, str(tmp_path))
     assert rc == 2 and err == [f"gaitopt: {tmp_path}: no model.xml in this folder; give "

@@ -9,7 +9,7 @@ import numpy as np
 
 from gaitopt.evaluation import EMG_ENVELOPES, MUSCLES, EvaluationConfig, references
 from gaitopt.evaluation.reference import PERCENT, load_source
-from gaitopt.trajectory import Trajectory
+from gaitopt.simulation.trajectory import Trajectory
 
 DOFS = ("pelvis_tx", "pelvis_ty", "pelvis_tz", "pelvis_tilt", "pelvis_list", "pelvis_rotation",
         "hip_flexion_r", "hip_adduction_r", "hip_rotation_r", "knee_angle_r", "ankle_angle_r",

@@ -24,7 +24,7 @@ ROOT = Path(__file__).resolve().parents[2]
 sys.path.insert(0, str(ROOT))
 
 from gaitopt.cli import main  # noqa: E402
-from gaitopt.report.results import load_run  # noqa: E402
+from gaitopt.report.load import load_run  # noqa: E402
 
 ARMS = ROOT / "results" / "budget_scaling"
 OBJECTIVE = {"CoT": 1, "MusAct": 1.5, "HeadStab": 1.5, "FGImpact": 1}
@@ -53,7 +53,7 @@ def replay_racing(hist: dict[int, list[dict]], at: tuple[int, ...], keep: float,
     """(best objective, seed-generations) of racing the plain arm's seeds."""
     alive, used = list(hist), {}
     for g in at:
-        def score(s: int) -> float:
+        def score(s: int, g: int = g) -> float:
             h = hist[s][:g]
             return h[-1]["best_so_far"] if rank == "best" else (
                 sum(r["best"] for r in h[-window:]) / len(h[-window:]))
@@ -68,21 +68,42 @@ def replay_racing(hist: dict[int, list[dict]], at: tuple[int, ...], keep: float,
     return best, sum(used.values())
 
 
-def arm_record(arm: Path) -> dict:
+def _score(par: Path, tmp: Path) -> tuple[dict, bool]:
+    """The gait of a .par scored as `gaitopt report` does (10 s), and whether it walks 30 s."""
+    out = tmp / par.parent.name
+    with contextlib.redirect_stdout(io.StringIO()), contextlib.redirect_stderr(io.StringIO()):
+        assert main(["simulate", str(ROOT / SCENARIO), "--params", str(par), "--out",
+                     str(out), "--quiet"]) == 0
+    ev = load_run(out).evaluation
+    scores = {"overall_r": ev.overall_r, "overall_rmse_sd": ev.overall_rmse_sd,
+              "category_r": {k: v for k, v in ev.category_r.items() if not math.isnan(v)}}
+    return scores, _walks_30s(par)
+
+
+def arm_record(arm: Path, tmp: Path, *, seeds: int | None = None) -> dict:
+    """A finished arm, or (seeds) the plain arm of its first `seeds` seeds."""
     s = json.loads((arm / "summary.json").read_text())
-    run = load_run(arm)
-    ev = run.evaluation
-    best = str(s["best_seed"])
+    ks = sorted(int(k) for k in s["seeds"])[:seeds]
+    best = min(ks, key=lambda k: (s["seeds"][str(k)]["best"], k))
+    rec = s["seeds"][str(best)]
     wall = (arm / "summary.json").stat().st_mtime - (arm / "versions.json").stat().st_mtime
-    overrides = (arm / "overrides.txt").read_text()
-    return {"name": arm.name, "seeds": len(s["seeds"]), "generations": s["generations"],
-            "evaluations": s["evaluations"], "racing": "racing" in overrides,
-            "best_objective": s["fitness"], "overall_r": ev.overall_r,
-            "overall_rmse_sd": ev.overall_rmse_sd,
-            "category_r": {k: v for k, v in ev.category_r.items() if not math.isnan(v)},
-            "speed": s["speed"], "walks_30s": _walks_30s(arm / "best.par"),
-            "verdict": s["seeds"][best].get("verdict", "?"), "wall_s": round(wall),
-            "run": str(arm.relative_to(ROOT))}
+    derived = seeds is not None
+    scores, walks = _score(arm / "seeds" / f"{best:03d}" / "best.par", tmp / f"{arm.name}_{best}")
+    return {"name": f"plain_s{seeds:02d}" if derived else arm.name, "seeds": len(ks),
+            "generations": s["generations"],
+            "evaluations": sum(s["seeds"][str(k)]["evaluations"] for k in ks),
+            "racing": "racing" in (arm / "overrides.txt").read_text(),
+            "best_objective": rec["best"], **scores, "walks_30s": walks,
+            "verdict": rec.get("verdict", "?"),
+            "wall_s": None if derived else round(wall), "best_seed": best,
+            "run": str(arm.relative_to(ROOT)) + (f" (seeds 1-{seeds})" if derived else "")}
+
+
+def same_first_seeds(small: Path, big: Path) -> bool:
+    """Whether the seeds of `small` have, in `big`, the same history.csv byte for byte."""
+    return all((d / "history.csv").read_bytes() ==
+               (big / "seeds" / d.name / "history.csv").read_bytes()
+               for d in (small / "seeds").iterdir())
 
 
 def figure(arms: list[dict], out: Path) -> None:
@@ -109,36 +130,41 @@ def figure(arms: list[dict], out: Path) -> None:
 
 
 def main_() -> None:
-    done = [d for d in sorted(ARMS.iterdir()) if (d / "summary.json").is_file()]
-    arms = [arm_record(d) for d in done]
-    replay = {}
-    plain = [d for d in done if d.name.startswith("plain_s") and "par" not in d.name]
-    if plain:
-        big = max(plain, key=lambda d: json.loads((d / "summary.json").read_text())[
-            "evaluations"])
+    import tempfile
+    tmp = Path(tempfile.mkdtemp())
+    done = {d.name: d for d in sorted(ARMS.iterdir()) if (d / "summary.json").is_file()}
+    arms = [arm_record(d, tmp) for d in done.values()]
+    big, checks, replay = done.get("plain_s16"), {}, {}
+    if big is not None:
+        arms.append(arm_record(big, tmp, seeds=8))
+        checks = {n: same_first_seeds(done[n], big) for n in ("plain_s02", "plain_s04")
+                  if n in done}
         hist = _histories(big)
-        lam = json.loads((big / "summary.json").read_text())["evaluations"] // sum(
-            len(h) for h in hist.values())
+        lam = json.loads((big / "summary.json").read_text())["seeds"]["1"]["evaluations"] // len(
+            hist[1])
         for rank in ("best", "recent"):
             for keep in (0.5, 0.25):
                 b, sg = replay_racing(hist, (10, 20, 30), keep, rank)
-                replay[f"{rank} keep {keep}"] = {"best_objective": b,
-                                                 "evaluations": sg * lam,
-                                                 "of": big.name}
-    best = min((r for r in arms if r["walks_30s"] and not r["name"].endswith("parstd")),
+                replay[f"{rank}, keep {keep}"] = {"best_objective": b, "evaluations": sg * lam}
+    arms.sort(key=lambda r: (r["racing"], "parstd" in r["name"], r["evaluations"]))
+    plain = [r for r in arms if not r["racing"] and "parstd" not in r["name"]]
+    best = min((r for r in plain + [r for r in arms if r["racing"]] if r["walks_30s"]),
                key=lambda r: r["best_objective"], default=None)
-    doc = {"objective": OBJECTIVE, "arms": arms, "racing_replay": replay,
+    doc = {"objective": OBJECTIVE, "arms": arms, "racing_replay_on": "plain_s16",
+           "racing_replay": replay, "first_seeds_identical_to_plain_s16": checks,
            "shipped": {"scenario": SCENARIO,
-                       "params": f"{best['run']}/best.par" if best else None}}
+                       "params": f"{best['run'].split(' ')[0]}/seeds/{best['best_seed']:03d}"
+                                 "/best.par" if best else None}}
     (ROOT / "docs" / "budget-scaling.json").write_text(json.dumps(doc, indent=1) + "\n")
     figure(arms, ROOT / "docs" / "budget-scaling.png")
     for r in arms:
+        wall = "" if r["wall_s"] is None else f"{r['wall_s'] / 60:.0f} min"
         print(f"{r['name']:18} {r['seeds']:3d} x {r['generations']:3d}  {r['evaluations']:6d} ev  "
               f"J {r['best_objective']:.4f}  r {r['overall_r']:.3f}  RMSE/SD "
-              f"{r['overall_rmse_sd']:.2f}  30 s {r['walks_30s']}  {r['verdict']}  "
-              f"{r['wall_s'] / 60:.0f} min")
+              f"{r['overall_rmse_sd']:.2f}  30 s {r['walks_30s']}  {r['verdict']}  {wall}")
     for k, v in replay.items():
-        print(f"replay {k}: J {v['best_objective']:.4f} at {v['evaluations']} ev of {v['of']}")
+        print(f"racing replay ({k}): J {v['best_objective']:.4f} at {v['evaluations']} ev")
+    print("first seeds identical:", checks)
 
 
 if __name__ == "__main__":

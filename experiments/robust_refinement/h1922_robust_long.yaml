@@ -8,7 +8,7 @@
 # cost per generation near the 10 s runs' while most candidates still fall (a fallen world
 # stops). The start is the fourth attempt's CMA-ES mean at generation 305. The run ends by
 # re-scoring its best candidate and its CMA-ES mean on 10 fresh draws and keeping the
-# better (objective.noise.validate; gaitopt/selection.py).
+# better (objective.noise.validate; gaitopt/optimiser/validation.py).
 include: h1922_robust_reseed.yaml
 simulation: {duration: 30.0}
 objective:

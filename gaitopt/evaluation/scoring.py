@@ -36,7 +36,7 @@ from gaitopt.evaluation.variables import (
     extract_variables,
     muscle_activations,
 )
-from gaitopt.trajectory import Trajectory
+from gaitopt.simulation.trajectory import Trajectory
 
 __all__ = [
     "EmgResult",

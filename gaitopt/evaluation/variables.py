@@ -30,8 +30,8 @@ from __future__ import annotations
 import numpy as np
 
 from gaitopt.errors import DataError
-from gaitopt.h1922 import MUSCLE_BASE_NAMES
-from gaitopt.trajectory import Trajectory
+from gaitopt.model.h1922 import MUSCLE_BASE_NAMES
+from gaitopt.simulation.trajectory import Trajectory
 
 __all__ = [
     "CATEGORIES",
@@ -61,7 +61,7 @@ REPORTED_CATEGORIES = tuple(CATEGORIES)
 VARIABLES: tuple[str, ...] = tuple(v for vs in CATEGORIES.values() for v in vs)
 UNITS = {"kinematics": "deg", "pelvis": "deg", "grf": "BW", "moments": "Nm/kg", "powers": "W/kg"}
 
-MUSCLES = MUSCLE_BASE_NAMES  # the model's (gaitopt.h1922)
+MUSCLES = MUSCLE_BASE_NAMES  # the model's (gaitopt.model.h1922)
 
 EMG_ENVELOPES: dict[str, tuple[str, ...]] = {
     "hamstrings": ("emg_hamstrings_medial", "emg_hamstrings_lateral"),

@@ -19,7 +19,7 @@ from typing import Any
 from gaitopt.evaluation import EvaluationConfig
 from gaitopt.report import figures
 from gaitopt.report.index import write_index
-from gaitopt.report.results import RunResult, Sweep, load_results
+from gaitopt.report.load import RunResult, Sweep, load_results
 from gaitopt.report.sweep_figures import sweep_figures
 from gaitopt.report.tables import (
     metric_rows,

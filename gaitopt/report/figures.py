@@ -15,7 +15,7 @@ from matplotlib.figure import Figure
 
 from gaitopt.evaluation import CATEGORIES, MUSCLES, UNITS
 from gaitopt.evaluation.reference import PERCENT
-from gaitopt.report.results import RunResult
+from gaitopt.report.load import RunResult
 
 __all__ = [
     "TITLES",

@@ -9,7 +9,7 @@ import html
 import math
 from pathlib import Path
 
-from gaitopt.report.results import RunResult
+from gaitopt.report.load import RunResult
 from gaitopt.report.tables import fmt_cell
 
 __all__ = ["STUDY", "write_index"]

@@ -25,7 +25,7 @@ from pathlib import Path
 import mujoco
 import numpy as np
 
-from gaitopt.trajectory import Trajectory
+from gaitopt.simulation.trajectory import Trajectory
 
 __all__ = ["FRONT", "GRF_SCALE", "SIDE", "GaitPlayback", "muscle_rgba", "render_model"]
 

@@ -6,7 +6,7 @@ from pathlib import Path
 
 from matplotlib.figure import Figure
 
-from gaitopt.robustness import RobustnessResult, survival
+from gaitopt.tools.robustness import RobustnessResult, survival
 
 __all__ = ["survival_figure"]
 
@@ -14,7 +14,7 @@ LABELS = {"motor_noise": "motor noise", "param_noise": "parameter noise"}
 
 
 def survival_figure(checks: dict[str, RobustnessResult], path: Path, title: str) -> Path:
-    """Survival curves of the noisy checks of `gaitopt.robustness.standard_checks`, the falls
+    """Survival curves of the noisy checks of `gaitopt.tools.robustness.standard_checks`, the falls
     (if any) of the long noise-free runs at both timesteps marked; written to ``path`` (PNG).
     Checks that were not run are left out."""
     fig = Figure(figsize=(6.4, 3.8), layout="constrained")

@@ -7,7 +7,7 @@ from pathlib import Path
 import numpy as np
 from PIL import Image, ImageDraw, ImageFont
 
-from gaitopt.report.results import RunResult
+from gaitopt.report.load import RunResult
 from gaitopt.report.video import render_filmstrip
 from gaitopt.runfolder import RunFolder
 

@@ -21,7 +21,7 @@ import json
 from pathlib import Path
 
 from gaitopt.report import figures
-from gaitopt.report.results import RunResult, Sweep
+from gaitopt.report.load import RunResult, Sweep
 from gaitopt.report.stills import stacked_filmstrips
 
 __all__ = ["sweep_figures", "is_weight_sweep"]

@@ -7,7 +7,7 @@ import math
 from pathlib import Path
 
 from gaitopt.evaluation import CATEGORIES, UNITS
-from gaitopt.report.results import RunResult, Sweep
+from gaitopt.report.load import RunResult, Sweep
 
 __all__ = ["fmt_cell", "metric_rows", "sweep_rows", "write_metrics_csv", "write_metrics_md",
            "write_rows"]

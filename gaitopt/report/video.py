@@ -181,7 +181,7 @@ def main(argv: list[str] | None = None) -> int:
 
     from gaitopt.report.frames import TILE, filmstrip, video_frames
     from gaitopt.report.render import GaitPlayback, render_model
-    from gaitopt.trajectory import Trajectory
+    from gaitopt.simulation.trajectory import Trajectory
 
     p = argparse.ArgumentParser(description="render a gaitopt trajectory (internal helper)")
     p.add_argument("model")

@@ -31,8 +31,9 @@ import yaml
 
 from gaitopt.config import apply_overrides, load_mapping
 from gaitopt.errors import Interrupted, ScenarioError
-from gaitopt.files import stored_overrides, write_text
-from gaitopt.scenario import Scenario, scenario_from_mapping
+from gaitopt.problem.paths import stored_overrides
+from gaitopt.problem.scenario import Scenario, scenario_from_mapping
+from gaitopt.runfolder.files import write_text
 from gaitopt.sweep.config import (
     RunSpec,
     SweepConfig,

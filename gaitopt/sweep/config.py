@@ -16,7 +16,7 @@ from typing import Any
 
 from gaitopt.config import MSG_EXPECTED, at, load_yaml, setting, values
 from gaitopt.errors import ScenarioError, did_you_mean
-from gaitopt.objectives import CRITERIA
+from gaitopt.problem.objectives import CRITERIA
 
 __all__ = ["SweepConfig", "RunSpec", "load_sweep_config", "sweep_config_from_mapping",
            "enumerate_runs", "run_id", "KINDS"]

@@ -25,15 +25,14 @@ import numpy as np
 import yaml
 
 from gaitopt.errors import ScenarioError, on_interrupt
-from gaitopt.files import clean_temporaries, write_text
 from gaitopt.optimiser import LockstepCMA
+from gaitopt.optimiser.progress import Progress
 from gaitopt.problem import Problem
-from gaitopt.progress import Progress
-from gaitopt.results import write_seed_files
-from gaitopt.run import finish
+from gaitopt.problem.scenario import Scenario
 from gaitopt.runfolder import RunFolder
-from gaitopt.scenario import Scenario
-from gaitopt.trajectory import ARRAY_FIELDS, Trajectory
+from gaitopt.runfolder.output import write_seed_files
+from gaitopt.runfolder.run import finish, open_optimiser
+from gaitopt.simulation.trajectory import ARRAY_FIELDS, Trajectory
 
 __all__ = ["RunJob", "check_folder", "is_finished", "run_group", "slice_worlds", "MSG_CHANGED"]
 
@@ -103,17 +102,9 @@ def _open(base: Problem, job: RunJob, folder: Path, log: Callable[[str], None]) 
 
 def _open_held(problem: Problem, job: RunJob, folder: Path, log: Callable[[str], None],
                hold: contextlib.ExitStack) -> _Active:
-    rf = RunFolder(folder)
-    if rf.has_checkpoint():
-        clean_temporaries(folder)
-        opt = LockstepCMA.load(rf.checkpoint_file)
+    opt, note = open_optimiser(folder, job.scenario, problem, list(job.overrides))
+    if note.startswith("resuming"):
         log(f"{job.run_id}: resuming at generation {opt.generation}")
-    else:
-        RunFolder.open_new(folder).write_header(job.scenario.mapping, list(job.overrides),
-                                                source=job.scenario.path)
-        spec = problem.params
-        opt = LockstepCMA(spec.mean, spec.std, spec.lower, spec.upper,
-                          config=job.scenario.optimizer)
     progress = Progress(opt, RunFolder(folder).log_file, lambda m: None,
                         job.scenario.simulation.duration)
     return _Active(job, folder, problem, opt, progress, hold)
@@ -131,7 +122,7 @@ def _generation(base: Problem, active: list[_Active]) -> tuple[int, float]:
         start += len(x) * n
         logs = a.opt.tell(*a.problem.score(part))
         if a.opt.generation % a.opt.config.checkpoint_every == 0 or not a.opt.running:
-            write_text(RunFolder(a.folder).checkpoint_file, a.opt.dumps())
+            RunFolder(a.folder).write_checkpoint(a.opt)
         a.progress(logs, time.perf_counter() - t0)
     return start, time.perf_counter() - t0
 
@@ -168,7 +159,7 @@ def run_group(base: Problem, jobs: list[RunJob], *, root: Path, max_parallel: in
 
     def save() -> None:  # each run as it is: told, or asked only
         for a in active:
-            write_text(RunFolder(a.folder).checkpoint_file, a.opt.dumps())
+            RunFolder(a.folder).write_checkpoint(a.opt)
 
     try:
         with on_interrupt(save):

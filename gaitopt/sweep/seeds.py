@@ -14,16 +14,17 @@ from __future__ import annotations
 import contextlib
 from collections.abc import Callable, Iterator
 from pathlib import Path
-from typing import TYPE_CHECKING
 
 from gaitopt.errors import Interrupted, ScenarioError
-from gaitopt.files import clean_temporaries, write_text
 from gaitopt.optimiser import LockstepCMA
+from gaitopt.optimiser.progress import Progress
+from gaitopt.optimiser.state import loads
+from gaitopt.problem import build_problem
+from gaitopt.problem.scenario import load_scenario
 from gaitopt.runfolder import RunFolder
-from gaitopt.scenario import Scenario, load_scenario
-
-if TYPE_CHECKING:
-    from gaitopt.problem import Problem
+from gaitopt.runfolder.run import finish, open_optimiser
+from gaitopt.sweep.distributed import connect
+from gaitopt.sweep.engine import RunJob, check_folder
 
 __all__ = ["run_seed_groups"]
 
@@ -38,38 +39,21 @@ def group_folder(out_dir: Path, overrides: list[str]) -> Path:
 def _seed_group_task(path: str, overrides: list[str], folder: str) -> bytes:
     """Worker side: optimise one seed group in its run folder, from its checkpoint if it
     has one (a lost worker's group resumes there); the final checkpoint's bytes."""
-    from gaitopt.problem import build_problem
-    from gaitopt.sweep.engine import RunJob, check_folder
     d = Path(folder)
     scenario = load_scenario(Path(path), overrides)
     check_folder(RunJob(d.name, scenario, tuple(overrides)), d)
     problem = build_problem(scenario)
     rf = RunFolder(d)
     with rf.lock():  # a lost worker's lock goes with its process
-        return _seed_group_held(path, overrides, d, scenario, problem)
-
-
-def _seed_group_held(path: str, overrides: list[str], d: Path, scenario: Scenario,
-                     problem: Problem) -> bytes:
-    from gaitopt.progress import Progress
-    rf = RunFolder(d)
-    if rf.has_checkpoint():
-        clean_temporaries(d)
-        opt = LockstepCMA.load(rf.checkpoint_file)
-        note = f"resuming {d} at generation {opt.generation}"
-    else:
-        RunFolder.open_new(d).write_header(scenario.mapping, overrides, source=Path(path))
-        spec = problem.params
-        opt = LockstepCMA(spec.mean, spec.std, spec.lower, spec.upper, config=scenario.optimizer)
-        note = f"starting {d}"
-    progress = Progress(opt, rf.log_file, lambda m: None, scenario.simulation.duration)
-    progress.file.write(note + "\n")
-    try:
-        opt.run(problem.generation_cost(lambda: opt.generation), on_generation=progress,
-                checkpoint=lambda b: write_text(rf.checkpoint_file, b))
-    finally:
-        progress.close()
-    return opt.dumps()
+        opt, note = open_optimiser(d, scenario, problem, overrides)
+        progress = Progress(opt, rf.log_file, lambda m: None, scenario.simulation.duration)
+        progress.file.write(note + "\n")
+        try:
+            opt.run(lambda X: problem.cost(X, generation=opt.generation), on_generation=progress,
+                    checkpoint=rf.write_checkpoint)
+        finally:
+            progress.close()
+        return opt.dumps()
 
 
 @contextlib.contextmanager
@@ -100,11 +84,8 @@ def run_seed_groups(path: Path, *, overrides: list[str], out_dir: Path, group_si
       log: progress lines.
 
     Returns:
-      The run's summary (as `gaitopt.run.finish` writes it).
+      The run's summary (as `gaitopt.runfolder.run.finish` writes it).
     """
-    from gaitopt.problem import build_problem
-    from gaitopt.run import finish
-    from gaitopt.sweep.distributed import connect
     scenario = load_scenario(path, overrides)
     if scenario.stages:
         raise ScenarioError(f"{path}: stages: a staged scenario runs with the local "
@@ -123,10 +104,11 @@ def run_seed_groups(path: Path, *, overrides: list[str], out_dir: Path, group_si
         folders = [group_folder(out_dir, g) for g in groups]
         futures = [client.submit(_seed_group_task, str(path), g, str(f), pure=False)
                    for g, f in zip(groups, folders)]
-        parts = [LockstepCMA.loads(fut.result(), where=RunFolder(f).checkpoint_file)
+        parts = [loads(fut.result(), where=RunFolder(f).checkpoint_file)
                  for fut, f in zip(futures, folders)]
     merged = LockstepCMA.merge(parts)
     rf = RunFolder.open_new(out_dir)
-    rf.write_header(scenario.mapping, list(overrides), source=path)
-    write_text(rf.checkpoint_file, merged.dumps())
-    return finish(build_problem(scenario), merged, out_dir)
+    with rf.lock():
+        rf.write_header(scenario.mapping, list(overrides), source=path)
+        rf.write_checkpoint(merged)
+        return finish(build_problem(scenario), merged, out_dir)

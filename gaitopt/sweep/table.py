@@ -20,8 +20,8 @@ from pathlib import Path
 from typing import Any
 
 from gaitopt.evaluation import EvaluationConfig
-from gaitopt.files import write_text
 from gaitopt.runfolder import RunFolder, Status
+from gaitopt.runfolder.files import write_text
 from gaitopt.sweep.config import RunSpec
 
 __all__ = ["R_DECIMALS", "table_rows", "select", "write_table", "format_table", "read_table"]
@@ -34,8 +34,7 @@ RULE = ("highest overall r (rounded to 2 decimals), ties by lowest overall RMSE/
 def _status(folder: RunFolder) -> tuple[str, int | None]:
     status = folder.status()
     if status is Status.INTERRUPTED and folder.has_checkpoint():
-        from gaitopt.optimiser import LockstepCMA
-        return status.value, LockstepCMA.load(folder.checkpoint_file).generation
+        return status.value, folder.read_checkpoint().generation
     return status.value, None
 
 

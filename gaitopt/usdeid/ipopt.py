@@ -91,7 +91,7 @@ def solve_ipopt(problem: Problem, x0: np.ndarray, trace: list,
         (x, stop name, message, iterations, objective evaluations, info) with ``info`` the final
         IPOPT measures of phase 2 (``inf_du``, ``inf_pr``, ``mu``) and the phase-1 outcome.
     """
-    from gaitopt.usdeid.solve import IterLog, violation
+    from gaitopt.usdeid.problem import IterLog, violation
 
     opt = problem.sc.optimizer
     info: dict = {"phase1_status": "skipped", "phase1_iterations": 0}

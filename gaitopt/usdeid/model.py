@@ -29,7 +29,7 @@ import mujoco
 import numpy as np
 
 from gaitopt.errors import ModelError
-from gaitopt.h1922 import GRAVITY
+from gaitopt.model.h1922 import GRAVITY
 
 __all__ = [
     "COORD_NAMES",

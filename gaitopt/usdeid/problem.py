@@ -15,14 +15,14 @@ import dataclasses
 import mujoco
 import numpy as np
 
-from gaitopt.h1922 import GRAVITY as G
+from gaitopt.model.h1922 import GRAVITY as G
 from gaitopt.usdeid import dynamics, muscle
 from gaitopt.usdeid.fourier import make_basis, squared_force
 from gaitopt.usdeid.model import JOINT_NAMES, PlanarModel
 from gaitopt.usdeid.reference import ssp_reference
 from gaitopt.usdeid.scenario import Scenario
 
-__all__ = ["Problem", "Evaluation", "node_interval"]
+__all__ = ["Problem", "Evaluation", "IterLog", "node_interval", "violation"]
 
 
 
@@ -212,3 +212,18 @@ class Problem:
         mus[:, 0] = np.sqrt(0.05)
         x[self.n_kin:] = mus.ravel()
         return x
+
+
+@dataclasses.dataclass(frozen=True)
+class IterLog:
+    """One logged iteration: cost and max constraint violation (scaled units)."""
+
+    iteration: int
+    cost: float
+    violation: float
+
+
+def violation(ev: Evaluation) -> float:
+    """Largest constraint violation: max(0, -ineq) and |eq|, in scaled units."""
+    worst = -ev.ineq.min() if ev.ineq.size else 0.0
+    return float(max(0.0, worst, np.abs(ev.eq).max() if ev.eq.size else 0.0))

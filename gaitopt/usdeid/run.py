@@ -11,13 +11,14 @@ from pathlib import Path
 import numpy as np
 
 from gaitopt.errors import ScenarioError
-from gaitopt.files import versions
 from gaitopt.runfolder import RunFolder
+from gaitopt.runfolder.files import versions
+from gaitopt.usdeid.ipopt import installed
 from gaitopt.usdeid.model import JOINT_NAMES, MUSCLE_GROUPS, MUSCLE_NAMES, PlanarModel, load_model
-from gaitopt.usdeid.problem import Problem, node_interval
+from gaitopt.usdeid.problem import Problem, node_interval, violation
 from gaitopt.usdeid.reference import emg_on_off, mse_percent
-from gaitopt.usdeid.scenario import Scenario, load_scenario
-from gaitopt.usdeid.solve import SolveResult, solve, violation
+from gaitopt.usdeid.scenario import E_NOT_INSTALLED, Scenario, load_scenario
+from gaitopt.usdeid.solve import SolveResult, solve
 
 __all__ = ["run", "solve_speed", "speed_metrics"]
 
@@ -183,6 +184,8 @@ def run(path: Path, *, overrides: list[str], out_dir: Path | None,
     """
     path = Path(path)
     sc, resolved = load_scenario(path, overrides=overrides)
+    if sc.optimizer.method == "ipopt" and not installed():  # the solver, probed at run time
+        raise ScenarioError(E_NOT_INSTALLED.format(file=path))
     model_path = Path(sc.model.path)  # a relative path: in the working directory
     if not model_path.exists():
         raise ScenarioError(f"{path}: model.path: file {sc.model.path!r} not found; "

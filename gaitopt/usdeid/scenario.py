@@ -18,7 +18,6 @@ from gaitopt.config import (
     setting,
 )
 from gaitopt.errors import ScenarioError, did_you_mean
-from gaitopt.usdeid.ipopt import installed
 from gaitopt.usdeid.model import MUSCLE_GROUPS
 
 __all__ = [
@@ -190,8 +189,6 @@ def scenario_from_mapping(mapping: dict, *, file: str) -> Scenario:
         raise ScenarioError(f"{file}: timing.intervals: expected nodes-1 or nodes "
                             f"({sc.timing.nodes - 1} or {sc.timing.nodes}), got "
                             f"{sc.timing.intervals}")
-    if sc.optimizer.method == "ipopt" and not installed():
-        raise ScenarioError(E_NOT_INSTALLED.format(file=file))
     if 2 * sc.fourier.harmonics + 1 > sc.timing.nodes:
         raise ScenarioError(f"{file}: fourier.harmonics: 2K+1 must not exceed timing.nodes "
                             f"({sc.timing.nodes}), got K={sc.fourier.harmonics}")

@@ -14,9 +14,9 @@ import numpy as np
 from scipy import optimize
 
 from gaitopt.usdeid.ipopt import solve_ipopt
-from gaitopt.usdeid.problem import Evaluation, Problem
+from gaitopt.usdeid.problem import Evaluation, IterLog, Problem, violation
 
-__all__ = ["Stop", "IterLog", "SolveResult", "solve", "violation", "jacobian"]
+__all__ = ["Stop", "SolveResult", "solve", "jacobian"]
 
 
 class Stop(enum.Enum):
@@ -27,15 +27,6 @@ class Stop(enum.Enum):
     MAX_ITER = "iteration limit"
     INFEASIBLE = "locally infeasible"
     FAILED = "solver failure"
-
-
-@dataclasses.dataclass(frozen=True)
-class IterLog:
-    """One logged iteration: cost and max constraint violation (scaled units)."""
-
-    iteration: int
-    cost: float
-    violation: float
 
 
 @dataclasses.dataclass(frozen=True)
@@ -51,12 +42,6 @@ class SolveResult:
     seconds: float
     trace: tuple
     kkt: dict = dataclasses.field(default_factory=dict)
-
-
-def violation(ev: Evaluation) -> float:
-    """Largest constraint violation: max(0, -ineq) and |eq|, in scaled units."""
-    worst = -ev.ineq.min() if ev.ineq.size else 0.0
-    return float(max(0.0, worst, np.abs(ev.eq).max() if ev.eq.size else 0.0))
 
 
 def _vector(ev: Evaluation) -> np.ndarray:

@@ -15,7 +15,7 @@ import mujoco
 import numpy as np
 
 from gaitopt.errors import ModelError
-from gaitopt.h1922 import GRAVITY as G
+from gaitopt.model.h1922 import GRAVITY as G
 from gaitopt.usdeid.dynamics import SITE_ORDER
 from gaitopt.usdeid.model import PlanarModel
 
