@@ -18,6 +18,7 @@ from typing import Any
 
 from gaitopt.evaluation import EvaluationConfig
 from gaitopt.report import figures
+from gaitopt.report.convergence import convergence_figure
 from gaitopt.report.index import write_index
 from gaitopt.report.load import RunResult, Sweep, load_results
 from gaitopt.report.sweep_figures import sweep_figures
@@ -70,6 +71,9 @@ def _figures(shown: list[RunResult], out: Path) -> list[tuple[str, Path]]:
     made.append(("Muscle activation vs EMG", figures.emg_figure(shown, out / "emg_waveforms.png")))
     made.append(("Muscle activation: r and on/off agreement", figures.emg_bars(
         shown, out / "emg_bars.png")))
+    conv = convergence_figure(shown, out / "convergence.png")
+    if conv is not None:  # runs with per-seed histories (not simulate --out folders)
+        made.append(("Convergence per seed (verdicts in the legend)", conv))
     return made
 
 

@@ -4,14 +4,15 @@ A world's numbers come from MuJoCo's C, numba's compiled loops and libm: the dyn
 use no BLAS and no numpy SIMD loop (gaitopt/controller/kernels.py). What decides their
 last bits is therefore the processor architecture and model, the CPU flags that choose
 libm's code paths (glibc picks its FMA variants of exp, pow, sin, atan2 ... on CPUs with
-FMA and AVX2), the C library and the versions of the compiled packages. Those make the
-`key`; numpy's own SIMD features, the BLAS kernel and the thread count are recorded for
-information but are not part of it, since nothing that feeds a world reads them.
+FMA and AVX2; GLIBC_TUNABLES can turn them off), the C library and the versions of the
+compiled packages: the `KEY`. numpy's own SIMD features, the BLAS kernel and the thread
+count are not part of it, since nothing that feeds a world reads them.
 """
 
 from __future__ import annotations
 
 import json
+import os
 import platform
 from importlib import metadata
 from pathlib import Path
@@ -23,8 +24,10 @@ __all__ = ["fingerprint", "same_platform", "KEY", "describe_difference", "record
 FLAGS = ("sse4_2", "avx", "avx2", "fma", "avx512f")
 PACKAGES = ("gaitopt", "mujoco", "numba", "llvmlite", "numpy", "cma")
 # what must match for bit-for-bit comparison (gaitopt and cma do not change a simulation)
-KEY = ("machine", "cpu", "cpu_flags", "libc", "python", "mujoco", "numba", "llvmlite",
-       "numpy")
+KEY = ("machine", "cpu", "cpu_flags", "libc", "glibc_tunables", "python", "mujoco", "numba",
+       "llvmlite", "numpy")
+# a KEY field that older records lack, at the value it had then
+UNRECORDED = {"glibc_tunables": ""}
 
 
 def _cpu() -> tuple[str, list[str]]:
@@ -54,7 +57,9 @@ def fingerprint() -> dict[str, object]:
     cpu, flags = _cpu()
     libc = " ".join(platform.libc_ver()) or "unknown"
     out: dict[str, object] = {"machine": platform.machine(), "cpu": cpu, "cpu_flags": flags,
-                              "libc": libc, "python": platform.python_version()}
+                              "libc": libc, "python": platform.python_version(),
+                              # glibc.cpu.hwcaps=-FMA,... makes libm take other code paths
+                              "glibc_tunables": os.environ.get("GLIBC_TUNABLES", "")}
     for pkg in PACKAGES:
         try:
             out[pkg] = metadata.version(pkg)
@@ -67,8 +72,10 @@ def fingerprint() -> dict[str, object]:
 def describe_difference(recorded: dict, here: dict | None = None) -> list[str]:
     """The KEY fields in which `recorded` differs from `here` (this process's platform)."""
     here = fingerprint() if here is None else here
-    return [f"{k} {recorded.get(k, 'unrecorded')!r} here {here.get(k)!r}" for k in KEY
-            if recorded.get(k) != here.get(k)]
+    def at(d: dict, k: str) -> object:
+        return d.get(k, UNRECORDED.get(k, "unrecorded"))
+    return [f"{k} {at(recorded, k)!r} here {at(here, k)!r}" for k in KEY
+            if at(recorded, k) != at(here, k)]
 
 
 def same_platform(recorded: dict, here: dict | None = None) -> bool:
