@@ -6,7 +6,7 @@ from pathlib import Path
 import pytest
 
 from gaitopt.cli import main
-from gaitopt.runfolder.fingerprint import REPRODUCTION, describe_difference
+from gaitopt.runfolder.fingerprint import REPRODUCTION, describe_difference, fingerprint
 from tests.reproductions import ROBUST, ROBUST_GAITS, TRACK, TRACK_R, reproduced_fitness
 from tests.shared import ROOT, SHIPPED
 
@@ -71,3 +71,20 @@ def test_shipped_fitness_reproduces_within_tolerance_anywhere(folder):
     summary = json.loads((folder / "summary.json").read_text())
     assert reproduced_fitness(folder) == pytest.approx(summary["fitness"], rel=TOLERANCE[folder])
     assert summary.get("stages", [{"validated": True}])[-1]["validated"]
+
+
+def test_simulate_notes_a_result_made_on_another_platform(tmp_path, capsys):
+    """One line on stderr where the fingerprint differs, nothing where it matches."""
+    argv = ["simulate", str(ROOT / "scenarios" / "h1922.yaml"), "--duration", "0.05", "--quiet"]
+    for cpu, expected in ((None, 0), ("Another CPU 9000", 1)):
+        d = tmp_path / f"gait_{expected}"
+        d.mkdir()
+        (d / "best.par").write_bytes((ROBUST / "best.par").read_bytes())
+        rec = {**_recorded(ROBUST), "platform": fingerprint()}  # this platform's, on any
+        if cpu:
+            rec["platform"]["cpu"] = cpu
+        (d / REPRODUCTION).write_text(json.dumps(rec))
+        assert main([*argv, "--params", str(d / "best.par")]) == 0
+        notes = [ln for ln in capsys.readouterr().err.splitlines() if ln.startswith("note:")]
+        assert len(notes) == expected
+    assert "was made on another platform (cpu" in notes[0] and "Another CPU 9000" in notes[0]

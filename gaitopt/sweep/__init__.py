@@ -33,6 +33,7 @@ from gaitopt.config import apply_overrides, load_mapping
 from gaitopt.errors import Interrupted, ScenarioError
 from gaitopt.problem.paths import stored_overrides
 from gaitopt.problem.scenario import Scenario, scenario_from_mapping
+from gaitopt.runfolder import RunFolder
 from gaitopt.runfolder.files import write_text
 from gaitopt.sweep.config import (
     RunSpec,
@@ -125,6 +126,12 @@ def run_sweep(plan: SweepPlan, *, out_dir: Path, executor: str = "local",
     """
     if executor not in EXECUTORS:
         raise ScenarioError(f"--executor: expected one of {', '.join(EXECUTORS)}, got {executor!r}")
+    with RunFolder(out_dir).lock():  # one sweep per folder (each run holds its own too)
+        return _run_sweep(plan, out_dir, executor, scheduler, security, log)
+
+
+def _run_sweep(plan: SweepPlan, out_dir: Path, executor: str, scheduler: str | None,
+               security: str | Path | None, log: Callable[[str], None]) -> dict[str, Any]:
     runs_dir = out_dir / "runs"
     runs_dir.mkdir(parents=True, exist_ok=True)
     _write_plan(plan, out_dir)
