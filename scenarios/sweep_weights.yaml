@@ -1,7 +1,7 @@
 # The study's objective-function search (scone-h1922-3d-verification, sections 2.4, 3.1-3.2):
 # the four single criteria, every "CoT + additional criteria" form with each added weight
 # from the set below (3 x 5 + 3 x 25 + 125 = 215 CoT-based runs), and ExpTrack: 220 runs.
-#   gaitopt sweep weights --config scenarios/sweep_weights.yaml --out results/sweep_weights
+#   gaitopt sweep weights --config scenarios/sweep_weights.yaml --out runs/sweeps/sweep_weights
 scenario: h1922.yaml         # relative to this file; a SCENARIO argument replaces it
 base: CoT                         # in every combination, at base_weight
 base_weight: 1.0

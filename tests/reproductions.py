@@ -24,7 +24,9 @@ from tests.shared import ROOT, SHIPPED
 ROBUST = ROOT / "results" / "h1922_gait_robust"  # `gaitopt run scenarios/h1922_gait_robust.yaml`
 TRACK = ROOT / "results" / "h1922_gait_track"  # `gaitopt run scenarios/h1922_gait_track.yaml`
 TRACK_R = ROOT / "results" / "h1922_gait_track_r"  # `... scenarios/h1922_gait_track_r.yaml`
-ROBUST_GAITS = {"robust": ROBUST, "track": TRACK, "track_r": TRACK_R}
+# the study's optimum as a predictive gait (docs/budget-scaling.md): its run folder
+PREDICTIVE = ROOT / "results" / "h1922_predictive" / "01_robust30"
+ROBUST_GAITS = {"robust": ROBUST, "track": TRACK, "track_r": TRACK_R, "predictive": PREDICTIVE}
 
 
 def reproduce_args(folder: Path) -> list[str]:

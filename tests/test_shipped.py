@@ -7,7 +7,14 @@ import pytest
 
 from gaitopt.cli import main
 from gaitopt.runfolder.fingerprint import REPRODUCTION, describe_difference, fingerprint
-from tests.reproductions import ROBUST, ROBUST_GAITS, TRACK, TRACK_R, reproduced_fitness
+from tests.reproductions import (
+    PREDICTIVE,
+    ROBUST,
+    ROBUST_GAITS,
+    TRACK,
+    TRACK_R,
+    reproduced_fitness,
+)
 from tests.shared import ROOT, SHIPPED
 
 
@@ -24,8 +31,8 @@ def test_shipped_gait_walks_the_full_10_s(capsys):
     assert s["skipped_parameters"] == []
 
 
-GAITS = [(ROBUST, "h1922.yaml"), (TRACK, "h1922.yaml"),
-         (TRACK_R, "h1922_gait_track_r.yaml")]  # the scenario that has the gait's controller
+GAITS = [(ROBUST, "h1922.yaml"), (TRACK, "h1922.yaml"), (TRACK_R, "h1922_gait_track_r.yaml"),
+         (PREDICTIVE, "h1922.yaml")]  # the scenario that has the gait's controller
 IDS = list(ROBUST_GAITS)
 
 
@@ -50,7 +57,7 @@ def test_robust_gaits_walk_30_s_without_noise(capsys, folder, scenario):
 #   1 % of 30 s adds 1, 12 % of the robust gait's 8.2).
 ALL = [SHIPPED, *ROBUST_GAITS.values()]
 ALL_IDS = ["rigid", *ROBUST_GAITS]
-TOLERANCE = {SHIPPED: 1e-6, ROBUST: 1e-2, TRACK: 1e-2, TRACK_R: 1e-2}
+TOLERANCE = {SHIPPED: 1e-6, ROBUST: 1e-2, TRACK: 1e-2, TRACK_R: 1e-2, PREDICTIVE: 1e-2}
 
 
 def _recorded(folder: Path) -> dict:
