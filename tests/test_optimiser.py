@@ -330,3 +330,41 @@ def test_racing_config_is_checked():
         RacingConfig(at=(10, 5))
     with pytest.raises(ScenarioError, match=r"optimizer.racing.keep"):
         RacingConfig(at=(10,), keep=1.5)
+
+
+_HASHED = """
+import sys
+import numpy as np
+from gaitopt.optimiser import LockstepCMA, OptimizerConfig
+from gaitopt.optimiser.state import loads
+def f(X):  # a cost near tight bounds: pycma's boundary transformation is not the identity
+    return ((X - 0.45) ** 2).sum(axis=1), np.zeros(len(X), bool), {}
+mode, path = sys.argv[1], sys.argv[2]
+if mode == "load":
+    opt = loads(open(path, "rb").read(), where=path)
+else:
+    opt = LockstepCMA(np.full(6, 0.4), np.full(6, 0.3), np.full(6, -0.5), np.full(6, 0.5),
+                      config=OptimizerConfig(seeds=2, generations=20))
+    for _ in range(4):
+        opt.step(f)
+    opt.ask()
+    if mode == "save":  # interrupted between ask and tell
+        open(path, "wb").write(opt.dumps())
+        raise SystemExit
+opt.tell(*f(opt.ask()))
+print(opt.ask().tobytes().hex())
+"""
+
+
+def test_a_resume_between_ask_and_tell_is_exact_in_another_process(tmp_path):
+    """pycma keys its asked solutions by a hash that Python salts per process."""
+    ckpt = tmp_path / "c.json"
+
+    def run(mode: str, seed: str) -> str:
+        env = {**os.environ, "PYTHONHASHSEED": seed}
+        r = subprocess.run([sys.executable, "-c", _HASHED, mode, str(ckpt)], env=env,
+                           capture_output=True, text=True, check=True)
+        return r.stdout.strip()
+    whole = run("whole", "1")
+    run("save", "1")
+    assert run("load", "2") == whole  # another salt: the keys are made anew on load

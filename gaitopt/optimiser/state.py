@@ -94,6 +94,30 @@ def _check_restored(opt: LockstepCMA, init: dict) -> None:
             raise bad(f"state: non-finite mean, step size or covariance of seed {s}")
 
 
+def _rehash(solutions: object) -> None:
+    """Key pycma's archive of asked solutions by this process's hashes.
+
+    pycma finds an asked solution's genotype by `hash(x.tobytes())`, which Python salts
+    per process: under the keys a checkpoint stored, a resumed run would miss the
+    candidates asked before an interrupt, recompute their genotypes and differ in the
+    last bits from the uninterrupted run. The archive holds each phenotype, so its keys
+    are recomputed here, in order.
+    """
+    data = getattr(solutions, "data", None)
+    if not isinstance(data, dict):
+        return
+    solutions.data = {solutions.key(v["pheno"]) if isinstance(v, dict) and "pheno" in v else k: v
+                      for k, v in data.items()}
+    unhashed = getattr(solutions, "_unhashed_keys", None)
+    if isinstance(unhashed, dict):
+        solutions._unhashed_keys = {solutions.key(x): x for x in unhashed.values()}
+    same = getattr(solutions, "data_with_same_key", None)
+    if isinstance(same, dict):  # lists of entries that share a phenotype
+        solutions.data_with_same_key = {
+            solutions.key(v[0]["pheno"]) if v and isinstance(v[0], dict) and "pheno" in v[0]
+            else k: v for k, v in same.items()}
+
+
 def loads(data: bytes, *, where: str | Path) -> LockstepCMA:
     """An optimiser from checkpoint bytes; ResumeError naming `where` if they are bad."""
     try:
@@ -104,6 +128,8 @@ def loads(data: bytes, *, where: str | Path) -> LockstepCMA:
         if version == 1:  # written before ask/tell: always between generations
             opt.asked = {}
         _check_restored(opt, init)
+        for es in opt.es.values():
+            _rehash(es.sent_solutions)
         opt.config = dataclasses.replace(opt.config, init_file="")  # version 1 kept it
     except ckpt.CheckpointFormatError as e:
         raise ResumeError(f"{where}: unusable checkpoint: {e}") from None
