@@ -147,14 +147,13 @@ def main_() -> None:
                 b, sg = replay_racing(hist, (10, 20, 30), keep, rank)
                 replay[f"{rank}, keep {keep}"] = {"best_objective": b, "evaluations": sg * lam}
     arms.sort(key=lambda r: (r["racing"], "parstd" in r["name"], r["evaluations"]))
-    plain = [r for r in arms if not r["racing"] and "parstd" not in r["name"]]
-    best = min((r for r in plain + [r for r in arms if r["racing"]] if r["walks_30s"]),
-               key=lambda r: r["best_objective"], default=None)
+    # no 10 s arm walks 30 s: the shipped gait is the smallest arm's best made robust over
+    # 30 s under noise (results/h1922_predictive/README.md)
+    shipped = ROOT / "results" / "h1922_predictive" / "best.par"
     doc = {"objective": OBJECTIVE, "arms": arms, "racing_replay_on": "plain_s16",
            "racing_replay": replay, "first_seeds_identical_to_plain_s16": checks,
-           "shipped": {"scenario": SCENARIO,
-                       "params": f"{best['run'].split(' ')[0]}/seeds/{best['best_seed']:03d}"
-                                 "/best.par" if best else None}}
+           "shipped": {"scenario": SCENARIO, "params": str(shipped.relative_to(ROOT)),
+                       "from_arm": "plain_s02", "then": "results/h1922_predictive/01_robust30"}}
     (ROOT / "docs" / "budget-scaling.json").write_text(json.dumps(doc, indent=1) + "\n")
     figure(arms, ROOT / "docs" / "budget-scaling.png")
     for r in arms:
