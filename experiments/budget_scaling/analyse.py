@@ -133,7 +133,11 @@ def main_() -> None:
     import tempfile
     tmp = Path(tempfile.mkdtemp())
     done = {d.name: d for d in sorted(ARMS.iterdir()) if (d / "summary.json").is_file()}
+    track = {n: done.pop(n) for n in list(done) if n.startswith("exptrack")}
     arms = [arm_record(d, tmp) for d in done.values()]
+    bound = [arm_record(d, tmp) for d in track.values()]  # the ExpTrack upper bound
+    for d in track.values():
+        bound.append({**arm_record(d, tmp, seeds=3), "name": "exptrack_s03"})
     big, checks, replay = done.get("plain_s16"), {}, {}
     if big is not None:
         arms.append(arm_record(big, tmp, seeds=8))
@@ -150,7 +154,8 @@ def main_() -> None:
     # no 10 s arm walks 30 s: the shipped gait is the smallest arm's best made robust over
     # 30 s under noise (results/h1922_predictive/README.md)
     shipped = ROOT / "results" / "h1922_predictive" / "best.par"
-    doc = {"objective": OBJECTIVE, "arms": arms, "racing_replay_on": "plain_s16",
+    doc = {"objective": OBJECTIVE, "arms": arms, "exptrack_bound": bound,
+           "racing_replay_on": "plain_s16",
            "racing_replay": replay, "first_seeds_identical_to_plain_s16": checks,
            "shipped": {"scenario": SCENARIO, "params": str(shipped.relative_to(ROOT)),
                        "from_arm": "plain_s02", "then": "results/h1922_predictive/01_robust30"}}
@@ -161,6 +166,10 @@ def main_() -> None:
         print(f"{r['name']:18} {r['seeds']:3d} x {r['generations']:3d}  {r['evaluations']:6d} ev  "
               f"J {r['best_objective']:.4f}  r {r['overall_r']:.3f}  RMSE/SD "
               f"{r['overall_rmse_sd']:.2f}  30 s {r['walks_30s']}  {r['verdict']}  {wall}")
+    for r in bound:
+        print(f"{r['name']:18} {r['seeds']:3d} x {r['generations']:3d}  {r['evaluations']:6d} ev  "
+              f"J {r['best_objective']:.4f}  r {r['overall_r']:.3f}  RMSE/SD "
+              f"{r['overall_rmse_sd']:.2f}")
     for k, v in replay.items():
         print(f"racing replay ({k}): J {v['best_objective']:.4f} at {v['evaluations']} ev")
     print("first seeds identical:", checks)
