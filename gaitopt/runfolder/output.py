@@ -115,7 +115,7 @@ def convert_legacy_checkpoint(folder: Path) -> Path:
     if not isinstance(opt, LockstepCMA):
         raise ResumeError(f"{old}: not a gaitopt checkpoint")
     # written before ask/tell (always between generations) and before run folders kept no
-    # machine paths: as `optimiser_state.loads` reads a version-1 checkpoint
+    # machine paths: as `gaitopt.optimiser.state.loads` reads a version-1 checkpoint
     if not hasattr(opt, "asked"):
         opt.asked = {}
     opt.config = dataclasses.replace(opt.config, init_file="")
