@@ -107,3 +107,14 @@ def test_product_files_point_at_nothing_outside_the_repository():
             for i, line in enumerate(p.read_text(errors="replace").splitlines(), 1)
             if pattern.search(line)]
     assert hits == []
+
+
+def test_shipped_results_and_scenarios_name_no_path_of_a_machine():
+    """Stored paths are relative (to the run folder, the scenario or the checkout)."""
+    pattern = re.compile(r"(?<![\w.])/(?:home|root|tmp|work|Users|mnt|opt)/")
+    files = [p for d in ("results", "scenarios") for p in (ROOT / d).rglob("*")
+             if p.suffix in (".json", ".yaml", ".txt", ".par", ".md", ".log")]
+    hits = [f"{p.relative_to(ROOT)}:{i}" for p in files
+            for i, line in enumerate(p.read_text(errors="replace").splitlines(), 1)
+            if pattern.search(line)]
+    assert hits == []

@@ -57,6 +57,19 @@ class Status(enum.StrEnum):
     DONE = "done"  # summary.json written
 
 
+def _within_cwd(path: str) -> str:
+    """``path`` relative to the working directory if inside it, else as given.
+
+    >>> _within_cwd(os.path.join(os.getcwd(), "runs", "a")), _within_cwd("/elsewhere/a")
+    ('runs/a', '/elsewhere/a')
+    """
+    p = Path(path)
+    try:
+        return str(p.resolve().relative_to(Path.cwd().resolve())) if p.is_absolute() else path
+    except ValueError:
+        return path
+
+
 # ------------------------------------------------------------------ the folder
 @dataclasses.dataclass(frozen=True)
 class RunFolder:
@@ -230,8 +243,12 @@ class RunFolder:
         write_text(self.model_file, model_xml(model))
 
     def write_summary(self, summary: dict, *, method: str = "reflex") -> dict:
-        """summary.json, with the method that made it first; the written mapping."""
+        """summary.json, with the method that made it first; the written mapping. Its
+        `out_dir` is stored relative to the working directory when the folder lies inside
+        it, so a folder made under a checkout names no path of that machine."""
         d = {"method": method, **summary}
+        if isinstance(d.get("out_dir"), str):
+            d["out_dir"] = _within_cwd(d["out_dir"])
         write_text(self.summary_file, json.dumps(d, indent=2) + "\n")
         return d
 
