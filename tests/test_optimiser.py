@@ -269,7 +269,7 @@ def test_sigterm_writes_the_checkpoint_and_exits_130(tmp_path):
 
 
 def _shifted(X):
-    """rosenbrock plus a per-candidate offset that makes seeds differ in a known way."""
+    """rosenbrock, with a known `fell` flag per candidate (x0 > 2) for the diagnostics."""
     f, failed, extras = rosenbrock(X)
     return f, failed, {**extras, "fell": X[:, 0] > 2.0}
 

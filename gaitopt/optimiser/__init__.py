@@ -183,10 +183,10 @@ class LockstepCMA:
             return
         running = self.running
         n = max(r.min_seeds, math.ceil(r.keep * len(running)))
-        for s in sorted(running, key=lambda s: (self.race_score(s), s))[n:]:
+        for s in sorted(running, key=lambda s: (self._race_score(s), s))[n:]:
             self.stop_reason[s] = StopReason.RACED
 
-    def race_score(self, s: int) -> float:
+    def _race_score(self, s: int) -> float:
         """Seed s's rank value under optimizer.racing.rank (lower is better)."""
         r, h = self.config.racing, self.history[s]
         if r is None or r.rank == "best":

@@ -17,8 +17,8 @@ import platform
 from importlib import metadata
 from pathlib import Path
 
-__all__ = ["fingerprint", "same_platform", "KEY", "describe_difference", "recorded_platform",
-           "platform_note", "REPRODUCTION"]
+__all__ = ["fingerprint", "KEY", "describe_difference", "recorded_platform", "platform_note",
+           "REPRODUCTION"]
 
 # CPU flags that change a result's last bits (libm's ifuncs) or say which machine it was
 FLAGS = ("sse4_2", "avx", "avx2", "fma", "avx512f")
@@ -70,22 +70,18 @@ def fingerprint() -> dict[str, object]:
 
 
 def describe_difference(recorded: dict, here: dict | None = None) -> list[str]:
-    """The KEY fields in which `recorded` differs from `here` (this process's platform)."""
+    """The KEY fields in which `recorded` differs from `here` (this process's platform):
+    none where numbers can be compared bit for bit.
+
+    >>> fp = fingerprint()
+    >>> describe_difference(fp), len(describe_difference({**fp, "cpu": "another"}))
+    ([], 1)
+    """
     here = fingerprint() if here is None else here
     def at(d: dict, k: str) -> object:
         return d.get(k, UNRECORDED.get(k, "unrecorded"))
     return [f"{k} {at(recorded, k)!r} here {at(here, k)!r}" for k in KEY
             if at(recorded, k) != at(here, k)]
-
-
-def same_platform(recorded: dict, here: dict | None = None) -> bool:
-    """Whether numbers recorded under `recorded` can be compared bit for bit here.
-
-    >>> fp = fingerprint()
-    >>> same_platform(fp), same_platform({**fp, "cpu": "another"})
-    (True, False)
-    """
-    return not describe_difference(recorded, here)
 
 
 REPRODUCTION = "reproduction.json"  # a shipped result's numbers as reproduced, with platform
