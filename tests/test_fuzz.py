@@ -163,7 +163,7 @@ def test_raw_bytes_of_a_scenario(capsys, tree, data):
 @FUZZ
 @given(data=st.data())
 def test_mutated_sweep_configs(capsys, tree, data):
-    path = tree / data.draw(st.sampled_from(["sweep_subset.yaml", "sweep_weights.yaml"]))
+    path = tree / data.draw(st.sampled_from(["sweep_study.yaml", "sweep_weights.yaml"]))
     original = path.read_text()
     try:
         mapping, must_fail = _mutation(yaml.safe_load(original), data.draw)

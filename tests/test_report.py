@@ -150,3 +150,19 @@ def test_video_is_skipped_with_a_reason_when_gl_fails(tmp_path, monkeypatch):
     assert "\n" not in note
     assert render_video(None, run / "trajectory.npz", tmp_path / "gait", start=3.0, end=3.5) == (
         None, f"video skipped: {run} has no model.xml")
+
+
+def test_weight_grid_of_a_three_criterion_form_leaves_missing_weightings_blank(tmp_path):
+    from gaitopt.report.heatmap import form_grid, weight_heatmaps
+    form = "CoT+MusAct+HeadStab+FGImpact"
+    rows = [{"form": form, "kind": "combination", "w_CoT": "1", "w_MusAct": a,
+             "w_HeadStab": b, "w_FGImpact": c, "overall_r": r, "status": s, "fell": f}
+            for a, b, c, r, s, f in (("1.5", "1.5", "1", "0.7", "done", "False"),
+                                     ("1", "1", "1", "0.6", "done", "True"),
+                                     ("1", "1.5", "1", "", "interrupted", ""))]
+    labels, cols, r, fell = form_grid(rows, form)
+    assert labels == ["MusAct 1", "MusAct 1.5"] and cols == ["1/1", "1.5/1"]
+    assert np.isnan(r[0, 1]) and np.isnan(r[1, 0])  # not run / not finished
+    assert r[1, 1] == 0.7 and r[0, 0] == 0.6 and fell.tolist() == [[True, False], [False, False]]
+    assert weight_heatmaps(rows, tmp_path / "h.png").stat().st_size > 10_000
+    assert weight_heatmaps([{**rows[2], "kind": "combination"}], tmp_path / "none.png") is None

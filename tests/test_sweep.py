@@ -82,6 +82,29 @@ def test_custom_weight_set_and_criteria():
     assert [r.run_id for r in enumerate_runs(only)] == ["CoT1+HeadStab0.1"]
 
 
+def test_the_study_config_grids_one_criterion_and_lists_the_larger_forms():
+    runs = enumerate_runs(load_sweep_config(SCENARIOS / "sweep_study.yaml"))
+    kinds = [r.kind for r in runs]
+    assert (len(runs), kinds.count("single"), kinds.count("tracking")) == (28, 4, 1)
+    ids = [r.run_id for r in runs]
+    assert ids[4:9] == [f"CoT1+MusAct{w}" for w in ("0.1", "0.25", "1", "1.5", "5")]
+    assert "CoT1+MusAct0.25+HeadStab5" not in ids  # beyond grid_up_to: only the listed ones
+    optimum = runs[ids.index("CoT1+MusAct1.5+HeadStab1.5+FGImpact1")]
+    assert optimum.form == "CoT+MusAct+HeadStab+FGImpact"
+    assert optimum.weights == {"CoT": 1.0, "MusAct": 1.5, "HeadStab": 1.5, "FGImpact": 1.0}
+
+
+def test_listed_weightings_take_the_criteria_order_and_skip_grid_repeats():
+    cfg = sweep_config_from_mapping({"criteria": ["MusAct", "FGImpact"], "weights": [1],
+                                     "grid_up_to": 1, "single_criteria": False,
+                                     "exptrack": False,
+                                     "weightings": [{"FGImpact": 2, "MusAct": 0.5},
+                                                    {"MusAct": 1}]},
+                                    where="my.yaml", base_dir=SCENARIOS)
+    assert [r.run_id for r in enumerate_runs(cfg)] == [
+        "CoT1+MusAct1", "CoT1+FGImpact1", "CoT1+MusAct0.5+FGImpact2"]
+
+
 @pytest.mark.parametrize("mapping, message", [
     ({"weigths": [1]}, "my.yaml: weigths: unknown key (did you mean 'weights'?)"),
     ({"criteria": ["MusAkt"]}, "my.yaml: criteria[0]: unknown criterion 'MusAkt' "
@@ -90,6 +113,12 @@ def test_custom_weight_set_and_criteria():
     ({"weights": [1, 1]}, "my.yaml: weights: '1.0' is listed twice"),
     ({"max_parallel_runs": 0}, "my.yaml: max_parallel_runs: expected a positive integer, got 0"),
     ({"exptrack": "yes"}, "my.yaml: exptrack: expected true or false, got 'yes'"),
+    ({"weightings": [{"MusAkt": 1}]}, "my.yaml: weightings[0]: unknown criterion 'MusAkt' "
+                                      "(did you mean 'MusAct'?)"),
+    ({"weightings": [{"MusAct": 0}]}, "my.yaml: weightings[0].MusAct: expected a number > 0, "
+                                      "got 0"),
+    ({"criteria": ["MusAct"], "weightings": [{"HeadStab": 1}]},
+     "my.yaml: weightings[0]: 'HeadStab' is not one of criteria ['MusAct']"),
 ])
 def test_config_errors_name_file_and_key(mapping, message):
     with pytest.raises(ScenarioError) as e:
@@ -139,6 +168,12 @@ def test_tiny_sweep_table_and_folders(tiny_sweep):
     assert {"kind", "form", "w_CoT", "w_MusAct", "fitness", "overall_r", "overall_rmse_sd",
             "kinematics_r", "grf_rmse_sd", "speed_m_s", "fell"} <= set(rows[0])
     assert rows[2]["form"] == "CoT+MusAct" and rows[2]["w_MusAct"] == "0.5"
+    # each row carries its best seed's verdict: after 2 generations, stopped by the budget
+    for r in rows:
+        summary = json.loads((out / "runs" / r["run_id"] / "summary.json").read_text())
+        assert r["verdict"] == summary["seeds"][str(summary["best_seed"])]["verdict"]
+    assert [r["verdict"] for r in rows] == ["budget"] * 3
+    assert "verdicts of the best seeds: " in (out / "sweep.md").read_text()
     sel = json.loads((out / "selection.json").read_text())
     assert set(sel["best_per_form"]) == {"CoT", "MusAct", "CoT+MusAct"}
     assert sel["best"]["run_id"] in TINY_IDS and sel["done"] == 3

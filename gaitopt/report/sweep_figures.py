@@ -7,6 +7,7 @@ selection.json: the best weighting per form, the overall best and ExpTrack):
   per variable.
 - Fig. 2, B5, B6: the same for the best weighting of each objective form (the base
   criterion alone first).
+- the overall r over the weight grid of each CoT-based form (a heat map each).
 - Fig. 3, 4: waveforms of the overall best objective (the selection's best, ExpTrack
   apart) against ExpTrack, and their r and RMSE/SD per category and overall; above them,
   one gait cycle of each as a filmstrip (side view, muscles coloured by activation).
@@ -21,6 +22,7 @@ import json
 from pathlib import Path
 
 from gaitopt.report import figures
+from gaitopt.report.heatmap import weight_heatmaps
 from gaitopt.report.load import RunResult, Sweep
 from gaitopt.report.stills import stacked_filmstrips
 
@@ -80,6 +82,9 @@ def _one(sweep: Sweep, out: Path, notes: list[str], stills: bool
     if forms:
         made += _comparison(forms, stem.with_name(stem.name + "_forms"),
                             ("Fig. 2", "Fig. B5", "Fig. B6"), "best weighting per form")
+    heat = weight_heatmaps(rows, stem.with_name(stem.name + "_weights_r.png"))
+    if heat is not None:
+        made.append(("Overall r over the weight grid of each CoT-based form", heat))
     pair = [(sel.get(k) or {}).get("run_id") for k in ("best", "exptrack")]
     if all(p in by_id for p in pair):
         shown = _scored([by_id[p] for p in pair], "best vs ExpTrack", sweep.label, notes)

@@ -105,7 +105,8 @@ def _write_plan(plan: SweepPlan, out_dir: Path) -> None:
          "overrides": stored_overrides(list(plan.overrides), plan.scenario_path),
          "base": c.base, "base_weight": c.base_weight, "criteria": list(c.criteria),
          "weights": list(c.weights), "single_criteria": c.single_criteria,
-         "exptrack": c.exptrack, "max_parallel_runs": c.max_parallel_runs,
+         "exptrack": c.exptrack, "grid_up_to": c.grid_up_to,
+         "weightings": [dict(w) for w in c.weightings], "max_parallel_runs": c.max_parallel_runs,
          "runs": [s.run_id for s in plan.runs]}
     write_text(out_dir / "sweep.yaml", yaml.safe_dump(d, sort_keys=False, width=100))
 

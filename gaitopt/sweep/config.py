@@ -47,6 +47,24 @@ def _criteria(v: object, where: str) -> tuple[str, ...]:
     return tuple(_criterion(c, f"{where}[{i}]") for i, c in enumerate(v))
 
 
+def _weightings(v: object, where: str) -> tuple[tuple[tuple[str, float], ...], ...]:
+    if not isinstance(v, list):
+        raise ScenarioError(MSG_EXPECTED.format(at=where, value=v,
+                                                what="a list of {criterion: weight} mappings"))
+    out = []
+    for i, w in enumerate(v):
+        if not isinstance(w, dict) or not w:
+            raise ScenarioError(MSG_EXPECTED.format(at=f"{where}[{i}]", value=w,
+                                                    what="a mapping {criterion: weight}"))
+        for c, x in w.items():
+            _criterion(c, f"{where}[{i}]")
+            if isinstance(x, bool) or not isinstance(x, (int, float)) or not x > 0:
+                raise ScenarioError(MSG_EXPECTED.format(at=f"{where}[{i}].{c}", value=x,
+                                                        what="a number > 0"))
+        out.append(tuple((str(c), float(x)) for c, x in w.items()))
+    return tuple(out)
+
+
 def _set(v: object, where: str) -> tuple[tuple[str, Any], ...]:
     if not isinstance(v, dict):
         raise ScenarioError(MSG_EXPECTED.format(at=where, value=v,
@@ -65,6 +83,10 @@ class SweepConfig:
       weights: the weight set of each additional criterion.
       single_criteria: also run ``base`` and each additional criterion alone (weight 1).
       exptrack: also run ExpTrack alone (the tracking upper bound).
+      grid_up_to: forms of at most this many additional criteria get the whole weight
+        grid; larger forms only those in ``weightings`` (None: every form, the study).
+      weightings: further weightings of the additional criteria, ``[{MusAct: 1.5, ...}]``, each
+        run with ``base`` at ``base_weight`` (after the grid and ExpTrack; repeats dropped).
       set: dotted scenario overrides applied to every run, ``{key: value}``.
       max_parallel_runs: runs whose candidates share one simulation batch.
     """
@@ -76,6 +98,8 @@ class SweepConfig:
     weights: tuple[float, ...] = setting((0.1, 0.25, 1.0, 1.5, 5.0), gt=0, what="a number > 0")
     single_criteria: bool = True
     exptrack: bool = True
+    grid_up_to: int | None = setting(None, lo=0)
+    weightings: tuple[tuple[tuple[str, float], ...], ...] = setting((), parse=_weightings)
     set: tuple[tuple[str, Any], ...] = setting((), parse=_set)
     max_parallel_runs: int = setting(4, lo=1)
 
@@ -113,7 +137,7 @@ def run_id(weights: dict[str, float]) -> str:
 
 
 def enumerate_runs(config: SweepConfig) -> list[RunSpec]:
-    """Single criteria, then every "base + additional criteria" weighting, then ExpTrack.
+    """Single criteria, every "base + additional criteria" weighting, ExpTrack, then `runs`.
 
     Combinations come in form order (one added criterion, then two, ...), and within
     a form in the order of the weight set, so ids and order are stable.
@@ -122,7 +146,8 @@ def enumerate_runs(config: SweepConfig) -> list[RunSpec]:
     if config.single_criteria:
         for c in (config.base, *config.criteria):
             runs.append(RunSpec(run_id({c: 1.0}), "single", c, {c: 1.0}))
-    for n in range(1, len(config.criteria) + 1):
+    up_to = len(config.criteria) if config.grid_up_to is None else config.grid_up_to
+    for n in range(1, min(up_to, len(config.criteria)) + 1):
         for combo in itertools.combinations(config.criteria, n):
             form = "+".join((config.base, *combo))
             for ws in itertools.product(config.weights, repeat=n):
@@ -131,6 +156,13 @@ def enumerate_runs(config: SweepConfig) -> list[RunSpec]:
     if config.exptrack:
         runs.append(RunSpec(run_id({"ExpTrack": 1.0}), "tracking", "ExpTrack",
                             {"ExpTrack": 1.0}))
+    ids = {r.run_id for r in runs}
+    for added in config.weightings:  # in the criteria's order, so ids match the grid's
+        order = [c for c in config.criteria if c in dict(added)]
+        w = {config.base: config.base_weight, **{c: dict(added)[c] for c in order}}
+        if run_id(w) not in ids:
+            ids.add(run_id(w))
+            runs.append(RunSpec(run_id(w), "combination", "+".join((config.base, *order)), w))
     return runs
 
 
@@ -152,6 +184,11 @@ def sweep_config_from_mapping(d: dict, *, where: str, base_dir: Path) -> SweepCo
         dup = [x for i, x in enumerate(seq) if x in seq[:i]]
         if dup:
             raise ScenarioError(MSG_DUPLICATE.format(at=at(where, key), name=dup[0]))
+    for i, added in enumerate(cfg.weightings):
+        other = [c for c, _ in added if c not in cfg.criteria]
+        if other:
+            raise ScenarioError(f"{at(where, f'weightings[{i}]')}: '{other[0]}' is not one of "
+                                f"criteria {list(cfg.criteria)}")
     if cfg.base in cfg.criteria:
         raise ScenarioError(f"{where}: criteria: '{cfg.base}' is the base criterion; "
                             "list only the additional ones")

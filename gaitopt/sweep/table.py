@@ -1,7 +1,8 @@
 """The sweep table, rebuilt from the run folders, and the selection of the best weightings.
 
-One row per enumerated run: objective form and weights, status, best fitness, overall
-r and RMSE/SD, category means, walking speed, fell. Each finished run's score is kept
+One row per enumerated run: objective form and weights, status, the best seed's
+convergence verdict and sigma shrink (docs/optimiser.md), best fitness, overall r and
+RMSE/SD, category means, walking speed, fell. Each finished run's score is kept
 in its folder as ``evaluation.json`` (`RunFolder.evaluation`, which `gaitopt report`
 shares), so the table can be rebuilt at any moment from the folders alone.
 
@@ -43,14 +44,17 @@ def _row(spec: RunSpec, folder: Path, criteria: list[str], cats: list[str],
     row: dict[str, Any] = {"run_id": spec.run_id, "kind": spec.kind, "form": spec.form}
     row.update({f"w_{c}": spec.weights.get(c, 0.0) for c in criteria})
     status, gen = _status(RunFolder(folder))
-    row.update({"status": status, "generations": gen, "fitness": None, "fell": None,
-                "speed_m_s": None, "scored": None, "overall_r": None, "overall_rmse_sd": None})
+    row.update({"status": status, "generations": gen, "verdict": None, "shrink": None,
+                "fitness": None, "fell": None, "speed_m_s": None, "scored": None,
+                "overall_r": None, "overall_rmse_sd": None})
     row.update({f"{c}_{m}": None for c in cats for m in ("r", "rmse_sd")})
     if status != "done":
         return row
     summary = RunFolder(folder).read_summary()
     ev = RunFolder(folder).evaluation(config)
     speed = ev["speed_m_s"] if ev["speed_m_s"] is not None else summary["speed"]
+    best = summary.get("seeds", {}).get(str(summary.get("best_seed")), {})
+    row.update({"verdict": best.get("verdict"), "shrink": best.get("shrink")})
     row.update({"generations": summary["generations"], "fitness": summary["fitness"],
                 "fell": summary["fell"], "speed_m_s": speed, "scored": ev["ok"],
                 "overall_r": ev["overall"]["r"], "overall_rmse_sd": ev["overall"]["rmse_sd"]})
@@ -114,12 +118,17 @@ def _cell(v: object) -> str:
 
 def format_table(rows: list[dict[str, Any]], selection: dict[str, Any]) -> str:
     """Markdown table (main columns) and the selection, for the terminal and sweep.md."""
-    cols = ["run_id", "status", "fitness", "overall_r", "overall_rmse_sd", "speed_m_s", "fell"]
+    cols = ["run_id", "status", "generations", "verdict", "fitness", "overall_r",
+            "overall_rmse_sd", "speed_m_s", "fell"]
     cols += [k for k in rows[0] if k.endswith("_r") and k not in cols]
     lines = ["| " + " | ".join(cols) + " |", "|" + "---|" * len(cols)]
     lines += ["| " + " | ".join(_cell(r[c]) for c in cols) + " |" for r in rows]
+    verdicts = [r["verdict"] for r in rows if r["verdict"]]
     lines += ["", f"{selection['done']}/{selection['total']} runs done; selection: "
-              f"{selection['rule']}"]
+              f"{selection['rule']}",
+              "verdicts of the best seeds: " + (", ".join(
+                  f"{verdicts.count(v)} {v}" for v in dict.fromkeys(sorted(verdicts)))
+                  or "none yet") + " (compare only runs of the same verdict and budget)"]
     for form, p in selection["best_per_form"].items():
         lines.append(f"  best {form:<32} {p['run_id']:<36} r {_cell(p['overall_r'])}  "
                      f"RMSE/SD {_cell(p['overall_rmse_sd'])}")
