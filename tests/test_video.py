@@ -16,7 +16,7 @@ from PIL import Image
 from gaitopt.report.load import load_run
 from gaitopt.report.render import GRF_SCALE, GaitPlayback, muscle_rgba, render_model
 from gaitopt.report.stills import BAR, stacked_filmstrips
-from gaitopt.report.video import FPS, HEIGHT, WIDTH, render_gait
+from gaitopt.report.video import FPS, HEIGHT, WIDTH, render_gait, render_pair
 from gaitopt.simulation.trajectory import Trajectory
 from tests.shared import ROOT, SHIPPED
 
@@ -139,6 +139,21 @@ def test_sweep_stills_stack_best_over_exptrack(tmp_path):
     with Image.open(path) as im:
         assert im.size == (8 * 300, 2 * (BAR + 420))
     assert not list(tmp_path.glob(".*"))  # the single filmstrips were removed
+
+
+def test_two_gaits_side_by_side_each_from_its_own_start(tmp_path):
+    sweep = ROOT / "results" / "sweep_subset" / "runs"
+    gaits = [(sweep / n / "model.xml", sweep / n / "trajectory.npz", t0)
+             for n, t0 in (("HeadStab1", 2.0), ("ExpTrack1", 3.85))]
+    path, note = render_pair(*gaits, ("best", "ExpTrack"), tmp_path / "pair.mp4", seconds=0.5)
+    assert path == tmp_path / "pair.mp4" and "pair.mp4, 1280x720" in note
+    reader = imageio_ffmpeg.read_frames(str(path))
+    meta = next(reader)
+    # ExpTrack1's trajectory ends at 4.0 s: both halves stop when the shorter one does
+    assert tuple(meta["size"]) == (WIDTH, HEIGHT) and len(list(reader)) == 5  # 0.15 s
+    path, note = render_pair((None, gaits[0][1], 2.0), gaits[1], ("a", "b"),
+                             tmp_path / "none.mp4", seconds=0.5)
+    assert path is None and note == f"video skipped: {sweep / 'HeadStab1'} has no model.xml"
 
 
 def test_trajectory_that_does_not_fit_the_model_is_refused():

@@ -14,7 +14,7 @@ from PIL import Image, ImageDraw, ImageFont
 
 from gaitopt.report.render import FRONT, GRF_SCALE, SIDE, GaitPlayback
 
-__all__ = ["FILMSTRIP_FRAMES", "Views", "filmstrip", "video_frames"]
+__all__ = ["FILMSTRIP_FRAMES", "Views", "filmstrip", "pair_frames", "video_frames"]
 
 FILMSTRIP_FRAMES = 8
 TILE = (300, 420)  # filmstrip tile width, height [px]
@@ -71,6 +71,26 @@ def video_frames(play: GaitPlayback, times: np.ndarray, *, width: int, height: i
                                ((width - 4 * size, size // 2), "front", size)])
     finally:
         views.close()
+
+
+def pair_frames(plays: list[GaitPlayback], starts: list[float], titles: list[str],
+                offsets: np.ndarray, *, width: int, height: int) -> Iterator[np.ndarray]:
+    """(height x width x 3) frames: the side view of each gait, side by side, each at its
+    own ``start + offset`` (so both begin at a heel strike), titled."""
+    views = [Views(p, width // len(plays), height) for p in plays]
+    size = max(12, height // 30)
+    try:
+        for dt in offsets:
+            tiles = []
+            for play, v, t0, title in zip(plays, views, starts, titles):
+                play.pose(t0 + float(dt))
+                tiles.append(_label(v.draw(SIDE), [((size, size // 2), title, size)]))
+            img = np.concatenate(tiles, axis=1)
+            yield _label(img, [((size, height - 2 * size), f"{dt:5.2f} s from a right heel "
+                                f"strike; {LEGEND}", max(10, size * 2 // 3))])
+    finally:
+        for v in views:
+            v.close()
 
 
 def filmstrip(play: GaitPlayback, t0: float, t1: float, *, frames: int = FILMSTRIP_FRAMES,

@@ -10,7 +10,8 @@ selection.json: the best weighting per form, the overall best and ExpTrack):
 - the overall r over the weight grid of each CoT-based form (a heat map each).
 - Fig. 3, 4: waveforms of the overall best objective (the selection's best, ExpTrack
   apart) against ExpTrack, and their r and RMSE/SD per category and overall; above them,
-  one gait cycle of each as a filmstrip (side view, muscles coloured by activation).
+  one gait cycle of each as a filmstrip (side view, muscles coloured by activation), and
+  a video of the two side by side (``sweep_<name>_best_vs_exptrack.mp4``).
 
 Runs without a score (too few gait cycles) are left out, with a note.
 """
@@ -24,10 +25,13 @@ from pathlib import Path
 from gaitopt.report import figures
 from gaitopt.report.heatmap import weight_heatmaps
 from gaitopt.report.load import RunResult, Sweep
-from gaitopt.report.stills import stacked_filmstrips
+from gaitopt.report.stills import cycle_of, stacked_filmstrips
+from gaitopt.report.video import render_pair
+from gaitopt.runfolder import RunFolder
 
 __all__ = ["sweep_figures", "is_weight_sweep"]
 
+PAIR_CYCLES = 3  # gait cycles in the side-by-side video
 MSG_NOT_SCORED = "{sweep}: {what}: no scored run (too few gait cycles); figure skipped"
 MSG_LEFT_OUT = "{sweep}: {what}: left out unscored runs {ids}"
 
@@ -106,7 +110,24 @@ def _one(sweep: Sweep, out: Path, notes: list[str], stills: bool
                                     "(bottom), muscles coloured by activation", path))
                 else:
                     notes.append(f"{sweep.label}: {why}")
+                made += _pair_video(shown, stem, sweep.label, notes)
     return made
+
+
+def _pair_video(shown: list[RunResult], stem: Path, label: str, notes: list[str]
+                ) -> list[tuple[str, Path]]:
+    """The best objective's gait beside ExpTrack's, from a right heel strike each, over
+    PAIR_CYCLES of the shorter cycle."""
+    starts = [cycle_of(r) for r in shown]
+    seconds = PAIR_CYCLES * min(t1 - t0 for t0, t1 in starts)
+    path, note = render_pair(
+        *[(r.model_path, RunFolder(r.path).trajectory_file, t0) for r, (t0, _) in
+          zip(shown, starts)], (f"best objective: {shown[0].label}", f"ExpTrack: "
+                                f"{shown[1].label}"),
+        stem.with_name(stem.name + "_best_vs_exptrack.mp4"), seconds=seconds)
+    notes.append(f"{label}: {note}")
+    return [("Video: best objective (left) beside ExpTrack (right), side views, real time",
+             path)] if path is not None else []
 
 
 def sweep_figures(sweeps: list[Sweep], out: Path, *, stills: bool = True

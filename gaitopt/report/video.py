@@ -30,7 +30,7 @@ from pathlib import Path
 import numpy as np
 
 __all__ = ["FPS", "HEIGHT", "WIDTH", "Media", "media_figures", "render_filmstrip", "render_gait",
-           "render_video"]
+           "render_pair", "render_video"]
 
 WIDTH, HEIGHT, FPS = 1280, 720, 30
 PREVIEW, PREVIEW_FPS, PREVIEW_S = (640, 360), 15, 3.0
@@ -120,6 +120,28 @@ def render_video(model_path: Path | None, traj_path: Path, out_stem: Path, *, st
     return m.video or m.preview, m.note
 
 
+def render_pair(first: tuple[Path | None, Path, float], second: tuple[Path | None, Path, float],
+                titles: tuple[str, str], out: Path, *, seconds: float, fps: int = FPS,
+                timeout: float = 900.0) -> tuple[Path | None, str]:
+    """Two gaits side by side (side views) in one MP4 at ``out``: each (model.xml,
+    trajectory, start [s]) is played from its start for ``seconds``. (path or None, note)."""
+    for model, traj, _ in (first, second):
+        if model is None:
+            return None, MSG_NO_MODEL.format(path=traj.parent)
+    (m1, t1, s1), (m2, t2, s2) = first, second
+    got, how = _child([str(m1), str(t1), str(out.parent), f"--start={s1}",
+                       f"--end={s1 + seconds}", f"--fps={fps}", f"--width={WIDTH}",
+                       f"--height={HEIGHT}", f"--beside-model={m2}",
+                       f"--beside-trajectory={t2}", f"--beside-start={s2}",
+                       f"--titles={titles[0]}|{titles[1]}", f"--pair-only={out.name}"],
+                      timeout=timeout)
+    if got is None:
+        return None, MSG_NO_GL.format(why=how)
+    if not got["files"]["video"]:
+        return None, got["notes"][0]
+    return Path(got["files"]["video"]), f"video: {got['summary']} ({how})"
+
+
 def media_figures(media: Media, label: str, figs: list[tuple[str, Path]]
                   ) -> list[tuple[str, Path]]:
     """``figs`` with the filmstrip first and the preview, video and frames last."""
@@ -192,7 +214,14 @@ def main(argv: list[str] | None = None) -> int:
         p.add_argument(f"--{name}", type=kind, required=True)
     p.add_argument("--cycle", help="T0,T1: the filmstrip's gait cycle [s]")
     p.add_argument("--filmstrip-only", metavar="NAME", help="write only the filmstrip, as NAME")
+    p.add_argument("--beside-model", help="the second gait's model.xml (side by side)")
+    p.add_argument("--beside-trajectory", help="the second gait's trajectory.npz")
+    p.add_argument("--beside-start", type=float, help="the second gait's start [s]")
+    p.add_argument("--titles", metavar="A|B", default="|", help="titles of the two gaits")
+    p.add_argument("--pair-only", metavar="NAME", help="write only the side-by-side MP4")
     a = p.parse_args(argv)
+    if a.pair_only:
+        return _pair(a)
     traj = Trajectory.load(a.trajectory)
     play = GaitPlayback(render_model(a.model, width=max(a.width, TILE[0]),
                                      height=max(a.height, TILE[1])), traj)
@@ -242,6 +271,34 @@ def main(argv: list[str] | None = None) -> int:
     print(json.dumps({"files": files, "frames": sorted(str(s) for s in shots.values()),
                       "notes": notes, "summary": summary, "render_s": seconds, "cpu_s": cpu,
                       "gait_s": gait, "nframes": len(times)}))
+    return 0
+
+
+def _pair(a: argparse.Namespace) -> int:
+    """The child's side-by-side mode: only the MP4 of two gaits' side views."""
+    from gaitopt.report.frames import pair_frames
+    from gaitopt.report.render import GaitPlayback, render_model
+    from gaitopt.simulation.trajectory import Trajectory
+    model2, traj2, start2 = a.beside_model, a.beside_trajectory, a.beside_start
+    plays = [GaitPlayback(render_model(m, width=a.width // 2, height=a.height),
+                          Trajectory.load(t)) for m, t in ((a.model, a.trajectory),
+                                                           (model2, traj2))]
+    starts = [a.start, start2]
+    span = min(a.end - a.start, *(p.t_end - s for p, s in zip(plays, starts)))
+    offsets = np.arange(0.0, span, 1.0 / a.fps)
+    a.out_dir.mkdir(parents=True, exist_ok=True)
+    mp4 = _Mp4(a.out_dir / (Path(a.pair_only).stem + ".partial.mp4"), (a.width, a.height), a.fps)
+    clock = time.perf_counter()
+    for frame in pair_frames(plays, starts, a.titles.split("|", 1), offsets, width=a.width,
+                             height=a.height):
+        mp4.send(frame)
+    video = mp4.close()
+    files = {"video": str(video.replace(a.out_dir / a.pair_only)) if video else None}
+    summary = (f"{a.pair_only}, {a.width}x{a.height}, {a.fps} fps, {span:.2f} s of each gait; "
+               f"rendered in {(time.perf_counter() - clock) / max(span, 1e-9):.1f} s per "
+               "second of gait")
+    print(json.dumps({"files": files, "notes": [] if video else
+                      [MSG_NO_MP4.format(why=mp4.error)], "summary": summary}))
     return 0
 
 
