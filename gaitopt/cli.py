@@ -166,6 +166,9 @@ def _parser() -> argparse.ArgumentParser:
     sp.add_argument("--scheduler", help="Dask scheduler address, e.g. tcp://127.0.0.1:8786")
     sp.add_argument("--security", metavar="YAML", help="Dask TLS settings for --scheduler "
                     "(see `gaitopt run --help`)")
+    sp.add_argument("--workers", type=_positive_int, metavar="N", help="with --executor dask "
+                    "and no --scheduler: worker processes of the LocalCluster started here, "
+                    "one thread each (default 1)")
     sp.add_argument("--set", action="append", metavar="KEY=VALUE", help="override a scenario key")
 
     sp = add("convert-checkpoint", cmd_convert_checkpoint, "Rewrite the checkpoint.pkl of run "

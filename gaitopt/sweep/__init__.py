@@ -30,7 +30,7 @@ from typing import Any
 import yaml
 
 from gaitopt.config import apply_overrides, load_mapping
-from gaitopt.errors import Interrupted, ScenarioError
+from gaitopt.errors import GaitoptError, Interrupted, ScenarioError
 from gaitopt.problem.paths import stored_overrides
 from gaitopt.problem.scenario import Scenario, scenario_from_mapping
 from gaitopt.runfolder import RunFolder
@@ -113,6 +113,7 @@ def _write_plan(plan: SweepPlan, out_dir: Path) -> None:
 
 def run_sweep(plan: SweepPlan, *, out_dir: Path, executor: str = "local",
               scheduler: str | None = None, security: str | Path | None = None,
+              workers: int | None = None,
               log: Callable[[str], None] = lambda m: None) -> dict[str, Any]:
     """Run (or finish) every run of the plan into ``out_dir``; returns table and selection.
 
@@ -123,16 +124,19 @@ def run_sweep(plan: SweepPlan, *, out_dir: Path, executor: str = "local",
       scheduler: Dask scheduler address for "dask"; None starts a LocalCluster on
         127.0.0.1.
       security: YAML of Dask TLS settings for ``scheduler`` (docs/reliability.md).
+      workers: worker processes of the LocalCluster started for "dask" without
+        ``scheduler`` (default 1).
       log: progress lines.
     """
     if executor not in EXECUTORS:
         raise ScenarioError(f"--executor: expected one of {', '.join(EXECUTORS)}, got {executor!r}")
     with RunFolder(out_dir).lock():  # one sweep per folder (each run holds its own too)
-        return _run_sweep(plan, out_dir, executor, scheduler, security, log)
+        return _run_sweep(plan, out_dir, executor, scheduler, security, workers, log)
 
 
 def _run_sweep(plan: SweepPlan, out_dir: Path, executor: str, scheduler: str | None,
-               security: str | Path | None, log: Callable[[str], None]) -> dict[str, Any]:
+               security: str | Path | None, workers: int | None,
+               log: Callable[[str], None]) -> dict[str, Any]:
     runs_dir = out_dir / "runs"
     runs_dir.mkdir(parents=True, exist_ok=True)
     _write_plan(plan, out_dir)
@@ -160,7 +164,7 @@ def _run_sweep(plan: SweepPlan, out_dir: Path, executor: str, scheduler: str | N
             from gaitopt.sweep.distributed import run_on_dask
             groups = [jobs[i:i + n] for i in range(0, len(jobs), n)]
             run_on_dask(groups, runs_dir=runs_dir, address=scheduler, max_parallel=n,
-                        security=security, log=log, on_finished=finished)
+                        security=security, workers=workers, log=log, on_finished=finished)
     except KeyboardInterrupt:
         raise Interrupted(f"finished runs are kept and interrupted ones resume from their "
                           f"checkpoints: run the same command again ({out_dir})") from None
@@ -196,6 +200,12 @@ def cli_sweep(args: argparse.Namespace, *, log: Callable[[str], None]
     security = getattr(args, "security", None)
     if security and not args.scheduler:
         raise ScenarioError("--security: only with --scheduler")
+    workers = getattr(args, "workers", None)
+    if workers is not None and args.executor != "dask":
+        raise GaitoptError("--workers: only with --executor dask")
+    if workers is not None and args.scheduler:
+        from gaitopt.sweep.distributed import MSG_WORKERS
+        raise GaitoptError(MSG_WORKERS)
     config = load_sweep_config(args.config)
     plan = plan_sweep(config, scenario=args.scenario, overrides=list(args.set or []))
     if args.dry_run:
@@ -203,6 +213,6 @@ def cli_sweep(args: argparse.Namespace, *, log: Callable[[str], None]
     name = Path(args.config).stem if args.config else "sweep_weights"
     out = Path(args.out) if args.out else Path("runs") / "sweeps" / name  # git-ignored
     res = run_sweep(plan, out_dir=out, executor=args.executor, scheduler=args.scheduler,
-                    security=security, log=log)
+                    security=security, workers=workers, log=log)
     human = format_table(res["table"], res["selection"])
     return res, human + f"\nsweep folder {out} ({res['wall_s']:.0f} s)"

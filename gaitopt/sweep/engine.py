@@ -34,7 +34,8 @@ from gaitopt.runfolder.output import write_seed_files
 from gaitopt.runfolder.run import finish, open_optimiser
 from gaitopt.simulation.trajectory import ARRAY_FIELDS, Trajectory
 
-__all__ = ["RunJob", "check_folder", "is_finished", "run_group", "slice_worlds", "MSG_CHANGED"]
+__all__ = ["RunJob", "OnCheckpoint", "check_folder", "is_finished", "run_group", "slice_worlds",
+           "MSG_CHANGED"]
 
 # new draws every generation: the runs of a batch are at different generations
 MSG_RESEED = ("{path}: objective.noise.reseed: a sweep simulates its runs' draws together; "
@@ -52,6 +53,10 @@ class RunJob:
     run_id: str
     scenario: Scenario
     overrides: tuple[str, ...]
+
+
+# called after a run's checkpoint is written: (job, run folder, generation)
+OnCheckpoint = Callable[[RunJob, Path, int], None]
 
 
 @dataclasses.dataclass
@@ -110,7 +115,8 @@ def _open_held(problem: Problem, job: RunJob, folder: Path, log: Callable[[str],
     return _Active(job, folder, problem, opt, progress, hold)
 
 
-def _generation(base: Problem, active: list[_Active]) -> tuple[int, float]:
+def _generation(base: Problem, active: list[_Active], on_checkpoint: OnCheckpoint
+                ) -> tuple[int, float]:
     """One generation of every active run over one simulation batch: (worlds, wall s)."""
     t0 = time.perf_counter()
     xs = [a.opt.ask() for a in active]
@@ -121,9 +127,12 @@ def _generation(base: Problem, active: list[_Active]) -> tuple[int, float]:
         part = slice_worlds(traj, start, start + len(x) * n)
         start += len(x) * n
         logs = a.opt.tell(*a.problem.score(part))
-        if a.opt.generation % a.opt.config.checkpoint_every == 0 or not a.opt.running:
+        saved = a.opt.generation % a.opt.config.checkpoint_every == 0 or not a.opt.running
+        if saved:
             RunFolder(a.folder).write_checkpoint(a.opt)
         a.progress(logs, time.perf_counter() - t0)
+        if saved:  # after the generation's run.log line: the folder is whole
+            on_checkpoint(a.job, a.folder, a.opt.generation)
     return start, time.perf_counter() - t0
 
 
@@ -137,7 +146,8 @@ def _close(a: _Active) -> None:
 
 def run_group(base: Problem, jobs: list[RunJob], *, root: Path, max_parallel: int,
               log: Callable[[str], None] = lambda m: None,
-              on_finished: Callable[[RunJob, Path], None] = lambda j, p: None) -> None:
+              on_finished: Callable[[RunJob, Path], None] = lambda j, p: None,
+              on_checkpoint: OnCheckpoint = lambda j, p, g: None) -> None:
     """Run jobs into ``root/<run_id>/``, up to ``max_parallel`` sharing each batch.
 
     A finished run (summary.json) is skipped; an interrupted one resumes from its
@@ -151,6 +161,10 @@ def run_group(base: Problem, jobs: list[RunJob], *, root: Path, max_parallel: in
       max_parallel: runs per batch (>= 1).
       log: one line per generation of the batch, and one per started/finished run.
       on_finished: called after a run's folder is complete.
+      on_checkpoint: called after each checkpoint of a run (every
+        ``optimizer.checkpoint_every`` generations and at its end, not on Ctrl-C) with
+        the job, its folder (whole: checkpoint and run.log) and the generation; the Dask
+        executor sends the newest state off the worker with it.
     """
     if base.scenario.objective.noise.reseed != "never":  # plan_sweep refuses it first
         raise ScenarioError(MSG_RESEED.format(path=base.scenario.path))
@@ -169,7 +183,7 @@ def run_group(base: Problem, jobs: list[RunJob], *, root: Path, max_parallel: in
                     active.append(_open(base, job, root / job.run_id, log))
                 running = [a for a in active if a.opt.running]
                 if running:
-                    k, wall = _generation(base, running)
+                    k, wall = _generation(base, running, on_checkpoint)
                     best = ", ".join(f"{a.job.run_id} {min(a.opt.best_f.values()):.4g}"
                                      for a in running)
                     log(f"batch: {len(running)} runs, {k} worlds, {wall:.1f} s "
