@@ -1,0 +1,49 @@
+scenario: ../../scenarios/h1922_predictive.yaml
+overrides:
+- optimizer.seeds=1
+- optimizer.generations=100
+- optimizer.checkpoint_every=5
+base: CoT
+base_weight: 1.0
+criteria:
+- MusAct
+- HeadStab
+- FGImpact
+weights:
+- 0.1
+- 0.25
+- 1.0
+- 1.5
+- 5.0
+single_criteria: true
+exptrack: true
+max_parallel_runs: 4
+runs:
+- CoT1
+- MusAct1
+- HeadStab1
+- FGImpact1
+- CoT1+MusAct0.1
+- CoT1+MusAct0.25
+- CoT1+MusAct1
+- CoT1+MusAct1.5
+- CoT1+MusAct5
+- CoT1+HeadStab0.1
+- CoT1+HeadStab0.25
+- CoT1+HeadStab1
+- CoT1+HeadStab1.5
+- CoT1+HeadStab5
+- CoT1+FGImpact0.1
+- CoT1+FGImpact0.25
+- CoT1+FGImpact1
+- CoT1+FGImpact1.5
+- CoT1+FGImpact5
+- ExpTrack1
+- CoT1+MusAct1.5+HeadStab1.5
+- CoT1+MusAct1.5+FGImpact1
+- CoT1+HeadStab1.5+FGImpact1
+- CoT1+MusAct1.5+HeadStab1.5+FGImpact1
+- CoT1+MusAct1+HeadStab1
+- CoT1+MusAct1+FGImpact1
+- CoT1+HeadStab1+FGImpact1
+- CoT1+MusAct1+HeadStab1+FGImpact1
