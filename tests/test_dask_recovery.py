@@ -154,6 +154,27 @@ def _resumed_at(lines: list[str], run_id: str) -> list[int]:
             if ln.startswith("dask: ") and f": {run_id}: resuming at generation " in ln]
 
 
+def _slow_generations(address: str, delay: float) -> None:
+    """Give each sweep generation on the cluster's workers ``delay`` s more (0: undo), so
+    that a test's kill or stop lands mid-run whatever the machine's speed. A worker
+    process started after this (the nanny's restart) runs at full speed."""
+    from dask.distributed import Client
+
+    def patch(delay: float = delay) -> None:
+        import time as _time
+
+        from gaitopt.sweep import engine
+        fast = engine.__dict__.setdefault("_fast_generation", engine._generation)
+
+        def slow(*args, **kwargs):  # noqa: ANN002, ANN003, ANN202 (a test's wrapper)
+            _time.sleep(delay)
+            return fast(*args, **kwargs)
+        engine._generation = slow if delay else fast
+
+    with Client(address, timeout="20s") as c:
+        c.run(patch)
+
+
 @pytest.fixture
 def watched_cluster(tmp_path, monkeypatch):
     """A one-worker LocalCluster whose temporary folders (a sweep task's run folders) are
@@ -175,6 +196,7 @@ def test_a_killed_workers_sweep_task_resumes_from_its_newest_checkpoint(watched_
     address, work = watched_cluster
     killed: list[int] = []
     pid = _worker_pids(address)[0]
+    _slow_generations(address, 0.1)  # 9 generations after the kill's: about 1 s to land
     t = threading.Thread(target=_kill_when, args=("gaitopt-sweep-*/CoT1/run.log", 3, pid,
                                                   killed), kwargs={"root": work})
     t.start()
@@ -219,8 +241,12 @@ def test_a_stopped_dask_sweep_resumes_from_the_states_the_client_saved(cluster, 
     monkeypatch.setattr(distributed, "POLL_S", 0.05)
     out = tmp_path / "dask"
     stop = _StopAtSaved()
-    with pytest.raises(KeyboardInterrupt):
-        run_sweep(_sweep_plan(), out_dir=out, executor="dask", scheduler=cluster, log=stop)
+    _slow_generations(cluster, 0.2)  # polls every 0.05 s see generations 3-11 (1.8 s)
+    try:
+        with pytest.raises(KeyboardInterrupt):
+            run_sweep(_sweep_plan(), out_dir=out, executor="dask", scheduler=cluster, log=stop)
+    finally:
+        _slow_generations(cluster, 0.0)
     rows = read_table(out)
     assert [r["status"] for r in rows] == ["interrupted"] * 3, stop.lines
     assert all(int(r["generations"]) >= 2 for r in rows) and int(rows[0]["generations"]) >= 3

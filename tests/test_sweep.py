@@ -4,6 +4,7 @@ resume after interrupts, and the sweep report."""
 from __future__ import annotations
 
 import json
+import math
 import shutil
 from pathlib import Path
 
@@ -103,6 +104,10 @@ def test_listed_weightings_take_the_criteria_order_and_skip_grid_repeats():
                                     where="my.yaml", base_dir=SCENARIOS)
     assert [r.run_id for r in enumerate_runs(cfg)] == [
         "CoT1+MusAct1", "CoT1+FGImpact1", "CoT1+MusAct0.5+FGImpact2"]
+    close = sweep_config_from_mapping({"weights": [1.5], "weightings": [{"MusAct": 1.5000001}]},
+                                      where="my.yaml", base_dir=SCENARIOS)
+    with pytest.raises(ScenarioError, match="two weightings share the run id 'CoT1\\+MusAct1.5'"):
+        enumerate_runs(close)
 
 
 @pytest.mark.parametrize("mapping, message", [
@@ -115,8 +120,13 @@ def test_listed_weightings_take_the_criteria_order_and_skip_grid_repeats():
     ({"exptrack": "yes"}, "my.yaml: exptrack: expected true or false, got 'yes'"),
     ({"weightings": [{"MusAkt": 1}]}, "my.yaml: weightings[0]: unknown criterion 'MusAkt' "
                                       "(did you mean 'MusAct'?)"),
-    ({"weightings": [{"MusAct": 0}]}, "my.yaml: weightings[0].MusAct: expected a number > 0, "
-                                      "got 0"),
+    ({"weightings": [{"MusAct": 0}]}, "my.yaml: weightings[0].MusAct: expected a finite "
+                                      "number > 0, got 0"),
+    ({"weightings": [{"MusAct": math.inf}]}, "my.yaml: weightings[0].MusAct: expected a "
+                                             "finite number > 0, got inf"),
+    ({"weightings": [{"CoT": 2, "MusAct": 1}]}, "my.yaml: weightings[0]: 'CoT' is the base "
+                                                "criterion (added at base_weight); list only "
+                                                "the added ones"),
     ({"criteria": ["MusAct"], "weightings": [{"HeadStab": 1}]},
      "my.yaml: weightings[0]: 'HeadStab' is not one of criteria ['MusAct']"),
 ])

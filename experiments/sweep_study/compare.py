@@ -38,6 +38,14 @@ def _eval(sweep: Path, run_id: str) -> dict:
     return json.loads((sweep / "runs" / run_id / "evaluation.json").read_text())
 
 
+def _key(r: dict[str, str]) -> tuple:
+    """The selection rule (gaitopt.sweep.table): walking, scored runs first; then r to 2
+    decimals, RMSE/SD and fitness."""
+    ok = r["scored"] == "True" and r["fell"] == "False"
+    return (not ok, -round(float(r["overall_r"] or "nan"), 2),
+            float(r["overall_rmse_sd"] or "inf"), float(r["fitness"] or "inf"))
+
+
 def _row(r: dict[str, str]) -> str:
     return (f"| {r['run_id']} | {_f(r['overall_r'])} | {_f(r['overall_rmse_sd'])} | "
             f"{_f(r['speed_m_s'], 2)} | {r['generations']} | {r.get('verdict') or '-'} | "
@@ -56,12 +64,10 @@ def tables(sweep: Path) -> str:
            "**Figure 1: the single criteria**", "", HEAD]
     out += [_row(r) for r in rows if r["kind"] == "single"]
     out += ["", "**Figure 2: the best weighting of each form** (ranked by the selection "
-            "rule: r to 2 decimals, then RMSE/SD)", "",
+            "rule: walking runs first, then r to 2 decimals, then RMSE/SD)", "",
             "| rank | form | best weighting | r | RMSE/SD | speed m/s | verdict |",
             "|---|---|---|---|---|---|---|"]
-    best = sorted(sel["best_per_form"].items(),
-                  key=lambda kv: (-round(kv[1]["overall_r"] or -9, 2),
-                                  kv[1]["overall_rmse_sd"] or 9))
+    best = sorted(sel["best_per_form"].items(), key=lambda kv: _key(by_id[kv[1]["run_id"]]))
     for i, (form, p) in enumerate(best, 1):
         out.append(f"| {i} | {form} | {p['run_id']} | {_f(p['overall_r'])} | "
                    f"{_f(p['overall_rmse_sd'])} | {_f(p['speed_m_s'], 2)} | "
@@ -69,7 +75,10 @@ def tables(sweep: Path) -> str:
     shown = [i for i in (PAPER_OPTIMUM, sel["best"]["run_id"] if sel["best"] else None,
                          "ExpTrack1") if i in by_id]
     shown = list(dict.fromkeys(shown))
-    evs = {i: _eval(sweep, i) for i in shown}
+    evs = {i: _eval(sweep, i) for i in shown if by_id[i]["scored"] == "True"}
+    shown = list(evs)
+    if not shown:
+        return "\n".join(out)
     out += ["", "**Figure 4: per category** (r / RMSE/SD)", "",
             "| category | " + " | ".join(shown) + " | paper's optimum |",
             "|---|" + "---|" * (len(shown) + 1)]
@@ -81,12 +90,14 @@ def tables(sweep: Path) -> str:
              for i in shown]
     out.append("| overall | " + " | ".join(cells) + " | 0.74 / 1.56 |")
     out += ["", "**Figure 5: r per variable**", "",
-            "| variable | " + " | ".join(shown) + " | paper's optimum | ours - paper |",
+            "| variable | " + " | ".join(shown) + f" | paper's optimum | {PAPER_OPTIMUM} - "
+            "paper |",
             "|---|" + "---|" * (len(shown) + 2)]
     for var, pr in PAPER_VARIABLES.items():
         rs = [evs[i]["variables"][var]["r"] for i in shown]
-        out.append(f"| {var} | " + " | ".join(_f(r, 2) for r in rs) +
-                   f" | {pr:.2f} | {rs[0] - pr:+.2f} |")
+        ours = evs[PAPER_OPTIMUM]["variables"][var]["r"] if PAPER_OPTIMUM in evs else None
+        out.append(f"| {var} | " + " | ".join(_f(r, 2) for r in rs) + f" | {pr:.2f} | "
+                   + (f"{ours - pr:+.2f} |" if ours is not None else "- |"))
     return "\n".join(out)
 
 

@@ -5,7 +5,7 @@
 # scenarios/init/H1922GaitRS2Hfd5.par, which alone falls after 1.4 s), kept beside the
 # results. With 4 s of gait the score averages one cycle after one skipped one (the study:
 # 5 after 2, of 10 s).
-#   gaitopt sweep weights --config experiments/sweep_subset/sweep_subset.yaml --out results/sweep_subset
+#   gaitopt sweep weights --config experiments/sweep_subset/sweep_subset.yaml --out runs/sweep_subset
 scenario: ../../scenarios/h1922_rigid.yaml         # rigid tendons, as its 3 s init solution
 criteria: [MusAct, HeadStab, FGImpact]
 weights: [1.5]                    # CoT1+MusAct1.5, ..., CoT1+MusAct1.5+HeadStab1.5+FGImpact1.5

@@ -74,7 +74,8 @@ def video_frames(play: GaitPlayback, times: np.ndarray, *, width: int, height: i
 
 
 def pair_frames(plays: list[GaitPlayback], starts: list[float], titles: list[str],
-                offsets: np.ndarray, *, width: int, height: int) -> Iterator[np.ndarray]:
+                offsets: np.ndarray, *, leg: str, width: int, height: int
+                ) -> Iterator[np.ndarray]:
     """(height x width x 3) frames: the side view of each gait, side by side, each at its
     own ``start + offset`` (so both begin at a heel strike), titled."""
     views = [Views(p, width // len(plays), height) for p in plays]
@@ -86,7 +87,7 @@ def pair_frames(plays: list[GaitPlayback], starts: list[float], titles: list[str
                 play.pose(t0 + float(dt))
                 tiles.append(_label(v.draw(SIDE), [((size, size // 2), title, size)]))
             img = np.concatenate(tiles, axis=1)
-            yield _label(img, [((size, height - 2 * size), f"{dt:5.2f} s from a right heel "
+            yield _label(img, [((size, height - 2 * size), f"{dt:5.2f} s from a {leg} heel "
                                 f"strike; {LEGEND}", max(10, size * 2 // 3))])
     finally:
         for v in views:

@@ -57,7 +57,8 @@ def form_grid(rows: list[dict[str, str]], form: str
 
 def weight_heatmaps(rows: list[dict[str, str]], path: Path) -> Path | None:
     """One panel per combination form; None when the sweep has no finished combination."""
-    forms = list(dict.fromkeys(r["form"] for r in rows if r["kind"] == "combination"))
+    forms = [f for f in dict.fromkeys(r["form"] for r in rows if r["kind"] == "combination")
+             if all(f"w_{c}" in rows[0] for c in f.split("+"))]  # a table with its weights
     grids = [(f, *form_grid(rows, f)) for f in forms]
     grids = [g for g in grids if np.isfinite(g[3]).any()]
     if not grids:
@@ -79,7 +80,7 @@ def weight_heatmaps(rows: list[dict[str, str]], path: Path) -> Path | None:
                         va="center", fontsize=7, color="w" if v < (lo + hi) / 2 else "k")
         ax.set_xticks(range(len(col_labels)), col_labels, fontsize=7)
         ax.set_yticks(range(len(row_labels)), row_labels, fontsize=7)
-        weights = "/".join(form.split("+")[1 + (len(row_labels) > 1):])
+        weights = "/".join(form.split("+")[1 + (len(form.split("+")) > 2):])
         ax.set_title(f"{form}: overall r (columns: weight of {weights}; blank: not run)",
                      fontsize=8, loc="left")
     fig.colorbar(im, ax=list(axes), label="overall r", shrink=0.8)

@@ -108,9 +108,9 @@ def _one(sweep: Sweep, out: Path, notes: list[str], stills: bool
                 if path is not None:
                     made.append(("One gait cycle: best objective (top) vs ExpTrack "
                                     "(bottom), muscles coloured by activation", path))
-                else:
+                    made += _pair_video(shown, stem, sweep.label, notes)
+                else:  # no OpenGL: no video either
                     notes.append(f"{sweep.label}: {why}")
-                made += _pair_video(shown, stem, sweep.label, notes)
     return made
 
 
@@ -124,7 +124,8 @@ def _pair_video(shown: list[RunResult], stem: Path, label: str, notes: list[str]
         *[(r.model_path, RunFolder(r.path).trajectory_file, t0) for r, (t0, _) in
           zip(shown, starts)], (f"best objective: {shown[0].label}", f"ExpTrack: "
                                 f"{shown[1].label}"),
-        stem.with_name(stem.name + "_best_vs_exptrack.mp4"), seconds=seconds)
+        stem.with_name(stem.name + "_best_vs_exptrack.mp4"), seconds=seconds,
+        leg=shown[0].evaluation.legs[0])
     notes.append(f"{label}: {note}")
     return [("Video: best objective (left) beside ExpTrack (right), side views, real time",
              path)] if path is not None else []
@@ -134,7 +135,8 @@ def sweep_figures(sweeps: list[Sweep], out: Path, *, stills: bool = True
                   ) -> tuple[list[tuple[str, Path]], list[str]]:
     """Figures of every weight sweep among ``sweeps``: ([(title, path)], notes).
 
-    ``stills``: also render one gait cycle of the best run and of ExpTrack (needs OpenGL).
+    ``stills``: also render one gait cycle of the best run and of ExpTrack, and the two
+    gaits side by side in a video (needs OpenGL).
     """
     made: list[tuple[str, Path]] = []
     notes: list[str] = []

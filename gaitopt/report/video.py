@@ -21,6 +21,7 @@ from __future__ import annotations
 import argparse
 import dataclasses
 import json
+import math
 import os
 import subprocess
 import sys
@@ -121,8 +122,8 @@ def render_video(model_path: Path | None, traj_path: Path, out_stem: Path, *, st
 
 
 def render_pair(first: tuple[Path | None, Path, float], second: tuple[Path | None, Path, float],
-                titles: tuple[str, str], out: Path, *, seconds: float, fps: int = FPS,
-                timeout: float = 900.0) -> tuple[Path | None, str]:
+                titles: tuple[str, str], out: Path, *, seconds: float, leg: str = "right",
+                fps: int = FPS, timeout: float = 900.0) -> tuple[Path | None, str]:
     """Two gaits side by side (side views) in one MP4 at ``out``: each (model.xml,
     trajectory, start [s]) is played from its start for ``seconds``. (path or None, note)."""
     for model, traj, _ in (first, second):
@@ -133,7 +134,8 @@ def render_pair(first: tuple[Path | None, Path, float], second: tuple[Path | Non
                        f"--end={s1 + seconds}", f"--fps={fps}", f"--width={WIDTH}",
                        f"--height={HEIGHT}", f"--beside-model={m2}",
                        f"--beside-trajectory={t2}", f"--beside-start={s2}",
-                       f"--titles={titles[0]}|{titles[1]}", f"--pair-only={out.name}"],
+                       f"--title={titles[0]}", f"--beside-title={titles[1]}",
+                       f"--leg={leg}", f"--pair-only={out.name}"],
                       timeout=timeout)
     if got is None:
         return None, MSG_NO_GL.format(why=how)
@@ -217,7 +219,9 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--beside-model", help="the second gait's model.xml (side by side)")
     p.add_argument("--beside-trajectory", help="the second gait's trajectory.npz")
     p.add_argument("--beside-start", type=float, help="the second gait's start [s]")
-    p.add_argument("--titles", metavar="A|B", default="|", help="titles of the two gaits")
+    p.add_argument("--title", default="", help="the first gait's title")
+    p.add_argument("--beside-title", default="", help="the second gait's title")
+    p.add_argument("--leg", default="right", help="the leg whose heel strikes start both")
     p.add_argument("--pair-only", metavar="NAME", help="write only the side-by-side MP4")
     a = p.parse_args(argv)
     if a.pair_only:
@@ -285,12 +289,12 @@ def _pair(a: argparse.Namespace) -> int:
                                                            (model2, traj2))]
     starts = [a.start, start2]
     span = min(a.end - a.start, *(p.t_end - s for p, s in zip(plays, starts)))
-    offsets = np.arange(0.0, span, 1.0 / a.fps)
+    offsets = np.arange(math.ceil(span * a.fps - 1e-6)) / a.fps  # those < span
     a.out_dir.mkdir(parents=True, exist_ok=True)
     mp4 = _Mp4(a.out_dir / (Path(a.pair_only).stem + ".partial.mp4"), (a.width, a.height), a.fps)
     clock = time.perf_counter()
-    for frame in pair_frames(plays, starts, a.titles.split("|", 1), offsets, width=a.width,
-                             height=a.height):
+    for frame in pair_frames(plays, starts, [a.title, a.beside_title], offsets, leg=a.leg,
+                             width=a.width, height=a.height):
         mp4.send(frame)
     video = mp4.close()
     files = {"video": str(video.replace(a.out_dir / a.pair_only)) if video else None}

@@ -139,11 +139,11 @@ def _run_sweep(plan: SweepPlan, out_dir: Path, executor: str, scheduler: str | N
                log: Callable[[str], None]) -> dict[str, Any]:
     runs_dir = out_dir / "runs"
     runs_dir.mkdir(parents=True, exist_ok=True)
-    _write_plan(plan, out_dir)
     t0 = time.perf_counter()
     for s in plan.runs:  # finished runs too: the table must not mix settings
         if (runs_dir / s.run_id).is_dir():
             check_folder(plan.job(s), runs_dir / s.run_id)
+    _write_plan(plan, out_dir)  # once the folder's runs agree with it
     rebuild_table(plan, out_dir)
     todo = [s for s in plan.runs if not is_finished(runs_dir / s.run_id)]
     log(f"sweep: {len(plan.runs)} runs, {len(plan.runs) - len(todo)} done, {len(todo)} to run "

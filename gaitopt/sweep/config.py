@@ -11,6 +11,7 @@ from __future__ import annotations
 import dataclasses
 import itertools
 import json
+import math
 from pathlib import Path
 from typing import Any
 
@@ -58,9 +59,10 @@ def _weightings(v: object, where: str) -> tuple[tuple[tuple[str, float], ...], .
                                                     what="a mapping {criterion: weight}"))
         for c, x in w.items():
             _criterion(c, f"{where}[{i}]")
-            if isinstance(x, bool) or not isinstance(x, (int, float)) or not x > 0:
+            if (isinstance(x, bool) or not isinstance(x, (int, float)) or not math.isfinite(x)
+                    or not x > 0):
                 raise ScenarioError(MSG_EXPECTED.format(at=f"{where}[{i}].{c}", value=x,
-                                                        what="a number > 0"))
+                                                        what="a finite number > 0"))
         out.append(tuple((str(c), float(x)) for c, x in w.items()))
     return tuple(out)
 
@@ -137,7 +139,8 @@ def run_id(weights: dict[str, float]) -> str:
 
 
 def enumerate_runs(config: SweepConfig) -> list[RunSpec]:
-    """Single criteria, every "base + additional criteria" weighting, ExpTrack, then `runs`.
+    """Single criteria, every "base + additional criteria" weighting, ExpTrack, then
+    `weightings`.
 
     Combinations come in form order (one added criterion, then two, ...), and within
     a form in the order of the weight set, so ids and order are stable.
@@ -156,13 +159,16 @@ def enumerate_runs(config: SweepConfig) -> list[RunSpec]:
     if config.exptrack:
         runs.append(RunSpec(run_id({"ExpTrack": 1.0}), "tracking", "ExpTrack",
                             {"ExpTrack": 1.0}))
-    ids = {r.run_id for r in runs}
     for added in config.weightings:  # in the criteria's order, so ids match the grid's
         order = [c for c in config.criteria if c in dict(added)]
         w = {config.base: config.base_weight, **{c: dict(added)[c] for c in order}}
-        if run_id(w) not in ids:
-            ids.add(run_id(w))
+        if w not in [r.weights for r in runs]:  # a grid run listed again is run once
             runs.append(RunSpec(run_id(w), "combination", "+".join((config.base, *order)), w))
+    ids = [r.run_id for r in runs]
+    same = [i for k, i in enumerate(ids) if i in ids[:k]]
+    if same:  # ids print weights to 6 digits
+        raise ScenarioError(f"sweep: two weightings share the run id '{same[0]}': make "
+                            "their weights differ in the first 6 digits")
     return runs
 
 
@@ -186,6 +192,9 @@ def sweep_config_from_mapping(d: dict, *, where: str, base_dir: Path) -> SweepCo
             raise ScenarioError(MSG_DUPLICATE.format(at=at(where, key), name=dup[0]))
     for i, added in enumerate(cfg.weightings):
         other = [c for c, _ in added if c not in cfg.criteria]
+        if cfg.base in other:
+            raise ScenarioError(f"{at(where, f'weightings[{i}]')}: '{cfg.base}' is the base "
+                                "criterion (added at base_weight); list only the added ones")
         if other:
             raise ScenarioError(f"{at(where, f'weightings[{i}]')}: '{other[0]}' is not one of "
                                 f"criteria {list(cfg.criteria)}")

@@ -1,11 +1,9 @@
 """Dask executor: groups of runs go to the workers of a Dask distributed cluster.
 
-Each task runs one group of runs (sharing simulation batches on the worker, as the
-local executor does) in a temporary folder on the worker and returns the group's run
-folders as one tar archive (bytes); the client unpacks each run folder under the
-sweep's ``runs/``, so results look exactly as if they ran locally. An interrupted
-run's folder (with its checkpoint) travels to the worker with the task and resumes
-there.
+Each task runs one group of runs (sharing simulation batches, as the local executor
+does) in a temporary folder on the worker and returns the run folders as tar archives;
+the client unpacks them under the sweep's ``runs/``, exactly as if they ran locally. An
+interrupted run's folder (with its checkpoint) travels with the task and resumes there.
 
 A lost worker costs at most one checkpoint interval: after each checkpoint the worker
 stores the packed run folder in a Dask `Variable` (`state_name`), and a task that Dask
@@ -14,9 +12,8 @@ with (no shared writable file system needed). The client writes those states int
 ``runs/<run_id>/`` (`_Saver`: every `POLL_S` s, after each task and when it stops), so a
 restarted sweep resumes from them too.
 
-Inputs named by absolute path in the scenario (init .par, model, reference CSV)
-must be readable at the same path on the workers (a shared file system), or be
-copies at the same path.
+Inputs named by absolute path in the scenario (init .par, model, reference CSV) must be
+readable at the same path on the workers (a shared file system, or copies).
 
 Without a scheduler address a `LocalCluster` is started on 127.0.0.1 only, with no
 HTTP server, so nothing listens on a public interface unless you point the sweep at
@@ -147,7 +144,7 @@ def group_task(jobs: list[RunJob], resume: dict[str, bytes], max_parallel: int,
 
     def finished(job: RunJob, folder: Path) -> None:
         if client is not None:
-            g = last[job.run_id] if job.run_id in last else _progress(folder)[0]
+            g = last.get(job.run_id, RunFolder(folder).read_summary()["generations"])
             _publish(client, token, job.run_id, folder, g, True)
 
     try:
@@ -276,6 +273,7 @@ def _receive(run_id: str, data: bytes, runs_dir: Path) -> Path:
     final = runs_dir / run_id
     if final.exists():
         old = runs_dir / f".replaced-{run_id}"
+        shutil.rmtree(old, ignore_errors=True)  # left by a swap that was interrupted
         os.replace(final, old)
         os.replace(incoming, final)
         shutil.rmtree(old, ignore_errors=True)
@@ -352,6 +350,8 @@ def run_on_dask(groups: list[list[RunJob]], *, runs_dir: Path, address: str | No
                 on_finished: Callable[[RunJob, Path], None] = lambda j, p: None) -> None:
     """Send each group of jobs to the cluster at ``address`` (None: a local one of
     ``workers`` worker processes, default 1)."""
+    from concurrent.futures import CancelledError
+
     from dask.distributed import wait
     token = uuid.uuid4().hex  # this sweep's Variables
     with connect(address, security, log, workers=workers) as client:
@@ -369,10 +369,12 @@ def run_on_dask(groups: list[list[RunJob]], *, runs_dir: Path, address: str | No
         pending = set(futures)
         try:
             while pending:
-                try:
-                    done, pending = wait(pending, timeout=POLL_S, return_when="FIRST_COMPLETED")
-                except TimeoutError:
-                    done = set()
+                try:  # a cancelled task makes wait raise: it is failed below, like others
+                    wait(pending, timeout=POLL_S, return_when="FIRST_COMPLETED")
+                except (TimeoutError, CancelledError):
+                    pass
+                done = {f for f in pending if f.done()}
+                pending -= done
                 for fut in done:
                     g = futures[fut]
                     ids = ", ".join(j.run_id for j in g)
