@@ -1,6 +1,6 @@
 scenario: ../../scenarios/h1922_rigid.yaml
 overrides:
-- optimizer.init_file="../results/sweep_subset/init/stage1_3s_best.par"
+- optimizer.init_file=../results/sweep_subset/init/stage1_3s_best.par
 - optimizer.init_use_best=true
 - optimizer.seeds=2
 - optimizer.generations=16
@@ -20,6 +20,8 @@ weights:
 - 1.5
 single_criteria: true
 exptrack: true
+grid_up_to: null
+weightings: []
 max_parallel_runs: 12
 runs:
 - CoT1
