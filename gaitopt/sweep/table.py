@@ -128,7 +128,7 @@ def format_table(rows: list[dict[str, Any]], selection: dict[str, Any]) -> str:
               f"{selection['rule']}",
               "verdicts of the best seeds: " + (", ".join(
                   f"{verdicts.count(v)} {v}" for v in dict.fromkeys(sorted(verdicts)))
-                  or "none yet") + " (compare only runs of the same verdict and budget)"]
+                  or "none recorded") + " (compare only runs of the same verdict and budget)"]
     for form, p in selection["best_per_form"].items():
         lines.append(f"  best {form:<32} {p['run_id']:<36} r {_cell(p['overall_r'])}  "
                      f"RMSE/SD {_cell(p['overall_rmse_sd'])}")
