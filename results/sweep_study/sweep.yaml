@@ -17,6 +17,26 @@ weights:
 - 5.0
 single_criteria: true
 exptrack: true
+grid_up_to: 1
+weightings:
+- MusAct: 1.5
+  HeadStab: 1.5
+- MusAct: 1.5
+  FGImpact: 1.0
+- HeadStab: 1.5
+  FGImpact: 1.0
+- MusAct: 1.5
+  HeadStab: 1.5
+  FGImpact: 1.0
+- MusAct: 1.0
+  HeadStab: 1.0
+- MusAct: 1.0
+  FGImpact: 1.0
+- HeadStab: 1.0
+  FGImpact: 1.0
+- MusAct: 1.0
+  HeadStab: 1.0
+  FGImpact: 1.0
 max_parallel_runs: 4
 runs:
 - CoT1
