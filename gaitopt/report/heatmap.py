@@ -81,8 +81,8 @@ def weight_heatmaps(rows: list[dict[str, str]], path: Path) -> Path | None:
         ax.set_xticks(range(len(col_labels)), col_labels, fontsize=7)
         ax.set_yticks(range(len(row_labels)), row_labels, fontsize=7)
         weights = "/".join(form.split("+")[1 + (len(form.split("+")) > 2):])
-        ax.set_title(f"{form}: overall r (columns: weight of {weights}; blank: not run)",
-                     fontsize=8, loc="left")
+        ax.set_title(f"{form}: columns, weight of {weights}", fontsize=8, loc="left")
+    fig.suptitle("Overall r over the weight grid (blank: not run)", fontsize=9)
     fig.colorbar(im, ax=list(axes), label="overall r", shrink=0.8)
     fig.savefig(path, dpi=110)
     return path
