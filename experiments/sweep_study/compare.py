@@ -14,7 +14,7 @@ import json
 import sys
 from pathlib import Path
 
-from gaitopt.sweep.table import read_table
+from gaitopt.sweep.table import rank_key, read_table
 
 PAPER_OPTIMUM = "CoT1+MusAct1.5+HeadStab1.5+FGImpact1"
 PAPER_CATEGORIES = {"kinematics": (0.60, 1.17), "grf": (0.82, 2.14), "moments": (0.86, 1.32),
@@ -39,11 +39,10 @@ def _eval(sweep: Path, run_id: str) -> dict:
 
 
 def _key(r: dict[str, str]) -> tuple:
-    """The selection rule (gaitopt.sweep.table): walking, scored runs first; then r to 2
-    decimals, RMSE/SD and fitness."""
-    ok = r["scored"] == "True" and r["fell"] == "False"
-    return (not ok, -round(float(r["overall_r"] or "nan"), 2),
-            float(r["overall_rmse_sd"] or "inf"), float(r["fitness"] or "inf"))
+    """The sweep's selection rule (`rank_key`) of a sweep.csv row (strings)."""
+    num = {k: float(r[k]) if r[k] else None for k in ("overall_r", "overall_rmse_sd",
+                                                      "fitness")}
+    return rank_key({**r, **num, "scored": r["scored"] == "True", "fell": r["fell"] == "True"})
 
 
 def _row(r: dict[str, str]) -> str:

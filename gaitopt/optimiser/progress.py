@@ -42,9 +42,7 @@ class Progress:
                 f"std/|mean| {np.median([g.std_ratio for g in logs]):.2g}  "
                 f"shrink {np.median([g.shrink for g in logs]):.2g}  "
                 f"fell {np.mean([g.fell for g in logs]):.2f}")
-        self.log(line)
-        self.file.write(line + "\n")
-        self.file.flush()
+        self._emit(line)
 
     def verdicts(self) -> None:
         """One line per seed once the run ended: its verdict, stop reason and diagnostics."""
@@ -56,8 +54,12 @@ class Progress:
                 line += (f"; sigma {d['sigma']:.3g}, axes {d['axis_ratio']:.3g}, std/|mean| "
                          f"{d['std_ratio']:.2g}, shrink {d['shrink']:.2g}, "
                          f"{d['since_best']} since its best")
-            self.log(line)
-            self.file.write(line + "\n")
+            self._emit(line)
+
+    def _emit(self, line: str) -> None:
+        """A line to the log and to run.log (flushed: run.log is followed while it runs)."""
+        self.log(line)
+        self.file.write(line + "\n")
         self.file.flush()
 
     def close(self) -> None:

@@ -25,7 +25,8 @@ from gaitopt.runfolder import RunFolder, Status
 from gaitopt.runfolder.files import write_text
 from gaitopt.sweep.config import RunSpec
 
-__all__ = ["R_DECIMALS", "table_rows", "select", "write_table", "format_table", "read_table"]
+__all__ = ["R_DECIMALS", "rank_key", "table_rows", "select", "write_table", "format_table",
+           "read_table"]
 
 R_DECIMALS = 2
 RULE = ("highest overall r (rounded to 2 decimals), ties by lowest overall RMSE/SD, then "
@@ -74,7 +75,8 @@ def table_rows(specs: list[RunSpec], runs_dir: Path, config: EvaluationConfig
     return [_row(s, runs_dir / s.run_id, criteria, cats, config) for s in specs]
 
 
-def _key(row: dict[str, Any]) -> tuple:
+def rank_key(row: dict[str, Any]) -> tuple:
+    """The selection rule as a sort key (best first), of a table row."""
     r, e, f = row["overall_r"], row["overall_rmse_sd"], row["fitness"]
     group = 0 if row["scored"] and not row["fell"] else (1 if row["scored"] else 2)
     return (group, -round(r, R_DECIMALS) if r is not None else math.inf,
@@ -91,9 +93,9 @@ def select(rows: list[dict[str, Any]]) -> dict[str, Any]:
     done = [r for r in rows if r["status"] == "done"]
     forms: dict[str, dict[str, Any]] = {}
     for form in dict.fromkeys(r["form"] for r in done):  # in enumeration order
-        forms[form] = _pick(min((r for r in done if r["form"] == form), key=_key))
-    physiological = sorted((r for r in done if r["kind"] != "tracking"), key=_key)
-    tracking = sorted((r for r in done if r["kind"] == "tracking"), key=_key)
+        forms[form] = _pick(min((r for r in done if r["form"] == form), key=rank_key))
+    physiological = sorted((r for r in done if r["kind"] != "tracking"), key=rank_key)
+    tracking = sorted((r for r in done if r["kind"] == "tracking"), key=rank_key)
     return {"rule": RULE, "done": len(done), "total": len(rows),
             "best": _pick(physiological[0]) if physiological else None,
             "exptrack": _pick(tracking[0]) if tracking else None,
