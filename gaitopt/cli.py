@@ -2,9 +2,10 @@
 
 The commands themselves are in gaitopt.commands.
 
-User errors (GaitoptError, and argparse's) print one line and exit 2; an interrupt
-exits 130 and says what was saved; anything else is a bug and shows its traceback
-(`GAITOPT_DEBUG=1` shows tracebacks for user errors too).
+User errors (GaitoptError, and argparse's) print one line and exit 2; a fault of the
+machine (a full disk, a read-only or unwritable folder: errors.MachineFault) prints one line
+and exits 74; an interrupt exits 130 and says what was saved; anything else is a bug and
+shows its traceback (`GAITOPT_DEBUG=1` shows tracebacks for the others too).
 """
 
 from __future__ import annotations
@@ -28,7 +29,7 @@ from gaitopt.commands import (
     cmd_view,
     err,
 )
-from gaitopt.errors import GaitoptError, is_interrupt
+from gaitopt.errors import FAULT_EXIT, GaitoptError, MachineFault, is_fault, is_interrupt
 
 __all__ = ["main"]
 
@@ -202,6 +203,11 @@ def main(argv: list[str] | None = None) -> int:
             raise
         err("gaitopt: " + " ".join(ln.strip() for ln in str(e).splitlines()))  # one line
         return 2
+    except (MachineFault, OSError) as e:
+        if debug or not (isinstance(e, MachineFault) or is_fault(e)):
+            raise
+        err(f"gaitopt: {e if isinstance(e, MachineFault) else MachineFault(e)}")
+        return FAULT_EXIT
     except (KeyboardInterrupt, SystemError) as e:
         if not is_interrupt(e):
             raise

@@ -1,9 +1,11 @@
-"""User-facing errors: one line, exit code 2 (see cli.main)."""
+"""User-facing errors: one line, exit code 2 for bad input and 74 for a fault of the
+machine (see cli.main)."""
 
 from __future__ import annotations
 
 import contextlib
 import difflib
+import errno
 from collections.abc import Callable, Iterable, Iterator
 
 __all__ = [
@@ -14,6 +16,10 @@ __all__ = [
     "ResumeError",
     "LockedError",
     "Interrupted",
+    "MachineFault",
+    "FAULT_EXIT",
+    "is_fault",
+    "on_fault",
     "did_you_mean",
     "is_interrupt",
     "on_interrupt",
@@ -54,6 +60,67 @@ class Interrupted(KeyboardInterrupt):
     def __init__(self, saved: str) -> None:
         super().__init__(saved)
         self.saved = saved
+
+
+# the exit code of a fault of the machine: EX_IOERR of BSD's sysexits.h
+FAULT_EXIT = 74
+# what a full disk, a quota, a read-only or unwritable folder, or an --out that cannot be made
+# raise; any other OSError is a bug and keeps its traceback
+FAULT_ERRNOS = frozenset({errno.ENOSPC, errno.EDQUOT, errno.EROFS, errno.EACCES, errno.EPERM,
+                          errno.ENOENT, errno.ENOTDIR, errno.EFBIG})
+
+
+def is_fault(e: BaseException) -> bool:
+    """An OSError of the machine's storage (FAULT_ERRNOS), not of the program.
+
+    >>> is_fault(OSError(errno.ENOSPC, "No space left on device", "x")), is_fault(OSError())
+    (True, False)
+    """
+    return isinstance(e, OSError) and e.errno in FAULT_ERRNOS
+
+
+# what the user does about each kind of fault: FIX stands for it in a MachineFault's advice
+FIX = "{fix}"
+_FIXES = {errno.ENOSPC: "free space", errno.EDQUOT: "free space", errno.EFBIG: "free space",
+          errno.EROFS: "make the folder writable", errno.EACCES: "make the folder writable",
+          errno.EPERM: "make the folder writable", errno.ENOENT: "create the folder",
+          errno.ENOTDIR: "create the folder"}
+
+
+class MachineFault(Exception):
+    """A write refused by the machine (full disk, read-only or unwritable folder): the CLI
+    prints one line, the path, the cause and what to do next, and exits FAULT_EXIT.
+
+    then: what was kept and how to go on, FIX standing for the fault's remedy, e.g.
+    "its last checkpoint is kept: {fix}, then gaitopt run --resume DIR".
+
+    >>> str(MachineFault(OSError(errno.EROFS, "Read-only file system", "/mnt/r")))
+    'cannot write /mnt/r: Read-only file system (EROFS); make the folder writable or choose another'
+    >>> str(MachineFault(OSError(errno.ENOSPC, "No space left on device", "/d/c"),
+    ...                  "it is kept: {fix}, then resume"))
+    'cannot write /d/c: No space left on device (ENOSPC); it is kept: free space, then resume'
+    """
+
+    def __init__(self, cause: OSError, then: str = "") -> None:
+        self.cause, self.then = cause, then
+        name = errno.errorcode.get(cause.errno or 0, "?")
+        where = cause.filename if cause.filename is not None else "a file"
+        fix = _FIXES.get(cause.errno or 0, "fix the folder")
+        advice = then.replace(FIX, fix) if then else f"{fix} or choose another"
+        super().__init__(f"cannot write {where}: {cause.strerror} ({name}); {advice}")
+
+
+@contextlib.contextmanager
+def on_fault(then: Callable[[], str] | str) -> Iterator[None]:
+    """Turn a fault of the machine (`is_fault`) raised in the block into a `MachineFault`
+    saying ``then`` (a string, or a callable asked once the fault happened); a
+    MachineFault from an inner block keeps its own advice."""
+    try:
+        yield
+    except OSError as e:
+        if not is_fault(e):
+            raise
+        raise MachineFault(e, then() if callable(then) else then) from None
 
 
 def is_file(path: object) -> bool:

@@ -90,8 +90,11 @@ def _report_reflex(paths: list[Path], *, out_dir: Path, log: Callable[[str], Non
 
 def _headline_reflex(s: dict) -> str:
     fall = "fell" if s["fell"] else "no fall"
+    last = Path(s["out_dir"]) / s.get("final_stage", "")  # a staged run: its last stage
     return (f"best seed {s['best_seed']}: fitness {s['fitness']:.4f}, {s['distance']:.2f} m at "
-            f"{s['speed']:.2f} m/s, {fall} ({s['generations']} generations) -> {s['out_dir']}")
+            f"{s['speed']:.2f} m/s, {fall} ({s['generations']} generations) -> {s['out_dir']}\n"
+            f"next: gaitopt report {last}\n"
+            f"replay: gaitopt simulate {last / 'scenario.yaml'} --params {last / 'best.par'}")
 
 
 def _run_usdeid(path: Path, opts: RunOptions) -> dict:
@@ -114,7 +117,8 @@ def _report_usdeid(paths: list[Path], *, out_dir: Path, log: Callable[[str], Non
 METHODS: dict[str, Method] = {
     "reflex": Method("reflex", _run_reflex, _resume_reflex, _report_reflex, _headline_reflex),
     "usdeid": Method("usdeid", _run_usdeid, _resume_usdeid, _report_usdeid,
-                     lambda s: f"usdeid: results in {s['out_dir']}"),
+                     lambda s: f"usdeid: results in {s['out_dir']}\n"
+                               f"next: gaitopt report {s['out_dir']}"),
 }
 
 

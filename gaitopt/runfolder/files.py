@@ -6,6 +6,7 @@ the temporaries). The paths a folder stores: gaitopt.problem.paths.
 from __future__ import annotations
 
 import os
+from collections.abc import Callable
 from pathlib import Path
 from typing import TYPE_CHECKING
 
@@ -29,22 +30,30 @@ def _fsync_replace(tmp: Path, path: Path) -> None:
     os.replace(tmp, path)
 
 
+def _atomic(path: Path, write: Callable[[Path], None]) -> None:
+    """write(tmp), then flush and rename it to path. On any failure (a full disk, an
+    interrupt) the temporary is removed, so the old file stays whole and nothing is left."""
+    tmp = _tmp(path)
+    try:
+        write(tmp)
+        _fsync_replace(tmp, path)
+    except BaseException:
+        tmp.unlink(missing_ok=True)
+        raise
+
+
 def write_text(path: Path, text: str | bytes) -> None:
     """Write a file atomically: a temporary `<name>.tmp`, flushed to disk, then renamed."""
-    tmp = _tmp(path)
-    if isinstance(text, bytes):
-        tmp.write_bytes(text)
-    else:
-        tmp.write_text(text)
-    _fsync_replace(tmp, path)
+    data = text if isinstance(text, bytes) else text.encode()
+    _atomic(path, lambda tmp: tmp.write_bytes(data))
 
 
 def write_npz(path: Path, traj: Trajectory) -> None:
     """`Trajectory.save`, atomically (np.savez writes to an open file, then rename)."""
-    tmp = _tmp(path)
-    with open(tmp, "wb") as f:
-        traj.save(f)
-    _fsync_replace(tmp, path)
+    def save(tmp: Path) -> None:
+        with open(tmp, "wb") as f:
+            traj.save(f)
+    _atomic(path, save)
 
 
 def clean_temporaries(folder: Path) -> list[Path]:

@@ -16,7 +16,14 @@ import numpy as np
 
 from gaitopt.controller.noise import aggregate
 from gaitopt.controller.params import write_par
-from gaitopt.errors import GaitoptError, Interrupted, ResumeError, ScenarioError, on_interrupt
+from gaitopt.errors import (
+    GaitoptError,
+    Interrupted,
+    ResumeError,
+    ScenarioError,
+    on_fault,
+    on_interrupt,
+)
 from gaitopt.optimiser import LockstepCMA
 from gaitopt.optimiser import validation as selection
 from gaitopt.optimiser.diagnostics import seed_diagnostics
@@ -28,7 +35,15 @@ from gaitopt.runfolder.files import clean_temporaries
 from gaitopt.runfolder.output import open_resume, write_seed_files, write_sto
 
 __all__ = ["run_scenario", "run_loaded", "resume_run", "finish", "default_out_dir",
-           "open_optimiser"]
+           "open_optimiser", "after_fault"]
+
+
+def after_fault(folder: Path) -> str:
+    """What to do once a fault of the machine (a full disk ...) stopped a run in folder:
+    its checkpoint is written whole or not at all (gaitopt.runfolder.files)."""
+    if RunFolder(folder).has_checkpoint():
+        return f"its last checkpoint is kept: {{fix}}, then gaitopt run --resume {folder}"
+    return f"no checkpoint was written ({folder}): {{fix}}, then start the run again"
 
 
 def _start(problem: Problem, scenario: Scenario) -> LockstepCMA:
@@ -193,16 +208,22 @@ def run_loaded(scenario: Scenario, *, overrides: list[str], out_dir: Path,
                log: Callable[[str], None] = print) -> dict:
     """Optimise a loaded scenario into ``out_dir``; returns the summary."""
     problem = build_problem(scenario)
-    rf = RunFolder.open_new(out_dir)
-    with rf.lock():
-        rf.write_header(scenario.mapping, overrides, source=scenario.path)
-        opt = _start(problem, scenario)
-        log(f"{scenario.path}: {len(problem.params)} parameters, {len(opt.seeds)} seeds x "
-            f"lambda {opt.lam}, up to {scenario.optimizer.generations} generations -> {out_dir}")
-        if problem.skipped:
-            log(f"init file: skipped {len(problem.skipped)} unknown names: "
-                + ", ".join(problem.skipped))
-        return _optimise(problem, opt, out_dir, log)
+    with on_fault(lambda: after_fault(out_dir)):
+        rf = RunFolder.open_new(out_dir)
+        with rf.lock():
+            return _start_run(problem, scenario, rf, overrides, log)
+
+
+def _start_run(problem: Problem, scenario: Scenario, rf: RunFolder, overrides: list[str],
+               log: Callable[[str], None]) -> dict:
+    rf.write_header(scenario.mapping, overrides, source=scenario.path)
+    opt = _start(problem, scenario)
+    log(f"{scenario.path}: {len(problem.params)} parameters, {len(opt.seeds)} seeds x "
+        f"lambda {opt.lam}, up to {scenario.optimizer.generations} generations -> {rf.path}")
+    if problem.skipped:
+        log(f"init file: skipped {len(problem.skipped)} unknown names: "
+            + ", ".join(problem.skipped))
+    return _optimise(problem, opt, rf.path, log)
 
 
 def resume_run(folder: Path, *, log: Callable[[str], None] = print,
@@ -216,7 +237,7 @@ def resume_run(folder: Path, *, log: Callable[[str], None] = print,
         raise ResumeError(f"--generations: expected a positive integer, got {generations!r}")
     if not Path(folder).is_dir():
         raise ResumeError(f"{folder}: no such results folder")
-    with RunFolder(folder).lock():
+    with on_fault(lambda: after_fault(folder)), RunFolder(folder).lock():
         return _resume(folder, log, generations)
 
 

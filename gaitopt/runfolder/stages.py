@@ -15,7 +15,7 @@ from collections.abc import Callable
 from pathlib import Path
 
 from gaitopt.config import apply_overrides
-from gaitopt.errors import Interrupted, ResumeError, ScenarioError
+from gaitopt.errors import Interrupted, MachineFault, ResumeError, ScenarioError, on_fault
 from gaitopt.problem.scenario import load_scenario, scenario_from_mapping
 from gaitopt.problem.stages import Stage, fingerprint, parse_stages
 from gaitopt.runfolder import RunFolder
@@ -56,10 +56,18 @@ def run_stages(scenario, *, overrides: list[str], out_dir: Path,  # noqa: ANN001
     """Run a staged scenario into the new folder ``out_dir``; returns the final summary."""
     _stage_scenarios(scenario.mapping, scenario.path, scenario.stages)  # fail before running
     rf = RunFolder.open_new(out_dir)
-    with rf.lock():
+    with on_fault(lambda: _after_fault(out_dir)), rf.lock():
         rf.write_header(scenario.mapping, overrides, source=scenario.path)
         _write_record(out_dir, scenario.mapping["stages"], scenario.stages)
         return _continue(out_dir, scenario.mapping, scenario.path, scenario.stages, log)
+
+
+def _after_fault(folder: Path) -> str:
+    """What to do once a fault of the machine (a full disk ...) stopped a staged run."""
+    if (folder / STAGES_FILE).is_file():
+        return (f"finished stages and the last checkpoint are kept: {{fix}}, then gaitopt "
+                f"run --resume {folder}")
+    return f"nothing to resume in {folder}: {{fix}}, then start the run again"
 
 
 def _write_record(folder: Path, stages_mapping: object, stages: tuple[Stage, ...]) -> None:
@@ -128,7 +136,7 @@ def _branch(folder: Path, into: Path, stages: tuple[Stage, ...]) -> None:
 
 def resume_stages(folder: Path, *, log: Callable[[str], None] = print) -> dict:
     """Continue a staged run: inside the stage that was running, then the rest."""
-    with RunFolder(folder).lock():
+    with on_fault(lambda: _after_fault(folder)), RunFolder(folder).lock():
         return _resume_stages(folder, log)
 
 
@@ -166,6 +174,9 @@ def _continue(folder: Path, mapping: dict, source: Path, stages: tuple[Stage, ..
         except Interrupted as e:  # resume the stages, not the stage alone
             raise Interrupted(e.saved.replace(f"--resume {sub}", f"--resume {folder}")
                               ) from None
+        except MachineFault as e:
+            raise MachineFault(e.cause, e.then.replace(f"--resume {sub}", f"--resume {folder}")
+                               ) from None
     final = done[stages[-1].name]
     last = _folder(folder, len(stages) - 1, stages[-1])
     write_text(RunFolder(folder).best_par, RunFolder(last).best_par.read_bytes())

@@ -30,7 +30,7 @@ from typing import Any
 import yaml
 
 from gaitopt.config import apply_overrides, load_mapping
-from gaitopt.errors import GaitoptError, Interrupted, ScenarioError
+from gaitopt.errors import GaitoptError, Interrupted, ScenarioError, on_fault
 from gaitopt.problem.paths import stored_overrides
 from gaitopt.problem.scenario import Scenario, scenario_from_mapping
 from gaitopt.runfolder import RunFolder
@@ -130,7 +130,9 @@ def run_sweep(plan: SweepPlan, *, out_dir: Path, executor: str = "local",
     """
     if executor not in EXECUTORS:
         raise ScenarioError(f"--executor: expected one of {', '.join(EXECUTORS)}, got {executor!r}")
-    with RunFolder(out_dir).lock():  # one sweep per folder (each run holds its own too)
+    again = (f"finished runs are kept and interrupted ones resume from their checkpoints: "
+             f"{{fix}}, then run the same command again ({out_dir})")
+    with on_fault(again), RunFolder(out_dir).lock():  # one writer (each run holds its own too)
         return _run_sweep(plan, out_dir, executor, scheduler, security, workers, log)
 
 
@@ -215,4 +217,5 @@ def cli_sweep(args: argparse.Namespace, *, log: Callable[[str], None]
     res = run_sweep(plan, out_dir=out, executor=args.executor, scheduler=args.scheduler,
                     security=security, workers=workers, log=log)
     human = format_table(res["table"], res["selection"])
-    return res, human + f"\nsweep folder {out} ({res['wall_s']:.0f} s)"
+    return res, human + (f"\nsweep folder {out} ({res['wall_s']:.0f} s)\n"
+                         f"next: gaitopt report {out}")

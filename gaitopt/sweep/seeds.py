@@ -15,7 +15,7 @@ import contextlib
 from collections.abc import Callable, Iterator
 from pathlib import Path
 
-from gaitopt.errors import Interrupted, ScenarioError
+from gaitopt.errors import Interrupted, ScenarioError, on_fault
 from gaitopt.optimiser import LockstepCMA
 from gaitopt.optimiser.progress import Progress
 from gaitopt.optimiser.state import loads
@@ -58,11 +58,12 @@ def _seed_group_task(path: str, overrides: list[str], folder: str) -> bytes:
 
 @contextlib.contextmanager
 def _interrupt_note(out_dir: Path) -> Iterator[None]:
+    kept = f"the seed groups keep their checkpoints in {out_dir / 'groups'}"
     try:
-        yield
+        with on_fault(f"{kept}: {{fix}}, then run the same command again"):
+            yield
     except KeyboardInterrupt:
-        raise Interrupted(f"the seed groups keep their checkpoints in {out_dir / 'groups'}: "
-                          "run the same command again to continue") from None
+        raise Interrupted(f"{kept}: run the same command again to continue") from None
 
 
 def run_seed_groups(path: Path, *, overrides: list[str], out_dir: Path, group_size: int,
