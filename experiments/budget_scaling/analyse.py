@@ -1,13 +1,15 @@
 """The budget study's table, JSON and figure from its finished arms (docs/budget-scaling.md).
 
-    python experiments/budget_scaling/analyse.py        (from the repository root)
+    python experiments/budget_scaling/analyse.py           (from the repository root)
+    python experiments/budget_scaling/analyse.py --tables  (the doc's tables, from the JSON)
 
 Reads results/budget_scaling/<arm>/ (summary.json, trajectory.npz, seeds/*/history.csv),
 scores each best gait as `gaitopt report` does (10 s, 2 cycles dropped, 5 averaged),
 simulates it for 30 s, and replays the racing rules on the largest plain arm's per-seed
 histories: seeds are independent (each has its own generator), so a raced run's
 survivors are exactly those seeds of the plain run, stopped at the rungs (tested in
-tests/test_optimiser.py). Writes docs/budget-scaling.json and docs/budget-scaling.png.
+tests/test_optimiser.py). Writes docs/budget-scaling.json and docs/budget-scaling.png;
+`--tables` prints docs/budget-scaling.md's tables from that JSON, without simulating.
 """
 
 from __future__ import annotations
@@ -18,6 +20,7 @@ import io
 import json
 import math
 import sys
+from collections.abc import Callable
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -29,6 +32,8 @@ from gaitopt.report.load import load_run  # noqa: E402
 ARMS = ROOT / "results" / "budget_scaling"
 OBJECTIVE = {"CoT": 1, "MusAct": 1.5, "HeadStab": 1.5, "FGImpact": 1}
 SCENARIO = "scenarios/h1922_predictive.yaml"
+Score = Callable[[Path, Path], tuple[dict, bool]]  # a .par's scores and whether it walks 30 s
+JSON = ROOT / "docs" / "budget-scaling.json"
 
 
 def _walks_30s(par: Path) -> bool:
@@ -80,15 +85,17 @@ def _score(par: Path, tmp: Path) -> tuple[dict, bool]:
     return scores, _walks_30s(par)
 
 
-def arm_record(arm: Path, tmp: Path, *, seeds: int | None = None) -> dict:
-    """A finished arm, or (seeds) the plain arm of its first `seeds` seeds."""
+def arm_record(arm: Path, tmp: Path, *, seeds: int | None = None, score: Score = _score
+               ) -> dict:
+    """A finished arm, or (seeds) the plain arm of its first `seeds` seeds; `score(par, tmp)`
+    gives its gait's scores and whether it walks 30 s (`_score`: by simulating)."""
     s = json.loads((arm / "summary.json").read_text())
     ks = sorted(int(k) for k in s["seeds"])[:seeds]
     best = min(ks, key=lambda k: (s["seeds"][str(k)]["best"], k))
     rec = s["seeds"][str(best)]
     wall = (arm / "summary.json").stat().st_mtime - (arm / "versions.json").stat().st_mtime
     derived = seeds is not None
-    scores, walks = _score(arm / "seeds" / f"{best:03d}" / "best.par", tmp / f"{arm.name}_{best}")
+    scores, walks = score(arm / "seeds" / f"{best:03d}" / "best.par", tmp / f"{arm.name}_{best}")
     return {"name": f"plain_s{seeds:02d}" if derived else arm.name, "seeds": len(ks),
             "generations": s["generations"],
             "evaluations": sum(s["seeds"][str(k)]["evaluations"] for k in ks),
@@ -129,18 +136,17 @@ def figure(arms: list[dict], out: Path) -> None:
     fig.savefig(out, dpi=120)
 
 
-def main_() -> None:
-    import tempfile
-    tmp = Path(tempfile.mkdtemp())
+def record(tmp: Path, score: Score = _score) -> dict:
+    """docs/budget-scaling.json's content, from the arms' folders (`score`: see arm_record)."""
     done = {d.name: d for d in sorted(ARMS.iterdir()) if (d / "summary.json").is_file()}
     track = {n: done.pop(n) for n in list(done) if n.startswith("exptrack")}
-    arms = [arm_record(d, tmp) for d in done.values()]
-    bound = [arm_record(d, tmp) for d in track.values()]  # the ExpTrack upper bound
+    arms = [arm_record(d, tmp, score=score) for d in done.values()]
+    bound = [arm_record(d, tmp, score=score) for d in track.values()]  # the ExpTrack bound
     for d in track.values():
-        bound.append({**arm_record(d, tmp, seeds=3), "name": "exptrack_s03"})
+        bound.append({**arm_record(d, tmp, seeds=3, score=score), "name": "exptrack_s03"})
     big, checks, replay = done.get("plain_s16"), {}, {}
     if big is not None:
-        arms.append(arm_record(big, tmp, seeds=8))
+        arms.append(arm_record(big, tmp, seeds=8, score=score))
         checks = {n: same_first_seeds(done[n], big) for n in ("plain_s02", "plain_s04")
                   if n in done}
         hist = _histories(big)
@@ -159,7 +165,55 @@ def main_() -> None:
            "racing_replay": replay, "first_seeds_identical_to_plain_s16": checks,
            "shipped": {"scenario": SCENARIO, "params": str(shipped.relative_to(ROOT)),
                        "from_arm": "plain_s02", "then": "results/h1922_predictive/01_robust30"}}
-    (ROOT / "docs" / "budget-scaling.json").write_text(json.dumps(doc, indent=1) + "\n")
+    return doc
+
+
+# docs/budget-scaling.md's tables: the rows the JSON does not hold, and the arms' labels
+START_ROW = "| start (the robust gait) | | | 8.175 | 0.56 | 1.87 | | yes | | |"
+STUDY_ROW = ("| the study (Hyfydy, 30 seeds x up to 2,000) | | up to ~1.02M | | 0.74 | 1.56 |"
+             " | | | |")
+NOTES = {"racing_s16": " (rungs at 10, 20, 30; half kept)",
+         "plain_s04_parstd": " (stds from the `.par`)"}
+RULES = {"best, keep 0.5": "best so far, keep 1/2 (`rank: best`, the default)",
+         "recent, keep 0.5": "mean of the last 10 generations' best, keep 1/2 (`rank: recent`)",
+         "best, keep 0.25": "best so far, keep 1/4", "recent, keep 0.25": "recent, keep 1/4"}
+
+
+def _arm_row(r: dict, best: float) -> str:
+    arm, _, seeds = r["run"].removeprefix("results/budget_scaling/").partition(" (")
+    # a derived arm's run is "plain_s16 (seeds 1-8)"
+    note = f" ({seeds[:-1]} of `{arm}`)" if seeds else NOTES.get(r["name"], "")
+    j = f"{r['best_objective']:.3f}"
+    cat = " / ".join(f"{r['category_r'][k]:.2f}" for k in ("kinematics", "grf", "moments",
+                                                          "powers"))
+    wall = "" if r["wall_s"] is None else f" {r['wall_s'] / 60:.0f} min"
+    return (f"| `{r['name']}`{note} | {r['seeds']} x {r['generations']} | {r['evaluations']:,} | "
+            f"{f'**{j}**' if r['best_objective'] == best else j} | {r['overall_r']:.3f} | "
+            f"{r['overall_rmse_sd']:.2f} | {cat} | {'yes' if r['walks_30s'] else 'no'} | "
+            f"{r['verdict']} |{wall} |")
+
+
+def markdown(doc: dict) -> str:
+    """The arms' table and the racing rules' table of docs/budget-scaling.md, from the JSON."""
+    arms = sorted(doc["arms"], key=lambda r: ("parstd" in r["name"], r["racing"],
+                                              r["evaluations"]))
+    best = min(r["best_objective"] for r in arms)
+    out = ["| arm | seeds x generations | evaluations | best objective | overall r | RMSE/SD | "
+           "r: kin / GRF / mom / pow | walks 30 s | best seed's verdict | wall |",
+           "|" + "---|" * 10, START_ROW, *(_arm_row(r, best) for r in arms), STUDY_ROW,
+           "", "| rule at generations 10, 20, 30 | evaluations | best objective |",
+           "|---|---|---|"]
+    out += [f"| {label} | {doc['racing_replay'][k]['evaluations']:,} | "
+            f"{doc['racing_replay'][k]['best_objective']:.3f} |" for k, label in RULES.items()]
+    return "\n".join(out)
+
+
+def main_() -> None:
+    import tempfile
+    doc = record(Path(tempfile.mkdtemp()))
+    arms, bound, replay = doc["arms"], doc["exptrack_bound"], doc["racing_replay"]
+    checks = doc["first_seeds_identical_to_plain_s16"]
+    JSON.write_text(json.dumps(doc, indent=1) + "\n")
     figure(arms, ROOT / "docs" / "budget-scaling.png")
     for r in arms:
         wall = "" if r["wall_s"] is None else f"{r['wall_s'] / 60:.0f} min"
@@ -176,4 +230,7 @@ def main_() -> None:
 
 
 if __name__ == "__main__":
-    main_()
+    if sys.argv[1:] == ["--tables"]:
+        print(markdown(json.loads(JSON.read_text())))
+    else:
+        main_()

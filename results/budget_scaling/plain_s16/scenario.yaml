@@ -282,6 +282,6 @@ optimizer:
   stop_window: 500
   min_progress: 1.0e-05
   checkpoint_every: 5
-  init_file: ../../../../arms/results/h1922_gait_robust/best.par
+  init_file: ../../h1922_gait_robust/best.par
   init_use_best: true
 evaluation: {}

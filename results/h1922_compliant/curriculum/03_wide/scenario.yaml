@@ -285,6 +285,6 @@ optimizer:
   stop_window: 150
   min_progress: 1.0e-05
   checkpoint_every: 10
-  init_file: ../02_walk10s/best.par
+  init_file: ../init/02_walk10s_best.par
   init_use_best: true
 evaluation: {}

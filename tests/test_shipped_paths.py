@@ -1,0 +1,223 @@
+"""Every shipped result rebuilds from a clone (issue 35): the paths its records name lie
+inside the repository, git ignores none of its files, every sweep row has its run folder,
+every run folder simulates from its own scenario, and the docs' tables are their scripts'."""
+
+from __future__ import annotations
+
+import csv
+import importlib.util
+import json
+import os
+import subprocess
+from collections.abc import Iterator
+from pathlib import Path
+from types import ModuleType
+
+import pytest
+import yaml
+
+from gaitopt.cli import main
+from gaitopt.problem.paths import map_paths
+from gaitopt.runfolder import RunFolder
+from tests.shared import ROOT
+
+RESULTS = ROOT / "results"
+RECORDS = sorted(p for name in ("scenario.yaml", "source.txt", "overrides.txt", "summary.json",
+                                "sweep.yaml") for p in RESULTS.rglob(name))
+# a shipped run folder: what `gaitopt simulate` replays (the USDEID result has no best.par)
+RUN_FOLDERS = sorted(p.parent for p in RESULTS.rglob("scenario.yaml")
+                     if (p.parent / "best.par").is_file())
+SUFFIXES = (".par", ".yaml", ".yml", ".xml", ".csv", ".npz", ".json", ".txt", ".sto")
+
+
+def _id(p: Path) -> str:
+    return str(p.relative_to(RESULTS))
+
+
+def _scenario_paths(d: dict) -> list[tuple[str, str]]:
+    """(key, path) of a scenario mapping's file paths, as gaitopt.problem.paths finds them."""
+    found: list[str] = []
+    map_paths(d, lambda p: found.append(p) or p)
+    return [("scenario path", p) for p in found]
+
+
+def _override_paths(lines: list[str]) -> list[tuple[str, str]]:
+    """(key, path) of the file paths in `key=value` overrides (the same rule as a scenario's)."""
+    out = []
+    for line in lines:
+        key, _, val = line.partition("=")
+        node: object = yaml.safe_load(val)
+        for part in reversed(key.split(".")):
+            node = {part: node}
+        out += [(key, p) for _, p in _scenario_paths(node)]  # type: ignore[arg-type]
+    return out
+
+
+def _paths(file: Path) -> tuple[list[tuple[str, str, Path]], object]:
+    """(key, path, folder it is relative to) of every path a record holds, and the parsed
+    record (for the scan of unchecked path-like values)."""
+    folder = file.parent
+    if file.name == "source.txt":
+        return [("source", file.read_text().strip(), folder)], None
+    if file.name == "overrides.txt":  # relative to the folder of the scenario they apply to
+        base = RunFolder(folder).source().parent
+        return [(k, p, base) for k, p in _override_paths(file.read_text().splitlines())], None
+    d = (json.loads if file.suffix == ".json" else yaml.safe_load)(file.read_text())
+    if file.name == "sweep.yaml":  # its overrides apply to its scenario
+        scenario = folder / d["scenario"]
+        return ([("scenario", d["scenario"], folder)]
+                + [(k, p, scenario.parent) for k, p in _override_paths(d["overrides"])]), d
+    usdeid = d.get("method") == "usdeid"  # its paths are in the working directory: the root
+    if file.name == "scenario.yaml":
+        if usdeid:
+            return [("model.path", d["model"]["path"], ROOT)], d
+        return [(k, p, folder) for k, p in _scenario_paths(d)], d
+    # summary.json: `out_dir` is relative to the working directory of the run (RunFolder.
+    # write_summary), the root here; a reflex run's `scenario` is the scenario's name, no path
+    # (a `gaitopt simulate --out` folder's summary has no out_dir)
+    out = [("out_dir", d["out_dir"], ROOT)] if "out_dir" in d else []
+    out += [(k, d[k], folder) for k in ("reproduce_scenario", "final_stage") if k in d]
+    out += [("stages[].folder", s["folder"], folder) for s in d.get("stages", [])]
+    if usdeid:
+        out += [("scenario", d["scenario"], ROOT), ("model", d["model"], ROOT)]
+        out += [("files[]", f, folder) for f in d["files"]]
+    return out, d
+
+
+def _strings(x: object) -> Iterator[str]:
+    if isinstance(x, dict):
+        for v in x.values():
+            yield from _strings(v)
+    elif isinstance(x, list):
+        for v in x:
+            yield from _strings(v)
+    elif isinstance(x, str):
+        yield x
+
+
+def _path_like(s: str) -> list[str]:
+    """The paths a string may be: those of a `key=value` override, or itself if it looks like
+    one (a slash or a file suffix)."""
+    if "=" in s:
+        try:
+            return [p for _, p in _override_paths([s])]
+        except yaml.YAMLError:
+            return []
+    return [s] if "/" in s or s.endswith(SUFFIXES) else []
+
+
+@pytest.mark.parametrize("file", RECORDS, ids=_id)
+def test_every_recorded_path_resolves_inside_the_repository(file):
+    """Lexically, so a path that leaves the checkout and comes back by its folder's name
+    (`../../main/results/...`) fails too: a clone may have any name."""
+    paths, parsed = _paths(file)
+    bad = []
+    for key, value, base in paths:
+        rel = os.path.normpath(os.path.join(os.path.relpath(base, ROOT), value))
+        if Path(value).is_absolute() or rel.split(os.sep)[0] == ".." or not (ROOT / rel).exists():
+            bad.append(f"{key}: {value}")
+        elif key == "out_dir" and (ROOT / rel).resolve() != file.parent.resolve():
+            bad.append(f"out_dir: {value} is not the folder of its summary.json")
+    checked = {v for _, v, _ in paths}
+    bad += [f"unchecked path-like value: {s}" for s in _strings(parsed)
+            if any(p not in checked for p in _path_like(s))]
+    assert not bad, f"{file.relative_to(ROOT)}: " + "; ".join(bad)
+
+
+def _git(*args: str) -> str:
+    try:
+        return subprocess.run(["git", *args], cwd=ROOT, capture_output=True, text=True,
+                              check=True).stdout
+    except (OSError, subprocess.CalledProcessError):
+        pytest.skip("not a git checkout")
+
+
+# the patterns of files a run holds while it writes (its lock, half-written temporaries):
+# not results, and ignored by design (.gitignore)
+TRANSIENT = {"writer.lock", "*.tmp"}
+
+
+def test_git_ignores_nothing_under_results():
+    _git("rev-parse", "--git-dir")
+    untracked = _git("ls-files", "--others", "--ignored", "--exclude-standard", "--", "results")
+    rules = _git("check-ignore", "--verbose", *untracked.splitlines()) if untracked else ""
+    ignored = [line for line in rules.splitlines()
+               if line.split("\t")[0].split(":", 2)[-1] not in TRANSIENT]
+    tracked = _git("ls-files", "--cached", "--ignored", "--exclude-standard", "--", "results")
+    assert ignored == [], f"ignored under results/: {ignored}"
+    assert tracked == "", f"committed, yet matched by .gitignore: {tracked}"
+
+
+@pytest.mark.parametrize("table", sorted(RESULTS.rglob("sweep.csv")), ids=_id)
+def test_every_sweep_row_has_its_run_folder(table):
+    """results/sweep_study's runs exist once its sweep has finished and been committed."""
+    with open(table, newline="") as f:
+        rows = list(csv.DictReader(f))
+    missing = [r["run_id"] for r in rows
+               if not all((table.parent / "runs" / r["run_id"] / n).is_file()
+                          for n in ("best.par", "scenario.yaml"))]
+    assert rows, f"{table.relative_to(ROOT)}: no rows"
+    assert missing == [], f"{table.relative_to(ROOT)}: no runs/<id>/ for {missing}"
+
+
+# in-process, about 0.1 s a folder (model compile and 0.5 s of walking; measured on this
+# 2-core machine under load), the first about 1 s (numba's kernels load from its cache)
+@pytest.mark.parametrize("folder", RUN_FOLDERS, ids=_id)
+def test_every_run_folder_simulates_from_its_own_scenario(folder):
+    assert main(["simulate", str(folder / "scenario.yaml"), "--params",
+                 str(folder / "best.par"), "--duration", "0.5", "--quiet"]) == 0
+
+
+def _script(path: str) -> ModuleType:
+    spec = importlib.util.spec_from_file_location(Path(path).stem, ROOT / path)
+    assert spec and spec.loader
+    mod = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(mod)
+    return mod
+
+
+def _tables(md: str) -> list[str]:
+    """The markdown tables of a text: runs of lines that start with `|`."""
+    blocks, cur = [], []
+    for line in [*md.splitlines(), ""]:
+        if line.startswith("|"):
+            cur.append(line)
+        elif cur:
+            blocks.append("\n".join(cur))
+            cur = []
+    return blocks
+
+
+def test_study_tables_are_compare_py_s():
+    """Its Figures 4-5 read results/sweep_study/runs/*/evaluation.json: this waits on the
+    sweep like test_every_sweep_row_has_its_run_folder."""
+    tables = _tables(_script("experiments/sweep_study/compare.py").tables(
+        RESULTS / "sweep_study"))
+    doc = (ROOT / "docs" / "study.md").read_text()
+    assert len(tables) == 4 and [t for t in tables if t not in doc] == []
+
+
+def test_budget_scaling_tables_are_analyse_py_s():
+    tables = _tables(_script("experiments/budget_scaling/analyse.py").markdown(
+        json.loads((ROOT / "docs" / "budget-scaling.json").read_text())))
+    doc = (ROOT / "docs" / "budget-scaling.md").read_text()
+    assert len(tables) == 2 and [t for t in tables if t not in doc] == []
+
+
+# what analyse.py reads from the arms' files without simulating; the scores and 30 s walks
+# need a simulation each (about 15 s an arm), and `wall_s` is the arm's files' mtimes,
+# which a clone does not keep
+UNSIMULATED = ("name", "seeds", "generations", "evaluations", "racing", "best_objective",
+               "verdict", "best_seed", "run")
+
+
+def test_budget_scaling_json_is_the_arms_record(tmp_path):
+    mod = _script("experiments/budget_scaling/analyse.py")
+    ours = mod.record(tmp_path, score=lambda par, tmp: ({}, False))
+    doc = json.loads((ROOT / "docs" / "budget-scaling.json").read_text())
+    for part in ("arms", "exptrack_bound"):
+        assert ([{k: r[k] for k in UNSIMULATED} for r in ours[part]]
+                == [{k: r[k] for k in UNSIMULATED} for r in doc[part]]), part
+    for k in ("objective", "racing_replay_on", "racing_replay",
+              "first_seeds_identical_to_plain_s16", "shipped"):
+        assert ours[k] == doc[k], k
