@@ -8,6 +8,7 @@ import pytest
 from gaitopt.controller import GaitState, ReflexController, body_euler, build_table, gait_transition
 from gaitopt.controller.protocol import Observation
 from gaitopt.controller.spec import ControllerSpec
+from gaitopt.errors import ScenarioError
 
 S = GaitState
 
@@ -196,7 +197,7 @@ def test_compiled_loops_match_scalar_forms_in_any_layout(model):
     always, leg = t.leg < 0, np.where(t.leg < 0, 0, t.leg)
     yk = np.empty((K, T))
     reflex_terms(buf, 3, state, t.source, t.delay, t.mirror, t.sign, t.clamp, t.mask, leg,
-                 always, gain, off, yk)
+                 always, gain, off, t.gate_q, t.gate_v, t.gate_above, yk)
     xs = t.sign * (t.mirror * buf[(3 - t.delay) % len(buf), :, t.source].T - off)
     xs = np.where(t.clamp, np.maximum(xs, 0.0), xs)
     yn = gain * xs * (always | (((t.mask >> state[:, leg]) & 1) == 1))
@@ -282,3 +283,29 @@ def test_two_reflexes_naming_one_parameter_are_refused(model):
                                    {**com, "axis": "x", "KP": "~0.3<-5,5>", "scope": "fwd"}])
     assert table.params.names == ("S11100.glut_med-com.KP", "fwd.glut_med-com.KP")
     assert table.params.mean.tolist() == [0.1, 0.3]
+
+
+@pytest.mark.parametrize("knee,knee_vel,gated", [
+    (-0.1, 0.5, True),  # within 10 deg of extension and extending: feedback off
+    (-0.1, -0.5, False),  # flexing
+    (-0.3, 0.5, False),  # extending, but flexed beyond the threshold
+])
+def test_knee_overextension_gate_drops_the_vasti_feedback_and_keeps_c0(model, knee, knee_vel,
+                                                                       gated):
+    ctrl, _ = _controller(model, [{"target": "vasti", "delay": 0.0, "KF": 2.0, "C0": 0.05}],
+                          gates=[{"target": "vasti", "dof": "knee_angle", "above": -0.175}])
+    F, q, qd = np.zeros((1, 22)), np.zeros((1, 19)), np.zeros((1, 19))
+    F[0, model.muscle("vasti_r")] = F[0, model.muscle("vasti_l")] = 0.3
+    q[0, model.dof("knee_angle_r")], qd[0, model.dof("knee_angle_r")] = knee, knee_vel
+    q[0, model.dof("knee_angle_l")], qd[0, model.dof("knee_angle_l")] = -0.5, 0.5
+    u, _ = ctrl.reset(_obs(model, 1, force=F, qpos=q, qvel=qd))
+    assert u[0, model.muscle("vasti_r")] == pytest.approx(0.05 if gated else 0.05 + 2 * 0.3)
+    assert u[0, model.muscle("vasti_l")] == pytest.approx(0.05 + 2 * 0.3)  # its own knee
+
+
+def test_a_gate_without_its_reflex_is_refused():
+    with pytest.raises(ScenarioError, match=r"test.gates\[0\]: no muscle reflex of vasti from "
+                                            "bifemsh to gate"):
+        _spec([{"target": "vasti", "delay": 0.0, "KF": 1.0}],
+              gates=[{"target": "vasti", "source": "bifemsh", "dof": "knee_angle",
+                      "above": -0.175}])

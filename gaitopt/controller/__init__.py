@@ -105,6 +105,9 @@ class ReflexTable:
     mask: np.ndarray  # 5-bit gait-state mask
     leg: np.ndarray  # 0 right, 1 left, -1 always active
     target: np.ndarray  # column in [muscles (22) | lumbar (3)]
+    gate_q: np.ndarray  # signal of the gating DOF's position per term, or -1 (spec.GateSpec)
+    gate_v: np.ndarray  # ... and of its velocity
+    gate_above: np.ndarray  # the gate's threshold [rad]
     offset_params: tuple[int, ...]  # index of each DOF's initial offset param, or -1
     stance_threshold: int | float
     spec: ControllerSpec
@@ -122,7 +125,8 @@ class _Builder:
         self.index: dict[str, int] = {}
         self.owner: dict[str, ReflexSpec | None] = {}  # the reflex that named a parameter
         self.cols = {k: [] for k in ("source", "delay", "mirror", "sign", "clamp", "gain",
-                                     "offset", "mask", "leg", "target")}
+                                     "offset", "mask", "leg", "target", "gate_q", "gate_v",
+                                     "gate_above")}
 
     def value(self, v: Param | float, name: str, owner: ReflexSpec | None = None
               ) -> int | float:
@@ -138,7 +142,8 @@ class _Builder:
         return float(v)
 
     def term(self, *, source: int, delay: int, mirror: float, sign: float, clamp: bool,
-             gain: int | float, offset: int | float, mask: int, leg: int, target: int) -> None:
+             gain: int | float, offset: int | float, mask: int, leg: int, target: int,
+             gate_q: int = -1, gate_v: int = -1, gate_above: float = 0.0) -> None:
         for k, v in locals().items():
             if k != "self":
                 self.cols[k].append(v)
@@ -167,6 +172,12 @@ def _add_reflex(bld: _Builder, r: ReflexSpec, side: str | None, leg: int) -> Non
                  offset=0.0, **base)
     if r.kind == "muscle":
         src = model.muscle(f"{r.source or r.target}_{side}")
+        gate = next((g for g in spec.gates if (g.target, g.source)
+                     == (r.target, r.source or r.target)), None)
+        if gate is not None:
+            j = model.dof(f"{gate.dof}_{side}")
+            base |= dict(gate_q=bld.sig["P"] + j, gate_v=bld.sig["D"] + j,
+                         gate_above=gate.above)
         for g, ch, o in (("KF", "F", "F0"), ("KL", "L", "L0"), ("KV", "V", "V0")):
             if g in gains:
                 bld.term(source=bld.sig[ch] + src, mirror=1.0, sign=1.0,
@@ -218,8 +229,9 @@ def build_table(model: Model, spec: ControllerSpec, *, control_rate: float,
         for side, leg in legs:
             _add_reflex(bld, r, side, leg)
     c = bld.cols
-    arr = {k: np.asarray(c[k], dtype=float if k in ("mirror", "sign") else int)
-           for k in ("source", "delay", "mirror", "sign", "mask", "leg", "target")}
+    arr = {k: np.asarray(c[k], dtype=float if k in ("mirror", "sign", "gate_above") else int)
+           for k in ("source", "delay", "mirror", "sign", "mask", "leg", "target", "gate_q",
+                     "gate_v", "gate_above")}
     return ReflexTable(params=ParamSpec(tuple(bld.params)), nsignal=bld.one + 1,
                        clamp=np.asarray(c["clamp"], bool), gain=tuple(c["gain"]),
                        offset=tuple(c["offset"]), offset_params=tuple(offset_params),
@@ -306,7 +318,8 @@ class ReflexController:
         t = self.t
         y = np.empty(self.gain.shape)
         reflex_terms(self.buf, self.n, self.state, t.source, t.delay, t.mirror, t.sign,
-                     t.clamp, t.mask, self.leg, self.always, self.gain, self.off, y)
+                     t.clamp, t.mask, self.leg, self.always, self.gain, self.off, t.gate_q,
+                     t.gate_v, t.gate_above, y)
         out = np.empty((len(y), self.model.nmuscle + 3))
         sum_into_targets(y, t.target, out)
         nm = self.model.nmuscle

@@ -99,23 +99,31 @@ def gait_transition_kernel(state: np.ndarray, load: np.ndarray, sag: np.ndarray,
 def reflex_terms(buf: np.ndarray, n: int, state: np.ndarray, source: np.ndarray,
                  delay: np.ndarray, mirror: np.ndarray, sign: np.ndarray, clamp: np.ndarray,
                  mask: np.ndarray, leg: np.ndarray, always: np.ndarray, gain: np.ndarray,
-                 off: np.ndarray, out: np.ndarray) -> None:
+                 off: np.ndarray, gate_q: np.ndarray, gate_v: np.ndarray,
+                 gate_above: np.ndarray, out: np.ndarray) -> None:
     """The value of every reflex term, out (K x terms), before summing into targets.
 
     Term i reads signal source[i] delay[i] control steps ago from the ring buffer
     buf (depth x K x nsignal) at step n: gain x clamp(sign x (mirror x s - offset)),
     if its gait-state mask holds the state of its leg (or it is always active), else 0.
+    A gated term (gate_q[i] >= 0 and gate_v[i]: the signals of a DOF's position and
+    velocity) is also 0 while that DOF, read with the same delay, is above gate_above[i]
+    and rising (controller.spec.GateSpec).
     """
     depth = buf.shape[0]
     K, T = gain.shape
     for k in range(K):
         for i in range(T):
-            x = mirror[i] * buf[(n - delay[i]) % depth, k, source[i]]
+            b = (n - delay[i]) % depth
+            x = mirror[i] * buf[b, k, source[i]]
             x = sign[i] * (x - off[k, i])
             if clamp[i] and x < 0.0:
                 x = 0.0
             s = state[k, leg[i]]
             on = always[i] or (s >= 0 and ((mask[i] >> s) & 1) == 1)
+            if gate_q[i] >= 0 and buf[b, k, gate_q[i]] > gate_above[i] \
+                    and buf[b, k, gate_v[i]] > 0.0:
+                on = False
             out[k, i] = gain[k, i] * x * (1.0 if on else 0.0)
 
 

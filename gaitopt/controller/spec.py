@@ -19,7 +19,7 @@ from gaitopt.controller.params import Param, parse_param
 from gaitopt.errors import ScenarioError, did_you_mean
 from gaitopt.model.h1922 import LUMBAR_DOFS, MUSCLE_BASE_NAMES
 
-__all__ = ["ReflexSpec", "ControllerSpec", "STATE_NAMES"]
+__all__ = ["ReflexSpec", "GateSpec", "ControllerSpec", "STATE_NAMES"]
 
 STATE_NAMES = ("EarlyStance", "LateStance", "Liftoff", "Swing", "Landing")
 _GROUPS = {"all": 0b11111, "stance": 0b00011, "swing": 0b11100}
@@ -55,10 +55,25 @@ class ReflexSpec:
 
 
 @dataclasses.dataclass(frozen=True)
+class GateSpec:
+    """A gate on a muscle's feedback, as Geyer & Herr's (2010) knee-overextension term on the
+    vasti and SCONE's ConditionalMuscleReflex: the KF, KL and KV terms of the muscle reflexes
+    of `target` from `source` are off while the leg's `dof` is above `above` [rad] and still
+    rising (for knee_angle: within -above of full extension and extending), both read with
+    each term's own delay. C0 stays."""
+
+    target: str
+    source: str  # the muscle whose feedback is gated (default: the target's own)
+    dof: str  # a leg DOF without its side, e.g. knee_angle
+    above: float
+
+
+@dataclasses.dataclass(frozen=True)
 class ControllerSpec:
     """The gait state machine settings and the reflex list."""
 
     reflexes: tuple[ReflexSpec, ...]
+    gates: tuple[GateSpec, ...] = ()
     stance_load_threshold: Param | float = 0.1
     swing_load_threshold: float | None = None  # None: same as stance
     late_stance_threshold: float = 0.0  # leg lengths
@@ -70,7 +85,7 @@ class ControllerSpec:
 
     @classmethod
     def from_mapping(cls, d: dict, *, where: str) -> ControllerSpec:
-        kw = values(cls, d, skip=_SECTIONS + ("stance_load_threshold",),
+        kw = values(cls, d, skip=_SECTIONS + ("stance_load_threshold", "gates"),
                     **split_at(where))
         factor, minimum = kw.get("auto_std_factor", 0.1), kw.get("auto_std_minimum", 0.01)
         if factor < 0 or minimum <= 0:
@@ -87,7 +102,38 @@ class ControllerSpec:
         thr = parse_param(d.get("stance_load_threshold", 0.1), "stance_load_threshold",
                           where=f"{where}.stance_load_threshold", auto_std_factor=factor,
                           auto_std_minimum=minimum)
-        return cls(reflexes=tuple(reflexes), stance_load_threshold=thr, **kw)
+        gates = _gates(d.get("gates", []), reflexes, where=f"{where}.gates")
+        return cls(reflexes=tuple(reflexes), gates=gates, stance_load_threshold=thr, **kw)
+
+
+_LEG_DOFS = ("hip_flexion", "hip_adduction", "hip_rotation", "knee_angle", "ankle_angle")
+
+
+def _gates(items: object, reflexes: list[ReflexSpec], *, where: str) -> tuple[GateSpec, ...]:
+    if not isinstance(items, list):
+        raise ScenarioError(f"{where}: expected a list of gates")
+    out = []
+    for i, g in enumerate(items):
+        at = f"{where}[{i}]"
+        if not isinstance(g, dict):
+            raise ScenarioError(f"{at}: expected a mapping with target, dof and above")
+        for k in g:
+            if k not in ("target", "source", "dof", "above"):
+                raise ScenarioError(f"{at}.{k}: unknown key for a gate"
+                                    f"{did_you_mean(str(k), ['target', 'source', 'dof', 'above'])}")
+        for k in ("target", "dof", "above"):
+            if k not in g:
+                raise ScenarioError(f"{at}.{k}: missing")
+        target, source = g["target"], g.get("source", g["target"])
+        if g["dof"] not in _LEG_DOFS:
+            raise ScenarioError(f"{at}.dof: unknown leg DOF '{g['dof']}'"
+                                f"{did_you_mean(str(g['dof']), _LEG_DOFS)}")
+        if not any(r.kind == "muscle" and r.target == target and (r.source or target) == source
+                   for r in reflexes):
+            raise ScenarioError(f"{at}: no muscle reflex of {target} from {source} to gate")
+        out.append(GateSpec(target=target, source=source, dof=g["dof"],
+                            above=number(g["above"], f"{at}.above")))
+    return tuple(out)
 
 
 def _mask(states: object, where: str) -> int:
