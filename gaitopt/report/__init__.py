@@ -3,7 +3,9 @@
 `report` scores every run (a `gaitopt run` folder, or each run of a `gaitopt sweep`
 folder) with `gaitopt.evaluation.evaluate` and writes into ``out_dir``: metrics.csv,
 metrics.md and metrics.json; waveform figures per category; bar charts of r and RMSE/SD
-per variable and per category; activations against EMG; sweep tables (and, for a
+per variable and per category; activations against EMG; the clinical view (GPS/GVS and
+the Movement Analysis Profile, named gait features, the stance knee's moment by source:
+`gaitopt.report.clinical`); sweep tables (and, for a
 `gaitopt sweep weights` folder, the study's comparison figures); index.md and
 index.html; and a video of the best gait (or a note saying why it was skipped).
 """
@@ -18,6 +20,8 @@ from typing import Any
 
 from gaitopt.evaluation import EvaluationConfig
 from gaitopt.report import figures
+from gaitopt.report.clinical import Clinical, clinical, clinical_tables, table_md
+from gaitopt.report.clinical_figures import knee_figure, map_figure
 from gaitopt.report.convergence import convergence_figure
 from gaitopt.report.index import write_index
 from gaitopt.report.load import RunResult, Sweep, load_results
@@ -46,16 +50,32 @@ def _rank(run: RunResult) -> tuple[int, float, float]:
     return (0 if ev.ok else 1, -r, fit)
 
 
-def headline(run: RunResult) -> dict[str, Any]:
-    """The numbers a reader looks for first, JSON-ready."""
+def headline(run: RunResult, clin: Clinical | None = None) -> dict[str, Any]:
+    """The numbers a reader looks for first, JSON-ready (with the clinical view's, if given)."""
     d = run.evaluation.to_dict(curves=False)
+    extra = clin.headline() if clin else {"gps_deg": None, "gvs_deg": None, "features": None,
+                                          "knee_moment_mean_0_50": None}
     return {"label": run.label, "path": str(run.path), "ok": d["ok"], "message": d["message"],
             "overall_r": d["overall"]["r"], "overall_rmse_sd": d["overall"]["rmse_sd"],
             "categories": {c: {"r": v["r"], "rmse_sd": v["rmse_sd"]}
                            for c, v in d["categories"].items() if v["scored"]},
             "speed_m_s": d["speed_m_s"], "complete_cycles": d["cycles"]["complete"],
             "emg_mean_r": d["emg"]["mean_r"], "fitness": run.summary.get("fitness"),
-            "fell": run.summary.get("fell"), "missing": d["missing"]}
+            "fell": run.summary.get("fell"), "missing": d["missing"], **extra}
+
+
+def _clinical_figures(shown: list[RunResult], clin: dict[str, Clinical | None], out: Path
+                      ) -> list[tuple[str, Path]]:
+    have = [r for r in shown if clin[r.label] is not None]
+    if not have:
+        return []
+    made = [("Movement Analysis Profile (GVS per variable, GPS)",
+             map_figure(have, [clin[r.label] for r in have], out / "map.png"))]
+    knee = [r for r in have if clin[r.label].knee is not None]
+    if knee:  # the best shown run with a model
+        made.append((f"{knee[0].label}: stance knee moment by source, 0-50 %",
+                     knee_figure(knee[0], clin[knee[0].label], out / "knee_moment.png")))
+    return made
 
 
 def _figures(shown: list[RunResult], out: Path) -> list[tuple[str, Path]]:
@@ -135,19 +155,28 @@ def report(results: list[Path], *, out_dir: Path, log: Callable[[str], None] = l
     if len(shown) > MAX_OVERLAID:
         shown = [r for r in ranked if r.evaluation.ok][:MAX_OVERLAID]
     notes: list[str] = []
+    clin = {r.label: clinical(r) for r in runs}
+    notes += sorted({n for c in clin.values() if c for n in c.notes})
+    clin_shown = [r for r in shown if clin[r.label] is not None]
+    clin_tables = clinical_tables(clin_shown, [clin[r.label] for r in clin_shown])
+    clin_md = ["## Clinical view", "", *[x for t in clin_tables for x in table_md(t)]]
     rows = metric_rows(runs)
     tables = [out / "metrics.csv", out / "metrics.md", out / "metrics.json"]
     write_metrics_csv(rows, tables[0])
     write_metrics_md(rows, runs, tables[1])
-    tables[2].write_text(json.dumps({r.label: r.evaluation.to_dict() for r in runs}, indent=1,
-                                    allow_nan=False), encoding="utf-8")
+    if clin_tables:
+        with open(tables[1], "a", encoding="utf-8") as f:
+            f.write("\n" + "\n".join(clin_md))
+    full = {r.label: r.evaluation.to_dict() | {"clinical": clin[r.label].to_dict()
+                                               if clin[r.label] else None} for r in runs}
+    tables[2].write_text(json.dumps(full, indent=1, allow_nan=False), encoding="utf-8")
     tables += _sweep_tables(sweeps, out)
     figs: list[tuple[str, Path]] = []
     if shown:
         if len(shown) < len([r for r in runs if r.evaluation.ok]):
             notes.append(f"figures show the {len(shown)} best results by overall r; "
                          "metrics.csv has all")
-        figs = _figures(shown, out)
+        figs = _figures(shown, out) + _clinical_figures(shown, clin, out)
     else:
         notes.append("no result has enough gait cycles: waveform, bar and EMG figures skipped")
     sweep_figs, sweep_notes = sweep_figures(sweeps, out, stills=video)  # Figs. 1-4, B2-B6
@@ -162,7 +191,8 @@ def report(results: list[Path], *, out_dir: Path, log: Callable[[str], None] = l
     for n in notes:
         log(n)
     files = [*tables, *(p for _, p in figs)]
-    files += write_index(runs, figures=figs, tables=tables, notes=notes, out_dir=out)
+    files += write_index(runs, figures=figs, tables=tables, notes=notes, out_dir=out,
+                         sections=clin_tables)
     log(f"report: {len(files)} files in {out}")
-    return {"results": [headline(r) for r in runs], "best": ranked[0].label,
+    return {"results": [headline(r, clin[r.label]) for r in runs], "best": ranked[0].label,
             "files": [str(p) for p in files], "notes": notes, "out_dir": str(out)}

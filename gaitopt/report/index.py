@@ -52,9 +52,27 @@ def _hero(figures: list[tuple[str, Path]]) -> list[tuple[str, Path]]:
     return strip + angles if strip else []
 
 
+def _sections_html(sections: list[tuple[str, list[str], list[list[str]], str]]) -> list[str]:
+    e = html.escape
+    out = ["<h2>Clinical view</h2>"] if sections else []
+    for caption, head, rows, note in sections:
+        out += [f"<h3>{e(caption)}</h3><table border='1' cellpadding='4' "
+                "style='border-collapse:collapse'><tr>"
+                + "".join(f"<th>{e(h)}</th>" for h in head) + "</tr>"]
+        out += ["<tr>" + "".join(f"<td>{e(c.replace('**', ''))}</td>" for c in r) + "</tr>"
+                for r in rows]
+        out += [f"</table><p>{e(note)}</p>"]
+    return out
+
+
 def write_index(runs: list[RunResult], *, figures: list[tuple[str, Path]],
-                tables: list[Path], notes: list[str], out_dir: Path) -> list[Path]:
-    """Write index.md and index.html; figures are (caption, path) pairs inside out_dir."""
+                tables: list[Path], notes: list[str], out_dir: Path,
+                sections: list[tuple[str, list[str], list[list[str]], str]] | None = None
+                ) -> list[Path]:
+    """Write index.md and index.html; figures are (caption, path) pairs inside out_dir;
+    sections are (caption, header, rows, note) tables of the clinical view."""
+    from gaitopt.report.clinical import table_md
+    sections = sections or []
     head, rows = _headline_rows(runs)
     cfg = runs[0].evaluation.config
     method = (f"Heel strike: vertical GRF rising through {100 * cfg.threshold_bw:g} % body "
@@ -72,6 +90,8 @@ def write_index(runs: list[RunResult], *, figures: list[tuple[str, Path]],
     md += ["", "Tables: " + ", ".join(f"[{t.name}]({t.name})" for t in tables), ""]
     if problems or notes:
         md += ["## Notes", ""] + [f"- {p}" for p in (*problems, *notes)] + [""]
+    if sections:
+        md += ["## Clinical view", ""] + [x for t in sections for x in table_md(t)]
     for caption, path in figures:
         link = f"[{path.name}]({path.name})" if path.suffix == ".mp4" else \
             f"![{caption}]({path.name})"
@@ -96,6 +116,7 @@ def write_index(runs: list[RunResult], *, figures: list[tuple[str, Path]],
     if problems or notes:
         body += ["<h2>Notes</h2><ul>"] + [f"<li>{e(p)}</li>" for p in (*problems, *notes)]
         body += ["</ul>"]
+    body += _sections_html(sections)
     for caption, path in figures:
         tag = (f"<video src='{e(path.name)}' controls loop></video>" if path.suffix == ".mp4"
                else f"<img src='{e(path.name)}' alt='{e(caption)}' style='max-width:100%'>")
