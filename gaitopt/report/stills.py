@@ -33,13 +33,15 @@ def stacked_filmstrips(runs: list[tuple[str, RunResult]], out: Path) -> tuple[Pa
     rows = []
     for title, run in runs:
         tmp = out.with_name(f".{out.stem}_{len(rows)}.png")
-        path, why = render_filmstrip(run.model_path, RunFolder(run.path).trajectory_file, tmp,
-                                     cycle=cycle_of(run))
-        if path is None:
-            return None, f"stills skipped: {run.label}: {why}"
-        with Image.open(path) as im:
-            strip = np.asarray(im.convert("RGB"))
-        path.unlink()
+        try:
+            path, why = render_filmstrip(run.model_path, RunFolder(run.path).trajectory_file,
+                                         tmp, cycle=cycle_of(run))
+            if path is None:
+                return None, f"stills skipped: {run.label}: {why}"
+            with Image.open(path) as im:
+                strip = np.asarray(im.convert("RGB"))
+        finally:  # the strip's temporary picture, also when a write failed
+            tmp.unlink(missing_ok=True)
         bar = Image.new("RGB", (strip.shape[1], BAR), (255, 255, 255))
         ImageDraw.Draw(bar).text((10, 8), title, fill=(0, 0, 0),
                                  font=ImageFont.load_default(size=26))

@@ -308,8 +308,12 @@ def _pair(a: argparse.Namespace) -> int:
 
 def _atomic(out: Path, write) -> Path:  # noqa: ANN001 (a callable taking the temporary path)
     tmp = out.with_name(out.stem + ".partial" + out.suffix)
-    write(tmp)
-    tmp.replace(out)
+    try:
+        write(tmp)
+        tmp.replace(out)
+    except BaseException:  # a full disk, an interrupt: leave no half-written video
+        tmp.unlink(missing_ok=True)
+        raise
     return out
 
 
