@@ -1,0 +1,99 @@
+"""Issue 36's arms table: each finished arm of results/gait_region/ scored as `gaitopt report`
+scores it (10 s, 2 cycles dropped, 5 averaged; the clinical view of docs/evaluation.md).
+
+    python experiments/gait_region/analyse.py            (from the repository root)
+    python experiments/gait_region/analyse.py --tables   (the table, from the JSON only)
+
+Writes docs/gait-region.json ({"protocol", "arms", "shipped"}, paths relative to the
+repository) and prints the Markdown table of docs/gait-region.md.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import sys
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[2]
+sys.path.insert(0, str(ROOT))
+
+ARMS = ROOT / "results" / "gait_region"
+JSON = ROOT / "docs" / "gait-region.json"
+PROTOCOL = {"start": "results/h1922_gait_robust/best.par", "sigma": 0.03,
+            "objective": "scenarios/h1922_predictive.yaml (CoT 1 + MusAct 1.5 + HeadStab 1.5 "
+                         "+ FGImpact 1, the study's penalties)",
+            "budget": "1 seed x 100 generations x lambda 17 (1,700 evaluations), 10 s walks",
+            "runner": "experiments/gait_region/arms.sh"}
+# (arm, what it changes), in the table's order
+CHANGES = {"baseline": "nothing (the common protocol)",
+           "knee_gate": "Geyer & Herr's knee-overextension gate on the stance vasti",
+           "foot_placement": "frontal foot placement: COM position and velocity reflexes on "
+                             "the swing glut_med and add_mag",
+           "knee_gate_placement": "knee gate and foot placement together"}
+FEATURES = ("knee_loading_peak", "knee_loading_peak_timing", "knee_midstance_mean",
+            "pelvis_obliquity_single_stance", "grf_braking_peak")
+
+
+def arm_record(folder: Path) -> dict:
+    """One finished arm: its verdict, features, GPS, frontal-plane r and budget."""
+    from gaitopt.report.clinical import clinical
+    from gaitopt.report.load import load_run
+    run = load_run(folder)
+    s, ev = run.summary, run.evaluation
+    head = clinical(run).headline()
+    var = ev.variables
+    wall = (folder / "summary.json").stat().st_mtime - (folder / "versions.json").stat().st_mtime
+    return {"name": folder.name, "change": CHANGES.get(folder.name, ""),
+            "folder": folder.relative_to(ROOT).as_posix(),
+            "scenario": f"experiments/gait_region/arm_{folder.name}.yaml",
+            "evaluations": s["evaluations"], "generations": s["generations"],
+            "walks_10s": not s["fell"], "end_time": s["end_time"],
+            "objective": s["fitness"], "speed": s["speed"],
+            "features": {k: head["features"].get(k) for k in FEATURES},
+            "gps": head["gps_deg"], "overall_r": ev.overall_r,
+            "pelvis_obliquity_r": var["pelvis_list"].r, "hip_adduction_r": var["hip_adduction"].r,
+            "knee_moment_r": var["knee_flexion_moment"].r, "wall_s": round(wall)}
+
+
+def _f(x: object, nd: int = 3) -> str:
+    return "n/a" if x is None or (isinstance(x, float) and math.isnan(x)) else f"{x:.{nd}f}"
+
+
+def markdown(doc: dict) -> str:
+    """The arms table of docs/gait-region.md."""
+    head = ("| arm | walks 10 s | knee LR peak [deg] (at %) | knee 25-45 % [deg] | "
+            "pelvic obliquity [deg] | braking AP GRF [BW] | GPS [deg] | obliquity r | "
+            "hip adduction r | overall r | objective | evaluations | wall [s] |")
+    rows = [head, "|" + "---|" * 13]
+    for a in doc["arms"]:
+        ft = a["features"]
+        val = {k: (v or {}).get("value") for k, v in ft.items()}
+        rows.append(
+            f"| {a['name']} | {'yes' if a['walks_10s'] else 'falls at %.1f s' % a['end_time']} "
+            f"| {_f(val['knee_loading_peak'], 1)} ({_f(val['knee_loading_peak_timing'], 0)}) "
+            f"| {_f(val['knee_midstance_mean'], 1)} "
+            f"| {_f(val['pelvis_obliquity_single_stance'], 1)} "
+            f"| {_f(val['grf_ap_braking_peak'])} | {_f(a['gps'], 2)} "
+            f"| {_f(a['pelvis_obliquity_r'])} | {_f(a['hip_adduction_r'])} "
+            f"| {_f(a['overall_r'])} | {_f(a['objective'], 4)} | {a['evaluations']} "
+            f"| {a['wall_s']} |")
+    return "\n".join(rows)
+
+
+def record() -> dict:
+    arms = [arm_record(ARMS / n) for n in CHANGES if (ARMS / n / "summary.json").is_file()]
+    return {"protocol": PROTOCOL, "arms": arms, "shipped": None}
+
+
+def main() -> None:
+    if "--tables" in sys.argv[1:]:
+        print(markdown(json.loads(JSON.read_text())))
+        return
+    doc = record()
+    JSON.write_text(json.dumps(doc, indent=1) + "\n")
+    print(markdown(doc))
+
+
+if __name__ == "__main__":
+    main()

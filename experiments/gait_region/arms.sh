@@ -1,0 +1,24 @@
+#!/usr/bin/env bash
+# Issue 36's arms, one after the other, each a checkpointed run folder under
+# results/gait_region/ (the common protocol: README.md beside this file). Run again to
+# continue: a folder with a checkpoint and no summary.json resumes, a finished one is skipped.
+#   bash experiments/gait_region/arms.sh [ARM ...]      (from the repository root)
+set -uo pipefail
+cd "$(dirname "$0")/../.."
+HERE=experiments/gait_region
+OUT=results/gait_region
+BUDGET=(--seeds 1 --generations 100)  # lambda 17: 1,700 evaluations, as each sweep run
+mkdir -p "$OUT"
+arm() {  # name: runs $HERE/arm_<name>.yaml into $OUT/<name>
+    local name=$1 dir="$OUT/$1"
+    if [ -f "$dir/summary.json" ]; then echo "$name: done"; return; fi
+    if [ -f "$dir/checkpoint.json" ]; then
+        gaitopt run --resume "$dir" --quiet || echo "$name: failed ($?)"
+    else
+        gaitopt run "$HERE/arm_$name.yaml" --out "$dir" --quiet "${BUDGET[@]}" \
+            || echo "$name: failed ($?)"
+    fi
+}
+for name in "${@:-baseline knee_gate foot_placement knee_gate_placement}"; do
+    for n in $name; do arm "$n"; done
+done
