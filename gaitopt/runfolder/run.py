@@ -132,6 +132,9 @@ def _write_results(problem: Problem, opt: LockstepCMA, folder: Path) -> dict:
         "skipped_init_names": list(problem.skipped),
         "out_dir": str(folder),
     }
+    if problem.scenario.simulation.assist is not None:  # the curriculum's help, per walk
+        summary["assist"] = {"mean_force_N": float(traj.assist_force[0]),
+                             "mean_list_moment_Nm": float(traj.assist_moment[0])}
     if train.noise.reseed != "never":  # each seed's best.par: its generation's draws
         for k in opt.seeds:
             if "noise_seed" in opt.best_extras[k]:

@@ -5,7 +5,9 @@ pelvis height at which the feet carry body weight, as SCONE's `initial_load = 1`
 then alternates one vectorised controller call for all worlds with `nsub` physics
 substeps of `mujoco.batch.Batch` in C. Worlds that fall (COM below
 `fall_fraction` x its initial height) or diverge stop being stepped; their
-recorded samples repeat the last values with `alive` False.
+recorded samples repeat the last values with `alive` False. With `config.assist`, a
+pelvis support (gaitopt.simulation.assist) is written with the controls at each control
+step and held over its substeps.
 """
 
 from __future__ import annotations
@@ -22,6 +24,7 @@ import numpy as np
 from gaitopt.controller.protocol import Controller, Observation
 from gaitopt.errors import GaitoptError
 from gaitopt.model import Model
+from gaitopt.simulation.assist import PelvisAssist
 from gaitopt.simulation.config import SimConfig
 from gaitopt.simulation.recorder import Recorder
 from gaitopt.simulation.trajectory import Trajectory
@@ -236,7 +239,11 @@ def simulate(model: Model, controller: Controller, qpos: np.ndarray, qvel: np.nd
     b.reset(stage=mujoco.mjtStage.mjSTAGE_NONE.value)
     warnings0 = _warning_count(b)
     qpos = qpos.copy()
-    qpos[:, model.dof("pelvis_ty")] = place_on_ground(b, bound, model, qpos, config.initial_load)
+    ty = model.dof("pelvis_ty")
+    qpos[:, ty] = place_on_ground(b, bound, model, qpos, config.initial_load)
+    support = config.assist  # None or scale 0: qfrc_applied is never written
+    assist = (PelvisAssist(support, b, ty, model.dof("pelvis_list"), qpos[:, ty])
+              if support is not None and support.scale > 0 else None)
     bound.qpos[:], bound.qvel[:], bound.act[:] = qpos, qvel, 0.0
     b.forward(stage=_ACC)
     obs = _observe(model, bound, 0.0)
@@ -254,6 +261,8 @@ def simulate(model: Model, controller: Controller, qpos: np.ndarray, qvel: np.nd
     for n in range(1, nctrl + 1):
         bound.ctrl[:, model.muscle_ids] = act.u
         bound.ctrl[:, model.lumbar_ids] = act.tau
+        if assist is not None:
+            assist.apply(bound.qpos, bound.qvel, alive)
         ids = np.flatnonzero(alive)
         try:
             b.step(ids=ids, nstep=nsub, stage=_VEL)
@@ -279,6 +288,8 @@ def simulate(model: Model, controller: Controller, qpos: np.ndarray, qvel: np.nd
         if not alive.any():
             break
     time = np.arange(nctrl // every + 1) * every * dt_ctrl
+    mean_f, mean_tau = assist.means() if assist is not None else (np.zeros(K), np.zeros(K))
     return Trajectory(dof_names=model.dof_names, muscle_names=model.muscle_names,
                       body_mass=model.body_mass, time=time, fell=fell, diverged=diverged,
-                      end_time=end_time, **rec.trajectory_channels())
+                      end_time=end_time, assist_force=mean_f, assist_moment=mean_tau,
+                      **rec.trajectory_channels())

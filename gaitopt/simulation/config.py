@@ -1,4 +1,4 @@
-"""The scenario's `simulation` section: durations, rates, threads and engine settings.
+"""The scenario's `simulation` section: durations, rates, threads, engine settings, assistance.
 
 `SimConfig` is checked when it is made (gaitopt.config field ranges, and that the
 record rate divides the control rate and the control step is a whole number of
@@ -14,6 +14,7 @@ import mujoco
 
 from gaitopt.config import check, setting
 from gaitopt.errors import ScenarioError
+from gaitopt.simulation.assist import AssistConfig
 
 __all__ = ["SimConfig"]
 
@@ -50,6 +51,8 @@ class SimConfig:
     integrator: str | None = setting(None, choices=_INTEGRATORS, what=", ".join(_INTEGRATORS))
     cone: str | None = setting(None, choices=_CONES, what=", ".join(_CONES))
     timestep: float | None = setting(None, gt=0, what="a number > 0 [s]")
+    # pelvis support of a curriculum (gaitopt.simulation.assist); None: none
+    assist: AssistConfig | None = None
 
     def __post_init__(self) -> None:
         check(self, "simulation", name_types=True)

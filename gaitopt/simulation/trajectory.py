@@ -31,8 +31,12 @@ alive              (K x T)             world still simulated at that sample
 =================  ==================  ==========================================
 
 Per world (K): ``fell`` (COM dropped below the fall height), ``diverged``
-(non-finite state or an engine warning) and ``end_time`` [s], the time at which
-the world stopped (the duration if it ran to the end). Samples after a world
+(non-finite state or an engine warning), ``end_time`` [s], the time at which
+the world stopped (the duration if it ran to the end), and the help it got from
+``simulation.assist`` (gaitopt.simulation.assist), zero without it: ``assist_force``,
+the mean |pelvis support force| [N], and ``assist_moment``, the mean |pelvis list
+torque| [Nm], over the control steps it was stepped. Files written before these two
+existed read as zero. Samples after a world
 stopped repeat its last values and have ``alive`` False. A channel that was not
 recorded (``simulate(channels=...)``, as the optimiser records only what its
 objective reads) has no samples: (K x 0 x ...).
@@ -54,7 +58,9 @@ ARRAY_FIELDS = (
     "time", "qpos", "qvel", "excitation", "activation", "force", "fiber_length",
     "fiber_velocity", "grf", "head_acc", "com_pos", "com_vel", "actuator_moment",
     "passive_moment", "gait_state", "alive", "fell", "diverged", "end_time",
+    "assist_force", "assist_moment",
 )
+_OPTIONAL = ("assist_force", "assist_moment")  # zero where absent (earlier files, tests)
 
 
 @dataclasses.dataclass(frozen=True)
@@ -83,6 +89,13 @@ class Trajectory:
     fell: np.ndarray
     diverged: np.ndarray
     end_time: np.ndarray
+    assist_force: np.ndarray | None = None  # (K,) [N]; None: zeros
+    assist_moment: np.ndarray | None = None  # (K,) [Nm]; None: zeros
+
+    def __post_init__(self) -> None:
+        for f in _OPTIONAL:
+            if getattr(self, f) is None:
+                object.__setattr__(self, f, np.zeros(len(self.end_time)))
 
     @property
     def nworld(self) -> int:
@@ -126,7 +139,7 @@ class Trajectory:
             raise DataError(f"{path}: trajectory file not found")
         try:
             with np.load(path) as z:
-                kw = {f: z[f] for f in ARRAY_FIELDS}
+                kw = {f: z[f] for f in ARRAY_FIELDS if f not in _OPTIONAL or f in z}
                 return cls(dof_names=tuple(str(s) for s in z["dof_names"]),
                            muscle_names=tuple(str(s) for s in z["muscle_names"]),
                            body_mass=float(z["body_mass"]), **kw)
