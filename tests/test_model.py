@@ -157,9 +157,21 @@ def test_unknown_model_option_is_a_one_line_error():
     assert r.returncode == 2 and r.stderr.count("\n") == 1
     assert "model.muscles: unknown value 'elastic' (valid: compliant, rigid)" in r.stderr
     for spec, text in (({"tendons": "compliant"}, "model.tendons: unknown model option (valid: "
-                        "muscles, contact, activation)"),
+                        "muscles, contact, activation, abductors)"),
                        ({"muscles": "rigid", "activation": "hyfydy"},
                         "model.activation: 'hyfydy' needs muscles: compliant"),
                        ({"name": "other.xml", "muscles": "compliant"}, "options apply only to")):
         with pytest.raises(ModelError, match=re.escape(text)):
             load_model({"name": "h1922", **spec})
+
+
+def test_strong_abductors_scale_glut_med_alone():
+    base, strong = load_model(), load_model({"name": "h1922", "abductors": "strong"})
+    assert strong.options == {"abductors": "strong"}
+    glut = np.array(["glut_med" in n for n in base.muscle_names])
+    assert glut.sum() == 2
+    np.testing.assert_allclose(strong.fmax[glut] / base.fmax[glut], 1.5, rtol=1e-12)
+    np.testing.assert_array_equal(strong.fmax[~glut], base.fmax[~glut])
+    # the compliant actuator's own force parameter, not only the recorded table
+    np.testing.assert_allclose(strong.mj.actuator_dynprm[strong.muscle_ids[glut], 0],
+                               1.5 * base.mj.actuator_dynprm[base.muscle_ids[glut], 0], rtol=1e-12)

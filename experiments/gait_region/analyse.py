@@ -30,7 +30,8 @@ CHANGES = {"baseline": "nothing (the common protocol)",
            "knee_gate": "Geyer & Herr's knee-overextension gate on the stance vasti",
            "foot_placement": "frontal foot placement: COM position and velocity reflexes on "
                              "the swing glut_med and add_mag",
-           "knee_gate_placement": "knee gate and foot placement together"}
+           "knee_gate_placement": "knee gate and foot placement together",
+           "abductors": "glut_med's max isometric force x 1.5 (model option abductors: strong)"}
 FEATURES = ("knee_loading_peak", "knee_loading_peak_timing", "knee_midstance_mean",
             "pelvis_obliquity_single_stance", "grf_braking_peak")
 
@@ -43,7 +44,8 @@ def arm_record(folder: Path) -> dict:
     s, ev = run.summary, run.evaluation
     head = clinical(run).headline()
     var = ev.variables
-    wall = (folder / "summary.json").stat().st_mtime - (folder / "versions.json").stat().st_mtime
+    walls = folder / "wall_s.txt"  # arms.sh: one line per try
+    wall = sum(int(x) for x in walls.read_text().split()) if walls.is_file() else None
     return {"name": folder.name, "change": CHANGES.get(folder.name, ""),
             "folder": folder.relative_to(ROOT).as_posix(),
             "scenario": f"experiments/gait_region/arm_{folder.name}.yaml",
@@ -53,7 +55,7 @@ def arm_record(folder: Path) -> dict:
             "features": {k: head["features"].get(k) for k in FEATURES},
             "gps": head["gps_deg"], "overall_r": ev.overall_r,
             "pelvis_obliquity_r": var["pelvis_list"].r, "hip_adduction_r": var["hip_adduction"].r,
-            "knee_moment_r": var["knee_flexion_moment"].r, "wall_s": round(wall)}
+            "knee_moment_r": var["knee_flexion_moment"].r, "wall_s": wall}
 
 
 def _f(x: object, nd: int = 3) -> str:
@@ -69,15 +71,16 @@ def markdown(doc: dict) -> str:
     for a in doc["arms"]:
         ft = a["features"]
         val = {k: (v or {}).get("value") for k, v in ft.items()}
+        walks = "yes" if a["walks_10s"] else f"falls at {a['end_time']:.1f} s"
         rows.append(
-            f"| {a['name']} | {'yes' if a['walks_10s'] else 'falls at %.1f s' % a['end_time']} "
+            f"| {a['name']} | {walks} "
             f"| {_f(val['knee_loading_peak'], 1)} ({_f(val['knee_loading_peak_timing'], 0)}) "
             f"| {_f(val['knee_midstance_mean'], 1)} "
             f"| {_f(val['pelvis_obliquity_single_stance'], 1)} "
-            f"| {_f(val['grf_ap_braking_peak'])} | {_f(a['gps'], 2)} "
+            f"| {_f(val['grf_braking_peak'])} | {_f(a['gps'], 2)} "
             f"| {_f(a['pelvis_obliquity_r'])} | {_f(a['hip_adduction_r'])} "
             f"| {_f(a['overall_r'])} | {_f(a['objective'], 4)} | {a['evaluations']} "
-            f"| {a['wall_s']} |")
+            f"| {a['wall_s'] if a['wall_s'] is not None else 'n/a'} |")
     return "\n".join(rows)
 
 

@@ -10,7 +10,7 @@ OUT=results/gait_region
 BUDGET=(--seeds 1 --generations 100)  # lambda 17: 1,700 evaluations, as each sweep run
 mkdir -p "$OUT"
 arm() {  # name: runs $HERE/arm_<name>.yaml into $OUT/<name>
-    local name=$1 dir="$OUT/$1"
+    local name=$1 dir="$OUT/$1" start=$SECONDS
     if [ -f "$dir/summary.json" ]; then echo "$name: done"; return; fi
     if [ -f "$dir/checkpoint.json" ]; then
         gaitopt run --resume "$dir" --quiet || echo "$name: failed ($?)"
@@ -18,7 +18,9 @@ arm() {  # name: runs $HERE/arm_<name>.yaml into $OUT/<name>
         gaitopt run "$HERE/arm_$name.yaml" --out "$dir" --quiet "${BUDGET[@]}" \
             || echo "$name: failed ($?)"
     fi
+    # wall seconds of this try, one line per try (a resumed arm adds a line)
+    [ -d "$dir" ] && echo $((SECONDS - start)) >> "$dir/wall_s.txt"
 }
-for name in "${@:-baseline knee_gate foot_placement knee_gate_placement}"; do
+for name in "${@:-baseline knee_gate foot_placement knee_gate_placement abductors}"; do
     for n in $name; do arm "$n"; done
 done

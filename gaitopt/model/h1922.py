@@ -33,11 +33,16 @@ HC_CONTACT = {"solref": "0.08 0.25", "solimp": "0 0.95 0.02", "solreffriction": 
 # first value of each is the default: Hyfydy-like physics (docs/physics.md). The shipped
 # rigid-tendon results pin `{muscles: rigid, contact: mujoco}`.
 OPTIONS = {"muscles": ("compliant", "rigid"), "contact": ("hunt_crossley", "mujoco"),
-           "activation": ("opensim", "hyfydy")}
+           "activation": ("opensim", "hyfydy"), "abductors": ("h1922", "strong")}
 RIGID = {"name": "h1922", "muscles": "rigid", "contact": "mujoco"}  # the first model
 # Compliant muscle (gaitopt/model/muscle.py): activation time constants and minimum excitation
 # (option `activation`): OpenSim's first-order time constants 10/40 ms, as the rigid
 # muscle, or Hyfydy's activation_rate 100 / deactivation_rate 25 per s (facts section 3)
+# Option `abductors: strong` (issue 36's abductor arm): glut_med's max isometric force x 1.5,
+# which lifts the abductors' capacity from 1.52x to about 2.3x the reference's peak hip
+# abduction moment (shared/spec/gait-region-leads.md section 6); its fibre damping and the
+# Umberger muscle mass follow the force.
+STRONG_ABDUCTORS = {"glut_med": 1.5}
 ACTIVATION = {"opensim": (0.01, 0.04), "hyfydy": (100.0, 25.0)}
 MIN_EXCITATION = 0.01
 
@@ -210,13 +215,15 @@ def _compliant_muscle(name: str, fmax: float, lopt: float, lslack: float, pen: f
             f'ctrlrange="{MIN_EXCITATION} 1" user="{fmax} {pen}"/>')
 
 
-def _tendons_and_muscles(compliant: bool = False, activation: str = "opensim"
-                         ) -> tuple[str, str]:
+def _tendons_and_muscles(compliant: bool = False, activation: str = "opensim",
+                         strength: dict[str, float] | None = None) -> tuple[str, str]:
     tendons, muscles = [], []
     sh = MUSCLE_SHAPE
     r0, r1 = OPERATING_RANGE
     for s in ("r", "l"):
         for m, (fmax, lopt, lslack, pen, path) in MUSCLES.items():
+            if strength and m in strength:
+                fmax *= strength[m]
             damping = FIBRE_DAMPING * fmax * math.cos(pen) / (sh["vmax"] * lopt)
             els = []
             for i, pt in enumerate(path):
@@ -279,13 +286,14 @@ def check_options(options: dict[str, str], where: str = "model") -> dict[str, st
 
 
 def build_xml(muscles: str = "compliant", contact: str = "hunt_crossley",
-              activation: str = "opensim"
-              ) -> str:
+              activation: str = "opensim", abductors: str = "h1922") -> str:
     """The MJCF text of the H1922-like model with the named options (OPTIONS)."""
-    check_options({"muscles": muscles, "contact": contact, "activation": activation})
+    check_options({"muscles": muscles, "contact": contact, "activation": activation,
+                   "abductors": abductors})
     legs = {s: _leg(s, "      ") for s in ("r", "l")}
     pelvis_sites = "\n      ".join(legs["r"][1] + legs["l"][1])
-    tendons, muscles = _tendons_and_muscles(muscles == "compliant", activation)
+    tendons, muscles = _tendons_and_muscles(
+        muscles == "compliant", activation, STRONG_ABDUCTORS if abductors == "strong" else None)
     hc = contact == "hunt_crossley"
     pairs = f"  <contact>\n{_contact_pairs()}\n  </contact>\n" if hc else ""
     cone = "elliptic" if hc else "pyramidal"  # solreffriction acts on elliptic cones only

@@ -174,9 +174,10 @@ def _continue(folder: Path, mapping: dict, source: Path, stages: tuple[Stage, ..
         except Interrupted as e:  # resume the stages, not the stage alone
             raise Interrupted(e.saved.replace(f"--resume {sub}", f"--resume {folder}")
                               ) from None
-        except MachineFault as e:
-            raise MachineFault(e.cause, e.then.replace(f"--resume {sub}", f"--resume {folder}")
-                               ) from None
+        except MachineFault as e:  # the stages resume, even where the stage has no checkpoint
+            then = (e.then.replace(f"--resume {sub}", f"--resume {folder}")
+                    if f"--resume {sub}" in e.then else _after_fault(folder))
+            raise MachineFault(e.cause, then) from None
     final = done[stages[-1].name]
     last = _folder(folder, len(stages) - 1, stages[-1])
     write_text(RunFolder(folder).best_par, RunFolder(last).best_par.read_bytes())
