@@ -157,17 +157,21 @@ def test_unknown_model_option_is_a_one_line_error():
     assert r.returncode == 2 and r.stderr.count("\n") == 1
     assert "model.muscles: unknown value 'elastic' (valid: compliant, rigid)" in r.stderr
     for spec, text in (({"tendons": "compliant"}, "model.tendons: unknown model option (valid: "
-                        "muscles, contact, activation, abductors)"),
+                        "muscles, contact, activation, glut_med_strength)"),
                        ({"muscles": "rigid", "activation": "hyfydy"},
                         "model.activation: 'hyfydy' needs muscles: compliant"),
-                       ({"name": "other.xml", "muscles": "compliant"}, "options apply only to")):
+                       ({"name": "other.xml", "muscles": "compliant"}, "options apply only to"),
+                       ({"glut_med_strength": 3}, "model.glut_med_strength: 3 is not a number "
+                        "in [0.5, 2]"),
+                       ({"glut_med_strength": "strong"}, "'strong' is not a number")):
         with pytest.raises(ModelError, match=re.escape(text)):
             load_model({"name": "h1922", **spec})
 
 
-def test_strong_abductors_scale_glut_med_alone():
-    base, strong = load_model(), load_model({"name": "h1922", "abductors": "strong"})
-    assert strong.options == {"abductors": "strong"}
+def test_glut_med_strength_scales_glut_med_alone():
+    base, strong = load_model(), load_model({"name": "h1922", "glut_med_strength": 1.5})
+    assert strong.options == {"glut_med_strength": 1.5}
+    assert load_model({"name": "h1922", "glut_med_strength": 1}).options == {}
     glut = np.array(["glut_med" in n for n in base.muscle_names])
     assert glut.sum() == 2
     np.testing.assert_allclose(strong.fmax[glut] / base.fmax[glut], 1.5, rtol=1e-12)

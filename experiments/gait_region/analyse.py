@@ -31,7 +31,8 @@ CHANGES = {"baseline": "nothing (the common protocol)",
            "foot_placement": "frontal foot placement: COM position and velocity reflexes on "
                              "the swing glut_med and add_mag",
            "knee_gate_placement": "knee gate and foot placement together",
-           "abductors": "glut_med's max isometric force x 1.5 (model option abductors: strong)"}
+           "abductors": "glut_med's max isometric force x 1.5 (model option glut_med_strength), "
+                        "reached in five stages of +0.1"}
 FEATURES = ("knee_loading_peak", "knee_loading_peak_timing", "knee_midstance_mean",
             "pelvis_obliquity_single_stance", "grf_braking_peak")
 
@@ -40,8 +41,12 @@ def arm_record(folder: Path) -> dict:
     """One finished arm: its verdict, features, GPS, frontal-plane r and budget."""
     from gaitopt.report.clinical import clinical
     from gaitopt.report.load import load_run
-    run = load_run(folder)
+    staged = (folder / "stages.json").is_file()  # a continuation: scored on its last stage
+    stages = json.loads((folder / "summary.json").read_text())["stages"] if staged else []
+    run = load_run(folder / stages[-1]["folder"] if staged else folder)
     s, ev = run.summary, run.evaluation
+    evaluations = (sum(json.loads((folder / st["folder"] / "summary.json").read_text())
+                       ["evaluations"] for st in stages) if staged else s["evaluations"])
     head = clinical(run).headline()
     var = ev.variables
     walls = folder / "wall_s.txt"  # arms.sh: one line per try
@@ -49,7 +54,7 @@ def arm_record(folder: Path) -> dict:
     return {"name": folder.name, "change": CHANGES.get(folder.name, ""),
             "folder": folder.relative_to(ROOT).as_posix(),
             "scenario": f"experiments/gait_region/arm_{folder.name}.yaml",
-            "evaluations": s["evaluations"], "generations": s["generations"],
+            "evaluations": evaluations, "stages": [st["folder"] for st in stages],
             "walks_10s": not s["fell"], "end_time": s["end_time"],
             "objective": s["fitness"], "speed": s["speed"],
             "features": {k: head["features"].get(k) for k in FEATURES},

@@ -4,3 +4,5 @@
 include: ../../scenarios/h1922_predictive.yaml
 optimizer:
   init_file: ../../results/h1922_gait_robust/best.par   # paths resolve from this file
+  seeds: 1                # the protocol's budget: 1 x 100 generations x lambda 17
+  generations: 100

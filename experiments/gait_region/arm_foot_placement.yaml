@@ -6,6 +6,8 @@
 include: ../../scenarios/h1922_predictive.yaml
 optimizer:
   init_file: ../../results/h1922_gait_robust/best.par   # paths resolve from this file
+  seeds: 1                # the protocol's budget: 1 x 100 generations x lambda 17
+  generations: 100
 controller:
   extra_reflexes:
     - {states: swing, type: com, target: glut_med, axis: z, delay: 0.05, KP: "0~0.1<-5,5>", P0: "0.08~0.01<-0.3,0.3>", KV: "0~0.1<-5,5>"}

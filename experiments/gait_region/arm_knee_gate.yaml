@@ -9,3 +9,5 @@ controller:
     - {target: vasti, dof: knee_angle, above: -0.175}
 optimizer:
   init_file: ../../results/h1922_gait_robust/best.par   # paths resolve from this file
+  seeds: 1                # the protocol's budget: 1 x 100 generations x lambda 17
+  generations: 100

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Issue 36's arms, one after the other, each a checkpointed run folder under
+# Issue 36's arms, one after the other (each arm's file holds its budget), each a checkpointed run folder under
 # results/gait_region/ (the common protocol: README.md beside this file). Run again to
 # continue: a folder with a checkpoint and no summary.json resumes, a finished one is skipped.
 #   bash experiments/gait_region/arms.sh [ARM ...]      (from the repository root)
@@ -7,16 +7,14 @@ set -uo pipefail
 cd "$(dirname "$0")/../.."
 HERE=experiments/gait_region
 OUT=results/gait_region
-BUDGET=(--seeds 1 --generations 100)  # lambda 17: 1,700 evaluations, as each sweep run
 mkdir -p "$OUT"
 arm() {  # name: runs $HERE/arm_<name>.yaml into $OUT/<name>
     local name=$1 dir="$OUT/$1" start=$SECONDS
     if [ -f "$dir/summary.json" ]; then echo "$name: done"; return; fi
-    if [ -f "$dir/checkpoint.json" ]; then
+    if [ -f "$dir/checkpoint.json" ] || [ -f "$dir/stages.json" ]; then  # a staged arm
         gaitopt run --resume "$dir" --quiet || echo "$name: failed ($?)"
     else
-        gaitopt run "$HERE/arm_$name.yaml" --out "$dir" --quiet "${BUDGET[@]}" \
-            || echo "$name: failed ($?)"
+        gaitopt run "$HERE/arm_$name.yaml" --out "$dir" --quiet || echo "$name: failed ($?)"
     fi
     # wall seconds of this try, one line per try (a resumed arm adds a line)
     [ -d "$dir" ] && echo $((SECONDS - start)) >> "$dir/wall_s.txt"

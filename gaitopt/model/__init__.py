@@ -87,7 +87,8 @@ def _options(source: str | Path | dict) -> tuple[str | Path, dict[str, str]]:
         full = h1922.check_options(opts)
     except ValueError as e:
         raise ModelError(str(e)) from None
-    return name, {k: v for k, v in full.items() if v != h1922.OPTIONS[k][0]}
+    defaults = h1922.OPTIONS | h1922.SCALES
+    return name, {k: v for k, v in full.items() if v != defaults[k][0]}
 
 
 def model_xml(model: Model) -> str:
@@ -116,7 +117,8 @@ def load_model(source: str | Path | dict = "h1922") -> Model:
     """Compile an MJCF path, or 'h1922' for the built-in model; resolve its names.
 
     source may also be a mapping {name: h1922, muscles: rigid|compliant,
-    contact: mujoco|hunt_crossley} (gaitopt.model.h1922.OPTIONS; the first value is the default).
+    contact: mujoco|hunt_crossley, glut_med_strength: 1.5} (gaitopt.model.h1922.OPTIONS and
+    SCALES; the first value is the default).
     """
     from gaitopt.model import muscle as hill
     source, options = _options(source)

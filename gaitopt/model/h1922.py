@@ -33,16 +33,17 @@ HC_CONTACT = {"solref": "0.08 0.25", "solimp": "0 0.95 0.02", "solreffriction": 
 # first value of each is the default: Hyfydy-like physics (docs/physics.md). The shipped
 # rigid-tendon results pin `{muscles: rigid, contact: mujoco}`.
 OPTIONS = {"muscles": ("compliant", "rigid"), "contact": ("hunt_crossley", "mujoco"),
-           "activation": ("opensim", "hyfydy"), "abductors": ("h1922", "strong")}
+           "activation": ("opensim", "hyfydy")}
+# Named numeric options: (default, lowest, highest).
+SCALES = {"glut_med_strength": (1.0, 0.5, 2.0)}
 RIGID = {"name": "h1922", "muscles": "rigid", "contact": "mujoco"}  # the first model
 # Compliant muscle (gaitopt/model/muscle.py): activation time constants and minimum excitation
 # (option `activation`): OpenSim's first-order time constants 10/40 ms, as the rigid
 # muscle, or Hyfydy's activation_rate 100 / deactivation_rate 25 per s (facts section 3)
-# Option `abductors: strong` (issue 36's abductor arm): glut_med's max isometric force x 1.5,
-# which lifts the abductors' capacity from 1.52x to about 2.3x the reference's peak hip
-# abduction moment (shared/spec/gait-region-leads.md section 6); its fibre damping and the
+# Option `glut_med_strength` (issue 36's abductor arm) scales glut_med's max isometric force;
+# at 1.5 the abductors' capacity rises from 1.52x to about 2.3x the reference's peak hip
+# abduction moment (shared/spec/gait-region-leads.md section 6). Its fibre damping and the
 # Umberger muscle mass follow the force.
-STRONG_ABDUCTORS = {"glut_med": 1.5}
 ACTIVATION = {"opensim": (0.01, 0.04), "hyfydy": (100.0, 25.0)}
 MIN_EXCITATION = 0.01
 
@@ -272,10 +273,17 @@ def _contact_pairs() -> str:
 
 def check_options(options: dict[str, str], where: str = "model") -> dict[str, str]:
     """Fill in defaults; an unknown option or value raises ValueError naming the choices."""
-    out = {k: v[0] for k, v in OPTIONS.items()}
+    out: dict = {k: v[0] for k, v in (OPTIONS | SCALES).items()}
     for k, v in options.items():
+        if k in SCALES:
+            lo, hi = SCALES[k][1:]
+            if isinstance(v, bool) or not isinstance(v, int | float) or not lo <= v <= hi:
+                raise ValueError(f"{where}.{k}: {v!r} is not a number in [{lo:g}, {hi:g}]")
+            out[k] = float(v)
+            continue
         if k not in OPTIONS:
-            raise ValueError(f"{where}.{k}: unknown model option (valid: {', '.join(OPTIONS)})")
+            raise ValueError(f"{where}.{k}: unknown model option "
+                             f"(valid: {', '.join(OPTIONS | SCALES)})")
         if v not in OPTIONS[k]:
             raise ValueError(f"{where}.{k}: unknown value '{v}' (valid: {', '.join(OPTIONS[k])})")
         out[k] = v
@@ -286,14 +294,15 @@ def check_options(options: dict[str, str], where: str = "model") -> dict[str, st
 
 
 def build_xml(muscles: str = "compliant", contact: str = "hunt_crossley",
-              activation: str = "opensim", abductors: str = "h1922") -> str:
+              activation: str = "opensim", glut_med_strength: float = 1.0) -> str:
     """The MJCF text of the H1922-like model with the named options (OPTIONS)."""
     check_options({"muscles": muscles, "contact": contact, "activation": activation,
-                   "abductors": abductors})
+                   "glut_med_strength": glut_med_strength})
     legs = {s: _leg(s, "      ") for s in ("r", "l")}
     pelvis_sites = "\n      ".join(legs["r"][1] + legs["l"][1])
     tendons, muscles = _tendons_and_muscles(
-        muscles == "compliant", activation, STRONG_ABDUCTORS if abductors == "strong" else None)
+        muscles == "compliant", activation,
+        {"glut_med": glut_med_strength} if glut_med_strength != 1.0 else None)
     hc = contact == "hunt_crossley"
     pairs = f"  <contact>\n{_contact_pairs()}\n  </contact>\n" if hc else ""
     cone = "elliptic" if hc else "pyramidal"  # solreffriction acts on elliptic cones only
