@@ -157,7 +157,7 @@ def test_unknown_model_option_is_a_one_line_error():
     assert r.returncode == 2 and r.stderr.count("\n") == 1
     assert "model.muscles: unknown value 'elastic' (valid: compliant, rigid)" in r.stderr
     for spec, text in (({"tendons": "compliant"}, "model.tendons: unknown model option (valid: "
-                        "muscles, contact, activation, glut_med_strength)"),
+                        "muscles, contact, activation, glut_med_strength, knee_limit_deg)"),
                        ({"muscles": "rigid", "activation": "hyfydy"},
                         "model.activation: 'hyfydy' needs muscles: compliant"),
                        ({"name": "other.xml", "muscles": "compliant"}, "options apply only to"),
@@ -179,3 +179,14 @@ def test_glut_med_strength_scales_glut_med_alone():
     # the compliant actuator's own force parameter, not only the recorded table
     np.testing.assert_allclose(strong.mj.actuator_dynprm[strong.muscle_ids[glut], 0],
                                1.5 * base.mj.actuator_dynprm[base.muscle_ids[glut], 0], rtol=1e-12)
+
+
+def test_knee_limit_option_moves_the_extension_spring():
+    import mujoco
+    for deg in (3.0, 5.0):
+        m = load_model({"name": "h1922", "knee_limit_deg": deg})
+        i = mujoco.mj_name2id(m.mj, mujoco.mjtObj.mjOBJ_ACTUATOR, "limit_knee_angle_r_hi")
+        bias = m.mj.actuator_biasprm[i]
+        # torque k (q_lim - q): zero at the limit, -500 Nm/rad beyond it (q above -deg)
+        assert bias[1] == -500.0
+        np.testing.assert_allclose(-bias[0] / bias[1], -np.radians(deg), rtol=1e-5)

@@ -32,7 +32,9 @@ CHANGES = {"baseline": "nothing (the common protocol)",
                              "the swing glut_med and add_mag",
            "knee_gate_placement": "knee gate and foot placement together",
            "abductors": "glut_med's max isometric force x 1.5 (model option glut_med_strength), "
-                        "reached in five stages of +0.1"}
+                        "reached in five stages of +0.1",
+           "knee_limit": "the knee's extension limit at 5 deg instead of 3 (model option "
+                         "knee_limit_deg), reached through 4 deg"}
 FEATURES = ("knee_loading_peak", "knee_loading_peak_timing", "knee_midstance_mean",
             "pelvis_obliquity_single_stance", "grf_braking_peak")
 

@@ -19,6 +19,6 @@ arm() {  # name: runs $HERE/arm_<name>.yaml into $OUT/<name>
     # wall seconds of this try, one line per try (a resumed arm adds a line)
     [ -d "$dir" ] && echo $((SECONDS - start)) >> "$dir/wall_s.txt"
 }
-for name in "${@:-baseline knee_gate foot_placement knee_gate_placement abductors}"; do
+for name in "${@:-baseline knee_gate foot_placement knee_gate_placement abductors knee_limit}"; do
     for n in $name; do arm "$n"; done
 done

@@ -35,7 +35,7 @@ HC_CONTACT = {"solref": "0.08 0.25", "solimp": "0 0.95 0.02", "solreffriction": 
 OPTIONS = {"muscles": ("compliant", "rigid"), "contact": ("hunt_crossley", "mujoco"),
            "activation": ("opensim", "hyfydy")}
 # Named numeric options: (default, lowest, highest).
-SCALES = {"glut_med_strength": (1.0, 0.5, 2.0)}
+SCALES = {"glut_med_strength": (1.0, 0.5, 2.0), "knee_limit_deg": (3.0, 0.0, 10.0)}
 RIGID = {"name": "h1922", "muscles": "rigid", "contact": "mujoco"}  # the first model
 # Compliant muscle (gaitopt/model/muscle.py): activation time constants and minimum excitation
 # (option `activation`): OpenSim's first-order time constants 10/40 ms, as the rigid
@@ -43,7 +43,8 @@ RIGID = {"name": "h1922", "muscles": "rigid", "contact": "mujoco"}  # the first 
 # Option `glut_med_strength` (issue 36's abductor arm) scales glut_med's max isometric force;
 # at 1.5 the abductors' capacity rises from 1.52x to about 2.3x the reference's peak hip
 # abduction moment (shared/spec/gait-region-leads.md section 6). Its fibre damping and the
-# Umberger muscle mass follow the force.
+# Umberger muscle mass follow the force. Option `knee_limit_deg`: the knee's extension limit
+# spring starts this far from straight, H1922's 3 deg (LIMITS) or the study's text's 5 deg.
 ACTIVATION = {"opensim": (0.01, 0.04), "hyfydy": (100.0, 25.0)}
 MIN_EXCITATION = 0.01
 
@@ -248,9 +249,11 @@ def _tendons_and_muscles(compliant: bool = False, activation: str = "opensim",
     return "\n".join(tendons), "\n".join(muscles)
 
 
-def _limit_actuators() -> str:
+def _limit_actuators(knee_limit_deg: float = 3.0) -> str:
     out = []
     for base, (lo, hi, k) in LIMITS.items():
+        if base == "knee_angle":
+            hi = -knee_limit_deg
         if lo == hi:
             continue  # a spring about zero: the joint's own stiffness
         joints = [base] if base.startswith("lumbar") else [f"{base}_r", f"{base}_l"]
@@ -294,10 +297,11 @@ def check_options(options: dict[str, str], where: str = "model") -> dict[str, st
 
 
 def build_xml(muscles: str = "compliant", contact: str = "hunt_crossley",
-              activation: str = "opensim", glut_med_strength: float = 1.0) -> str:
+              activation: str = "opensim", glut_med_strength: float = 1.0,
+              knee_limit_deg: float = 3.0) -> str:
     """The MJCF text of the H1922-like model with the named options (OPTIONS)."""
     check_options({"muscles": muscles, "contact": contact, "activation": activation,
-                   "glut_med_strength": glut_med_strength})
+                   "glut_med_strength": glut_med_strength, "knee_limit_deg": knee_limit_deg})
     legs = {s: _leg(s, "      ") for s in ("r", "l")}
     pelvis_sites = "\n      ".join(legs["r"][1] + legs["l"][1])
     tendons, muscles = _tendons_and_muscles(
@@ -369,7 +373,7 @@ def build_xml(muscles: str = "compliant", contact: str = "hunt_crossley",
   <motor name="lumbar_extension" joint="lumbar_extension" ctrlrange="-{LUMBAR_MAX_TORQUE} {LUMBAR_MAX_TORQUE}"/>
   <motor name="lumbar_bending" joint="lumbar_bending" ctrlrange="-{LUMBAR_MAX_TORQUE} {LUMBAR_MAX_TORQUE}"/>
   <motor name="lumbar_rotation" joint="lumbar_rotation" ctrlrange="-{LUMBAR_MAX_TORQUE} {LUMBAR_MAX_TORQUE}"/>
-{_limit_actuators()}
+{_limit_actuators(knee_limit_deg)}
   </actuator>
   <sensor>
     <contact name="grf_r" geom1="ground" body2="calcn_r" data="force" reduce="netforce"/>
