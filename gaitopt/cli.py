@@ -29,7 +29,13 @@ from gaitopt.commands import (
     cmd_view,
     err,
 )
-from gaitopt.errors import FAULT_EXIT, GaitoptError, MachineFault, is_fault, is_interrupt
+from gaitopt.errors import (
+    FAULT_EXIT,
+    STORAGE_ERRNOS,
+    GaitoptError,
+    MachineFault,
+    is_interrupt,
+)
 
 __all__ = ["main"]
 
@@ -204,7 +210,7 @@ def main(argv: list[str] | None = None) -> int:
         err("gaitopt: " + " ".join(ln.strip() for ln in str(e).splitlines()))  # one line
         return 2
     except (MachineFault, OSError) as e:
-        if debug or not (isinstance(e, MachineFault) or is_fault(e)):
+        if debug or not (isinstance(e, MachineFault) or e.errno in STORAGE_ERRNOS):
             raise
         err(f"gaitopt: {e if isinstance(e, MachineFault) else MachineFault(e)}")
         return FAULT_EXIT

@@ -14,7 +14,7 @@ from pathlib import Path
 
 import numpy as np
 
-from gaitopt.errors import GaitoptError
+from gaitopt.errors import GaitoptError, on_fault
 
 __all__ = ["emit", "err", "cmd_model", "cmd_simulate", "cmd_robustness", "cmd_run", "cmd_bench",
            "cmd_report", "cmd_sweep", "cmd_view", "cmd_convert_checkpoint", "simulation_summary"]
@@ -148,12 +148,13 @@ def cmd_simulate(args: argparse.Namespace) -> int:
                       "objective": float(aggregate(fd.total, obj.draws, obj.aggregate,
                                                    q=obj.quantile)[0])}
     if args.out:
-        out = RunFolder.open_new(Path(args.out))
-        write_channels_csv(out / out.CHANNELS, traj)
-        write_sto(out / out.COORDINATES, traj)
-        out.write_trajectory(traj)
-        out.write_model(problem.model)  # for the report's video
-        out.write_summary(s)
+        with on_fault("", under=args.out):  # "FIX or choose another"
+            out = RunFolder.open_new(Path(args.out))
+            write_channels_csv(out / out.CHANNELS, traj)
+            write_sto(out / out.COORDINATES, traj)
+            out.write_trajectory(traj)
+            out.write_model(problem.model)  # for the report's video
+            out.write_summary(s)
         s["out"] = str(out.path)
     fall = f"fell at {s['fall_time']:.2f} s" if s["fell"] else "did not fall"
     lines = [f"simulated {s['simulated_time']:.2f} s: {fall}; distance {s['distance']:.2f} m, "
@@ -219,7 +220,8 @@ def cmd_robustness(args: argparse.Namespace) -> int:
                      f"{r.duration:g} s (median end {np.median(r.end_time):.2f} s, seed {r.seed})")
     summary = {k: r.summary() for k, r in res.items()}
     if out:
-        _write_robustness(out, args, res, summary)
+        with on_fault("the checks were not saved: {fix}, then run them again", under=out):
+            _write_robustness(out, args, res, summary)
         lines.append(f"wrote {ROBUSTNESS_JSON} and {ROBUSTNESS_PNG} to {out}")
     emit(args, "\n".join(lines), summary)
     return 0
@@ -329,7 +331,10 @@ def cmd_report(args: argparse.Namespace) -> int:
     paths = [Path(p) for p in args.results]
     _check_npz_files(paths)
     out = Path(args.out) if args.out else paths[0] / "report"
-    res = results_method(paths).report(paths, out_dir=out, log=err, video=not args.no_video)
+    with on_fault("the report is not complete: {fix}, then run gaitopt report again",
+                  under=out):
+        res = results_method(paths).report(paths, out_dir=out, log=err,
+                                           video=not args.no_video)
     files = res.get("files", [])
     emit(args, f"report: {len(files)} files in {out}", res)
     return 0

@@ -6,6 +6,7 @@ from __future__ import annotations
 import contextlib
 import difflib
 import errno
+import os
 from collections.abc import Callable, Iterable, Iterator
 
 __all__ = [
@@ -65,9 +66,12 @@ class Interrupted(KeyboardInterrupt):
 # the exit code of a fault of the machine: EX_IOERR of BSD's sysexits.h
 FAULT_EXIT = 74
 # what a full disk, a quota, a read-only or unwritable folder, or an --out that cannot be made
-# raise; any other OSError is a bug and keeps its traceback
+# raise inside a writer's `on_fault` block; any other OSError is a bug and keeps its traceback
 FAULT_ERRNOS = frozenset({errno.ENOSPC, errno.EDQUOT, errno.EROFS, errno.EACCES, errno.EPERM,
                           errno.ENOENT, errno.ENOTDIR, errno.EFBIG})
+# the faults that are the storage's wherever they are raised (the CLI's last resort): a
+# missing or forbidden path outside a writer may be a read, or a bug, and keeps its traceback
+STORAGE_ERRNOS = frozenset({errno.ENOSPC, errno.EDQUOT, errno.EROFS, errno.EFBIG})
 
 
 def is_fault(e: BaseException) -> bool:
@@ -111,16 +115,26 @@ class MachineFault(Exception):
 
 
 @contextlib.contextmanager
-def on_fault(then: Callable[[], str] | str) -> Iterator[None]:
+def on_fault(then: Callable[[], str] | str, under: str | os.PathLike | None = None
+             ) -> Iterator[None]:
     """Turn a fault of the machine (`is_fault`) raised in the block into a `MachineFault`
     saying ``then`` (a string, or a callable asked once the fault happened); a
-    MachineFault from an inner block keeps its own advice."""
+    MachineFault from an inner block keeps its own advice. With ``under``, only a fault on
+    a path in that folder (the writer's output; a missing input is not a fault)."""
     try:
         yield
     except OSError as e:
-        if not is_fault(e):
+        if not is_fault(e) or under is not None and not _inside(e.filename, under):
             raise
         raise MachineFault(e, then() if callable(then) else then) from None
+
+
+def _inside(path: object, folder: str | os.PathLike) -> bool:
+    """path is folder, or in it, or one of the folders above it that a write creates."""
+    if path is None:
+        return False
+    p, f = os.path.abspath(os.fsdecode(path)), os.path.abspath(folder)
+    return os.path.commonpath([p, f]) in (p, f)
 
 
 def is_file(path: object) -> bool:

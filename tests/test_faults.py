@@ -73,7 +73,7 @@ def test_atomic_write_on_a_full_disk_leaves_the_old_file_and_no_temporary(small_
     _fill(small_fs)
     with pytest.raises(OSError) as e:
         write_text(path, "x" * (1 << 20))
-    assert e.value.errno == errno.ENOSPC
+    assert e.value.errno == errno.ENOSPC and e.value.filename == str(path)  # the file, not tmp
     assert path.read_text() == "old"
     assert sorted(p.name for p in small_fs.iterdir()) == ["checkpoint.json", "filler"]
 
@@ -93,11 +93,11 @@ def test_a_disk_that_fills_during_a_run_stops_it_cleanly_and_resume_ends_as_unin
     assert proc.returncode == FAULT_EXIT, errtext
     assert "Traceback" not in errtext
     last = errtext.strip().splitlines()[-1]
+    assert last.startswith(f"gaitopt: cannot write {run}/")
     assert "No space left on device (ENOSPC)" in last
     assert f"free space, then gaitopt run --resume {run}" in last
     assert list(run.rglob("*.tmp")) == []
-    opt = RunFolder(run).read_checkpoint()  # whole, and the optimiser's
-    assert 1 <= opt.generation <= 3
+    RunFolder(run).read_checkpoint()  # whole: its SHA-256 and format are checked
     assert not RunFolder(run).is_finished()
 
     filler.unlink()

@@ -161,9 +161,9 @@ def test_unknown_model_option_is_a_one_line_error():
                        ({"muscles": "rigid", "activation": "hyfydy"},
                         "model.activation: 'hyfydy' needs muscles: compliant"),
                        ({"name": "other.xml", "muscles": "compliant"}, "options apply only to"),
-                       ({"glut_med_strength": 3}, "model.glut_med_strength: 3 is not a number "
-                        "in [0.5, 2]"),
-                       ({"glut_med_strength": "strong"}, "'strong' is not a number")):
+                       ({"glut_med_strength": 3}, "model.glut_med_strength: expected a number "
+                        "in [0.5, 2], got 3"),
+                       ({"knee_limit_deg": "strong"}, "in [0, 10], got 'strong'")):
         with pytest.raises(ModelError, match=re.escape(text)):
             load_model({"name": "h1922", **spec})
 

@@ -5,7 +5,8 @@ scores it (10 s, 2 cycles dropped, 5 averaged; the clinical view of docs/evaluat
     python experiments/gait_region/analyse.py --tables   (the table, from the JSON only)
 
 Writes docs/gait-region.json ({"protocol", "arms", "shipped"}, paths relative to the
-repository) and prints the Markdown table of docs/gait-region.md.
+repository; "shipped" stays null until a gait of the new region is shipped) and prints the
+Markdown table of docs/gait-region.md.
 """
 
 from __future__ import annotations
@@ -39,18 +40,20 @@ FEATURES = ("knee_loading_peak", "knee_loading_peak_timing", "knee_midstance_mea
             "pelvis_obliquity_single_stance", "grf_braking_peak")
 
 
-def arm_record(folder: Path) -> dict:
-    """One finished arm: its verdict, features, GPS, frontal-plane r and budget."""
-    from gaitopt.report.clinical import clinical
-    from gaitopt.report.load import load_run
-    staged = (folder / "stages.json").is_file()  # a continuation: scored on its last stage
-    stages = json.loads((folder / "summary.json").read_text())["stages"] if staged else []
-    run = load_run(folder / stages[-1]["folder"] if staged else folder)
-    s, ev = run.summary, run.evaluation
-    evaluations = (sum(json.loads((folder / st["folder"] / "summary.json").read_text())
-                       ["evaluations"] for st in stages) if staged else s["evaluations"])
-    head = clinical(run).headline()
-    var = ev.variables
+def _stages(folder: Path) -> list[dict]:
+    """A staged arm's stages (summary.json), [] for a single run."""
+    if not (folder / "stages.json").is_file():
+        return []
+    return json.loads((folder / "summary.json").read_text())["stages"]
+
+
+def files_record(folder: Path) -> dict:
+    """What an arm's files say without simulating: its budget, outcome and wall time."""
+    stages = _stages(folder)
+    last = folder / stages[-1]["folder"] if stages else folder  # a continuation's last stage
+    s = json.loads((last / "summary.json").read_text())
+    evaluations = sum(json.loads((folder / st["folder"] / "summary.json").read_text())
+                      ["evaluations"] for st in stages) if stages else s["evaluations"]
     walls = folder / "wall_s.txt"  # arms.sh: one line per try
     wall = sum(int(x) for x in walls.read_text().split()) if walls.is_file() else None
     return {"name": folder.name, "change": CHANGES.get(folder.name, ""),
@@ -58,11 +61,28 @@ def arm_record(folder: Path) -> dict:
             "scenario": f"experiments/gait_region/arm_{folder.name}.yaml",
             "evaluations": evaluations, "stages": [st["folder"] for st in stages],
             "walks_10s": not s["fell"], "end_time": s["end_time"],
-            "objective": s["fitness"], "speed": s["speed"],
+            "objective": s["fitness"], "speed": s["speed"], "wall_s": wall}
+
+
+def _num(x: float | None) -> float | None:
+    return None if x is None or math.isnan(x) else float(x)
+
+
+def arm_record(folder: Path) -> dict:
+    """One finished arm: files_record and its scores (features, GPS, r), None where its walk
+    is too short to score."""
+    from gaitopt.report.clinical import clinical
+    from gaitopt.report.load import load_run
+    stages = _stages(folder)
+    run = load_run(folder / stages[-1]["folder"] if stages else folder)
+    ev, cl = run.evaluation, clinical(run)
+    head = cl.headline() if cl is not None else {"features": {}, "gps_deg": None}
+    r = {k: _num(ev.variables[v].r) if ev.ok else None for k, v in (
+        ("pelvis_obliquity_r", "pelvis_list"), ("hip_adduction_r", "hip_adduction"),
+        ("knee_moment_r", "knee_flexion_moment"))}
+    return {**files_record(folder),
             "features": {k: head["features"].get(k) for k in FEATURES},
-            "gps": head["gps_deg"], "overall_r": ev.overall_r,
-            "pelvis_obliquity_r": var["pelvis_list"].r, "hip_adduction_r": var["hip_adduction"].r,
-            "knee_moment_r": var["knee_flexion_moment"].r, "wall_s": wall}
+            "gps": head["gps_deg"], "overall_r": _num(ev.overall_r) if ev.ok else None, **r}
 
 
 def _f(x: object, nd: int = 3) -> str:

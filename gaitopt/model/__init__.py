@@ -73,7 +73,7 @@ class Model:
         return self.muscle_names.index(name)
 
 
-def _options(source: str | Path | dict) -> tuple[str | Path, dict[str, str]]:
+def _options(source: str | Path | dict) -> tuple[str | Path, dict[str, str | float]]:
     """Split a model spec (a name/path, or {name: h1922, muscles: ..., contact: ...})."""
     if not isinstance(source, dict):
         return source, {}

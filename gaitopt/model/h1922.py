@@ -34,17 +34,17 @@ HC_CONTACT = {"solref": "0.08 0.25", "solimp": "0 0.95 0.02", "solreffriction": 
 # rigid-tendon results pin `{muscles: rigid, contact: mujoco}`.
 OPTIONS = {"muscles": ("compliant", "rigid"), "contact": ("hunt_crossley", "mujoco"),
            "activation": ("opensim", "hyfydy")}
-# Named numeric options: (default, lowest, highest).
+# Named numeric options: (default, lowest, highest). `glut_med_strength` (issue 36's abductor
+# arm) scales glut_med's max isometric force: at 1.5 the abductors' capacity rises from 1.52x
+# to about 2.3x the reference's peak hip abduction moment (shared/spec/gait-region-leads.md
+# section 6); its fibre damping and the Umberger muscle mass follow the force.
+# `knee_limit_deg`: where the knee's extension limit spring begins, in degrees of flexion,
+# H1922's 3 (LIMITS' knee_angle) or the study's text's 5.
 SCALES = {"glut_med_strength": (1.0, 0.5, 2.0), "knee_limit_deg": (3.0, 0.0, 10.0)}
 RIGID = {"name": "h1922", "muscles": "rigid", "contact": "mujoco"}  # the first model
 # Compliant muscle (gaitopt/model/muscle.py): activation time constants and minimum excitation
 # (option `activation`): OpenSim's first-order time constants 10/40 ms, as the rigid
 # muscle, or Hyfydy's activation_rate 100 / deactivation_rate 25 per s (facts section 3)
-# Option `glut_med_strength` (issue 36's abductor arm) scales glut_med's max isometric force;
-# at 1.5 the abductors' capacity rises from 1.52x to about 2.3x the reference's peak hip
-# abduction moment (shared/spec/gait-region-leads.md section 6). Its fibre damping and the
-# Umberger muscle mass follow the force. Option `knee_limit_deg`: the knee's extension limit
-# spring starts this far from straight, H1922's 3 deg (LIMITS) or the study's text's 5 deg.
 ACTIVATION = {"opensim": (0.01, 0.04), "hyfydy": (100.0, 25.0)}
 MIN_EXCITATION = 0.01
 
@@ -249,7 +249,7 @@ def _tendons_and_muscles(compliant: bool = False, activation: str = "opensim",
     return "\n".join(tendons), "\n".join(muscles)
 
 
-def _limit_actuators(knee_limit_deg: float = 3.0) -> str:
+def _limit_actuators(knee_limit_deg: float) -> str:
     out = []
     for base, (lo, hi, k) in LIMITS.items():
         if base == "knee_angle":
@@ -274,14 +274,16 @@ def _contact_pairs() -> str:
         for s in ("r", "l") for g in SPHERES)
 
 
-def check_options(options: dict[str, str], where: str = "model") -> dict[str, str]:
+def check_options(options: dict[str, str | float], where: str = "model"
+                  ) -> dict[str, str | float]:
     """Fill in defaults; an unknown option or value raises ValueError naming the choices."""
     out: dict = {k: v[0] for k, v in (OPTIONS | SCALES).items()}
     for k, v in options.items():
         if k in SCALES:
             lo, hi = SCALES[k][1:]
             if isinstance(v, bool) or not isinstance(v, int | float) or not lo <= v <= hi:
-                raise ValueError(f"{where}.{k}: {v!r} is not a number in [{lo:g}, {hi:g}]")
+                raise ValueError(f"{where}.{k}: expected a number in [{lo:g}, {hi:g}], "
+                                 f"got {v!r}")
             out[k] = float(v)
             continue
         if k not in OPTIONS:
@@ -299,7 +301,7 @@ def check_options(options: dict[str, str], where: str = "model") -> dict[str, st
 def build_xml(muscles: str = "compliant", contact: str = "hunt_crossley",
               activation: str = "opensim", glut_med_strength: float = 1.0,
               knee_limit_deg: float = 3.0) -> str:
-    """The MJCF text of the H1922-like model with the named options (OPTIONS)."""
+    """The MJCF text of the H1922-like model with the named options (OPTIONS, SCALES)."""
     check_options({"muscles": muscles, "contact": contact, "activation": activation,
                    "glut_med_strength": glut_med_strength, "knee_limit_deg": knee_limit_deg})
     legs = {s: _leg(s, "      ") for s in ("r", "l")}

@@ -37,8 +37,10 @@ def _atomic(path: Path, write: Callable[[Path], None]) -> None:
     try:
         write(tmp)
         _fsync_replace(tmp, path)
-    except BaseException:
+    except BaseException as e:
         tmp.unlink(missing_ok=True)
+        if isinstance(e, OSError) and e.filename is None:  # a write's ENOSPC names no file
+            e.filename = str(path)
         raise
 
 

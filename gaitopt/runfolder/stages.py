@@ -55,17 +55,18 @@ def run_stages(scenario, *, overrides: list[str], out_dir: Path,  # noqa: ANN001
                log: Callable[[str], None] = print) -> dict:
     """Run a staged scenario into the new folder ``out_dir``; returns the final summary."""
     _stage_scenarios(scenario.mapping, scenario.path, scenario.stages)  # fail before running
-    rf = RunFolder.open_new(out_dir)
-    with on_fault(lambda: _after_fault(out_dir)), rf.lock():
-        rf.write_header(scenario.mapping, overrides, source=scenario.path)
-        _write_record(out_dir, scenario.mapping["stages"], scenario.stages)
-        return _continue(out_dir, scenario.mapping, scenario.path, scenario.stages, log)
+    with on_fault(lambda: _after_fault(out_dir)):
+        rf = RunFolder.open_new(out_dir)
+        with rf.lock():
+            rf.write_header(scenario.mapping, overrides, source=scenario.path)
+            _write_record(out_dir, scenario.mapping["stages"], scenario.stages)
+            return _continue(out_dir, scenario.mapping, scenario.path, scenario.stages, log)
 
 
 def _after_fault(folder: Path) -> str:
     """What to do once a fault of the machine (a full disk ...) stopped a staged run."""
     if (folder / STAGES_FILE).is_file():
-        return (f"finished stages and the last checkpoint are kept: {{fix}}, then gaitopt "
+        return (f"finished stages and checkpoints are kept: {{fix}}, then gaitopt "
                 f"run --resume {folder}")
     return f"nothing to resume in {folder}: {{fix}}, then start the run again"
 
