@@ -221,3 +221,21 @@ def test_budget_scaling_json_is_the_arms_record(tmp_path):
     for k in ("objective", "racing_replay_on", "racing_replay",
               "first_seeds_identical_to_plain_s16", "shipped"):
         assert ours[k] == doc[k], k
+
+
+def test_gait_region_table_is_analyse_py_s():
+    tables = _tables(_script("experiments/gait_region/analyse.py").markdown(
+        json.loads((ROOT / "docs" / "gait-region.json").read_text())))
+    doc = (ROOT / "docs" / "gait-region.md").read_text()
+    assert len(tables) == 1 and [t for t in tables if t not in doc] == []
+
+
+def test_gait_region_json_is_the_arms_record():
+    """Its arms are the committed folders under results/gait_region, and what their files
+    say (budget, outcome, wall time) is what the JSON holds; the scores need a simulation."""
+    mod = _script("experiments/gait_region/analyse.py")
+    doc = json.loads((ROOT / "docs" / "gait-region.json").read_text())
+    folders = [RESULTS / "gait_region" / n for n in mod.CHANGES]
+    ours = [mod.files_record(f) for f in folders if (f / "summary.json").is_file()]
+    assert ours and [{k: a[k] for k in ours[0]} for a in doc["arms"]] == ours
+    assert all((ROOT / a["scenario"]).is_file() for a in doc["arms"])
