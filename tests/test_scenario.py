@@ -161,4 +161,5 @@ def test_every_shipped_scenario_and_sweep_config_loads():
                       "h1922_robust_reseed": 2, "h1922_robust_steady": 2,
                       "h1922_gait_knee": 2, "h1922_gait_track_terms": 1,
                       "arm_baseline": 0, "arm_knee_gate": 0, "arm_foot_placement": 0,
-                      "arm_knee_gate_placement": 0, "assist_curriculum": 4}
+                      "arm_knee_gate_placement": 0, "assist_curriculum": 4, "arm_abductors": 5,
+                      "arm_knee_limit": 2}

@@ -36,8 +36,8 @@ OPTIONS = {"muscles": ("compliant", "rigid"), "contact": ("hunt_crossley", "mujo
            "activation": ("opensim", "hyfydy")}
 # Named numeric options: (default, lowest, highest). `glut_med_strength` (issue 36's abductor
 # arm) scales glut_med's max isometric force: at 1.5 the abductors' capacity rises from 1.52x
-# to about 2.3x the reference's peak hip abduction moment (shared/spec/gait-region-leads.md
-# section 6); its fibre damping and the Umberger muscle mass follow the force.
+# to about 2.3x the reference's peak hip abduction moment (issue 36, measured on this model);
+# its fibre damping and the Umberger muscle mass follow the force.
 # `knee_limit_deg`: where the knee's extension limit spring begins, in degrees of flexion,
 # H1922's 3 (LIMITS' knee_angle) or the study's text's 5.
 SCALES = {"glut_med_strength": (1.0, 0.5, 2.0), "knee_limit_deg": (3.0, 0.0, 10.0)}

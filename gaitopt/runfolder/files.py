@@ -39,8 +39,8 @@ def _atomic(path: Path, write: Callable[[Path], None]) -> None:
         _fsync_replace(tmp, path)
     except BaseException as e:
         tmp.unlink(missing_ok=True)
-        if isinstance(e, OSError) and e.filename is None:  # a write's ENOSPC names no file
-            e.filename = str(path)
+        if isinstance(e, OSError) and e.errno is not None and e.filename is None:
+            e.filename = str(path)  # a write's ENOSPC names no file
         raise
 
 
