@@ -64,25 +64,22 @@ def files_record(folder: Path) -> dict:
             "objective": s["fitness"], "speed": s["speed"], "wall_s": wall}
 
 
-def _num(x: float | None) -> float | None:
-    return None if x is None or math.isnan(x) else float(x)
-
-
 def arm_record(folder: Path) -> dict:
     """One finished arm: files_record and its scores (features, GPS, r), None where its walk
     is too short to score."""
+    from gaitopt.evaluation.scoring import json_number
     from gaitopt.report.clinical import clinical
     from gaitopt.report.load import load_run
     stages = _stages(folder)
     run = load_run(folder / stages[-1]["folder"] if stages else folder)
     ev, cl = run.evaluation, clinical(run)
     head = cl.headline() if cl is not None else {"features": {}, "gps_deg": None}
-    r = {k: _num(ev.variables[v].r) if ev.ok else None for k, v in (
+    r = {k: json_number(ev.variables[v].r) if ev.ok else None for k, v in (
         ("pelvis_obliquity_r", "pelvis_list"), ("hip_adduction_r", "hip_adduction"),
         ("knee_moment_r", "knee_flexion_moment"))}
     return {**files_record(folder),
             "features": {k: head["features"].get(k) for k in FEATURES},
-            "gps": head["gps_deg"], "overall_r": _num(ev.overall_r) if ev.ok else None, **r}
+            "gps": head["gps_deg"], "overall_r": json_number(ev.overall_r) if ev.ok else None, **r}
 
 
 def _f(x: object, nd: int = 3) -> str:

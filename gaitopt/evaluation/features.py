@@ -18,7 +18,7 @@ from typing import Any
 import numpy as np
 
 from gaitopt.evaluation.cycles import normalise_cycles
-from gaitopt.evaluation.scoring import Evaluation
+from gaitopt.evaluation.scoring import Evaluation, json_number
 
 __all__ = ["STEP_WIDTH_REFERENCE", "Feature", "gait_features", "peak", "peak_feature",
            "reference_single_stance", "single_stance", "window_mean"]
@@ -48,10 +48,10 @@ class Feature:
         return (self.value - self.reference) / self.reference_sd
 
     def to_dict(self) -> dict[str, Any]:
-        num = lambda x: float(x) if math.isfinite(x) else None  # noqa: E731
-        return {"label": self.label, "unit": self.unit, "value": num(self.value),
-                "reference": num(self.reference), "reference_sd": num(self.reference_sd),
-                "deviation_sd": num(self.deviation_sd), "source": self.source,
+        return {"label": self.label, "unit": self.unit, "value": json_number(self.value),
+                "reference": json_number(self.reference),
+                "reference_sd": json_number(self.reference_sd),
+                "deviation_sd": json_number(self.deviation_sd), "source": self.source,
                 "note": self.note}
 
 

@@ -26,6 +26,7 @@ import mujoco
 import numpy as np
 
 from gaitopt.evaluation.cycles import normalise_cycles
+from gaitopt.evaluation.scoring import json_number
 from gaitopt.model import Model
 from gaitopt.simulation.trajectory import Trajectory
 
@@ -125,16 +126,16 @@ class KneeMoments:
         return {n: float(c.mean()) for n, c in self.curves.items()}
 
     def to_dict(self, *, curves: bool = True) -> dict[str, Any]:
-        num = lambda x: float(x) if math.isfinite(x) else None  # noqa: E731
         out: dict[str, Any] = {
             "side": self.side, "window_percent": [0, self.upto], "unit": "Nm/kg",
             "sign": "internal moment, flexion positive; a load part is the internal moment "
-                    "that load demands", "mean": {n: num(v) for n, v in self.means().items()},
+                    "that load demands",
+            "mean": {n: json_number(v) for n, v in self.means().items()},
             "sources": source_names(self.curves), "loads": list(LOADS),
-            "residual_sources": num(self.residual_sources),
-            "residual_loads": num(self.residual_loads)}
+            "residual_sources": json_number(self.residual_sources),
+            "residual_loads": json_number(self.residual_loads)}
         if curves:
-            out["curves"] = {n: [num(x) for x in c] for n, c in self.curves.items()}
+            out["curves"] = {n: [json_number(x) for x in c] for n, c in self.curves.items()}
         return out
 
 

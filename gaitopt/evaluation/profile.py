@@ -19,19 +19,19 @@ from typing import Any
 import numpy as np
 
 from gaitopt.evaluation.config import EvaluationConfig
-from gaitopt.evaluation.cycles import heel_strikes, normalise_cycles
+from gaitopt.evaluation.cycles import normalise_cycles
 from gaitopt.evaluation.reference import ReferenceCurve
+from gaitopt.evaluation.scoring import foot_strikes, json_number
 from gaitopt.evaluation.variables import VARIABLES, extract_variables
 from gaitopt.simulation.trajectory import Trajectory
 
-__all__ = ["JOINTS", "PELVIS", "GaitProfile", "foot_strikes", "gait_profile", "gps", "gvs",
+__all__ = ["JOINTS", "PELVIS", "GaitProfile", "gait_profile", "gps", "gvs",
            "reference_gvs"]
 
 PELVIS = ("pelvis_tilt", "pelvis_list", "pelvis_rotation")
 """Counted once, from the first reference leg's cycles (Baker: 15 GVSs, pelvis once)."""
 JOINTS = ("hip_flexion", "hip_adduction", "hip_rotation", "knee_flexion", "ankle_dorsiflexion")
 """Counted per leg: the report's five scored kinematic variables."""
-_FOOT = {"right": 0, "left": 1}
 
 
 def gvs(sim: np.ndarray, ref_mean: np.ndarray) -> np.ndarray:
@@ -79,11 +79,10 @@ class GaitProfile:
     notes: tuple[str, ...]
 
     def to_dict(self) -> dict[str, Any]:
-        num = lambda x: float(x) if math.isfinite(x) else None  # noqa: E731
-        return {"gps_deg": num(self.gps), "gps_reference_deg": num(self.gps_band),
-                "gps_leg_deg": {s: num(v) for s, v in self.gps_leg.items()},
-                "gvs_deg": {k: num(v) for k, v in self.gvs.items()},
-                "gvs_reference_deg": {k: num(v) for k, v in self.band.items()},
+        return {"gps_deg": json_number(self.gps), "gps_reference_deg": json_number(self.gps_band),
+                "gps_leg_deg": {s: json_number(v) for s, v in self.gps_leg.items()},
+                "gvs_deg": {k: json_number(v) for k, v in self.gvs.items()},
+                "gvs_reference_deg": {k: json_number(v) for k, v in self.band.items()},
                 "legs": list(self.legs), "variables": {"pelvis (once)": list(PELVIS),
                                                         "per leg": list(JOINTS)},
                 "definition": "GVS = RMS over 101 points of (model - reference mean); GPS = RMS "
@@ -91,17 +90,9 @@ class GaitProfile:
                 "notes": list(self.notes)}
 
 
-def foot_strikes(traj: Trajectory, side: str, config: EvaluationConfig) -> np.ndarray:
-    """Heel-strike times of one foot of world 0 [s], by the evaluation's rules."""
-    fz = traj.grf[:, :, _FOOT[side], 2] / traj.body_weight
-    return heel_strikes(fz, traj.time, threshold=config.threshold_bw,
-                        min_cycle=config.min_cycle_s, min_swing=config.min_swing_s,
-                        alive=traj.alive)[0]
-
-
 def _leg_means(traj: Trajectory, side: str, config: EvaluationConfig) -> np.ndarray | None:
     """(101 x V) cycle average of one leg, or None with too few complete cycles."""
-    strikes = foot_strikes(traj, side, config)
+    strikes = foot_strikes(traj, side, config)[0]  # world 0
     if len(strikes) - 1 < config.needed_cycles:
         return None
     used = strikes[config.skip_cycles:config.needed_cycles + 1]

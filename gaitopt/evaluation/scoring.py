@@ -44,6 +44,8 @@ __all__ = [
     "VariableResult",
     "evaluate",
     "exptrack_cost",
+    "foot_strikes",
+    "json_number",
     "references",
 ]
 
@@ -123,24 +125,26 @@ class Evaluation:
         cfg = self.config
         out: dict[str, Any] = {
             "ok": self.ok, "message": self.message, "legs": list(self.legs),
-            "speed_m_s": _num(self.speed),
+            "speed_m_s": json_number(self.speed),
             "cycles": {"complete": dict(self.complete_cycles), "skipped": cfg.skip_cycles,
                        "averaged": cfg.average_cycles, "threshold_bw": cfg.threshold_bw,
                        "min_cycle_s": cfg.min_cycle_s,
                        "heel_strikes_s": {s: list(t) for s, t in self.heel_strikes.items()}},
-            "overall": {"r": _num(self.overall_r), "rmse_sd": _num(self.overall_rmse_sd),
+            "overall": {"r": json_number(self.overall_r),
+                        "rmse_sd": json_number(self.overall_rmse_sd),
                         "categories": list(cfg.scored_categories)},
-            "categories": {c: {"r": _num(self.category_r.get(c, math.nan)),
-                               "rmse_sd": _num(self.category_rmse_sd.get(c, math.nan)),
+            "categories": {c: {"r": json_number(self.category_r.get(c, math.nan)),
+                               "rmse_sd": json_number(self.category_rmse_sd.get(c, math.nan)),
                                "scored": c in cfg.scored_categories, "unit": UNITS[c]}
                            for c in CATEGORIES},
             "variables": {}, "missing": dict(self.missing), "config": cfg.to_mapping(),
-            "emg": {"mean_r": _num(self.emg_mean_r),
-                    "mean_onoff_agreement": _num(self.emg_mean_onoff_agreement), "muscles": {}},
+            "emg": {"mean_r": json_number(self.emg_mean_r),
+                    "mean_onoff_agreement": json_number(self.emg_mean_onoff_agreement),
+                    "muscles": {}},
         }
         for v, res in self.variables.items():
             d = {"category": res.category, "unit": res.unit, "scored": res.scored,
-                 "r": _num(res.r), "rmse_sd": _num(res.rmse_sd), "source": res.source,
+                 "r": json_number(res.r), "rmse_sd": json_number(res.rmse_sd), "source": res.source,
                  "sd_source": res.sd_source}
             if curves:
                 d["curves"] = {k: _list(getattr(res, k))
@@ -148,19 +152,24 @@ class Evaluation:
             out["variables"][v] = d
         for m, e in self.emg.items():
             d = {"kind": e.kind, "reference": list(e.reference), "source": e.source,
-                 "r": _num(e.r), "onoff_agreement": _num(e.onoff_agreement)}
+                 "r": json_number(e.r), "onoff_agreement": json_number(e.onoff_agreement)}
             if curves:
                 d["curves"] = {k: _list(getattr(e, k)) for k in ("sim", "sim_sd", "exp", "exp_sd")}
             out["emg"]["muscles"][m] = d
         return out
 
 
-def _num(x: float) -> float | None:
+def json_number(x: float | None) -> float | None:
+    """x as a JSON number: NaN, inf and None are null.
+
+    >>> json_number(float("nan")), json_number(2)
+    (None, 2.0)
+    """
     return float(x) if x is not None and math.isfinite(x) else None
 
 
 def _list(a: np.ndarray | None) -> list[float | None] | None:
-    return None if a is None else [_num(float(x)) for x in a]
+    return None if a is None else [json_number(float(x)) for x in a]
 
 
 @functools.lru_cache(maxsize=16)
@@ -179,7 +188,8 @@ def _emg_references(config: EvaluationConfig) -> dict[str, ReferenceCurve]:
     return reference_set(env, sources=srcs, reference_csv=config.reference_csv)
 
 
-def _strikes(traj: Trajectory, side: str, config: EvaluationConfig) -> list[np.ndarray]:
+def foot_strikes(traj: Trajectory, side: str, config: EvaluationConfig) -> list[np.ndarray]:
+    """Heel-strike times [s] of one foot, per world, by the evaluation's rules."""
     fz = traj.grf[:, :, _FOOT[side], 2] / traj.body_weight
     return heel_strikes(fz, traj.time, threshold=config.threshold_bw,
                         min_cycle=config.min_cycle_s, min_swing=config.min_swing_s,
@@ -216,7 +226,7 @@ def evaluate(traj: Trajectory, *, config: EvaluationConfig, world: int | None = 
                          "pass world=k")
     tk = traj if world is None else traj.world(world)
     sides = config.side_list
-    strikes = {s: _strikes(tk, s, config)[0] for s in sides}
+    strikes = {s: foot_strikes(tk, s, config)[0] for s in sides}
     complete = {s: max(len(t) - 1, 0) for s, t in strikes.items()}
     short = [s for s in sides if complete[s] < config.needed_cycles]
     base = {"legs": sides, "complete_cycles": complete, "config": config,
@@ -338,7 +348,7 @@ def exptrack_cost(traj: Trajectory, *, config: EvaluationConfig) -> np.ndarray:
     cat = np.array([CATEGORY_OF[VARIABLES[i]] for i in idx])
     groups = [cat == c for c in np.unique(cat)]  # the r term's categories, as masks
     sides = config.side_list
-    strikes = {s: _strikes(traj, s, config) for s in sides}
+    strikes = {s: foot_strikes(traj, s, config) for s in sides}
     values = {s: extract_variables(traj, side=s)[:, :, idx] for s in sides}
     cost = np.empty(traj.nworld)
     for k in range(traj.nworld):

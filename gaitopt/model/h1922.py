@@ -34,13 +34,6 @@ HC_CONTACT = {"solref": "0.08 0.25", "solimp": "0 0.95 0.02", "solreffriction": 
 # rigid-tendon results pin `{muscles: rigid, contact: mujoco}`.
 OPTIONS = {"muscles": ("compliant", "rigid"), "contact": ("hunt_crossley", "mujoco"),
            "activation": ("opensim", "hyfydy")}
-# Named numeric options: (default, lowest, highest). `glut_med_strength` (issue 36's abductor
-# arm) scales glut_med's max isometric force: at 1.5 the abductors' capacity rises from 1.52x
-# to about 2.3x the reference's peak hip abduction moment (issue 36, measured on this model);
-# its fibre damping and the Umberger muscle mass follow the force.
-# `knee_limit_deg`: where the knee's extension limit spring begins, in degrees of flexion,
-# H1922's 3 (LIMITS' knee_angle) or the study's text's 5.
-SCALES = {"glut_med_strength": (1.0, 0.5, 2.0), "knee_limit_deg": (3.0, 0.0, 10.0)}
 RIGID = {"name": "h1922", "muscles": "rigid", "contact": "mujoco"}  # the first model
 # Compliant muscle (gaitopt/model/muscle.py): activation time constants and minimum excitation
 # (option `activation`): OpenSim's first-order time constants 10/40 ms, as the rigid
@@ -75,6 +68,14 @@ LIMITS = {
     "lumbar_bending": (-10.0, 10.0, 500.0),
     "lumbar_rotation": (-10.0, 10.0, 500.0),
 }
+# Named numeric options: (default, lowest, highest). `glut_med_strength` (issue 36's abductor
+# arm) scales glut_med's max isometric force: at 1.5 the abductors' capacity rises from 1.52x
+# to about 2.3x the reference's peak hip abduction moment (issue 36, measured on this model);
+# its fibre damping and the Umberger muscle mass follow the force.
+# `knee_limit_deg`: where the knee's extension limit spring begins, in degrees of flexion,
+# H1922's 3 (LIMITS' knee_angle, its default) or the study's text's 5.
+SCALES = {"glut_med_strength": (1.0, 0.5, 2.0),
+          "knee_limit_deg": (-LIMITS["knee_angle"][1], 0.0, 10.0)}
 LUMBAR_MAX_TORQUE = 1000.0  # Nm
 LUMBAR_DAMPING = 20.0  # Nm s/rad
 # The lumbar DOFs, each driven by a motor of the same name (the trunk reflexes' targets).
@@ -252,7 +253,7 @@ def _tendons_and_muscles(compliant: bool = False, activation: str = "opensim",
 def _limit_actuators(knee_limit_deg: float) -> str:
     out = []
     for base, (lo, hi, k) in LIMITS.items():
-        if base == "knee_angle":
+        if base == "knee_angle":  # the option's, LIMITS' by default
             hi = -knee_limit_deg
         if lo == hi:
             continue  # a spring about zero: the joint's own stiffness
@@ -300,7 +301,7 @@ def check_options(options: dict[str, str | float], where: str = "model"
 
 def build_xml(muscles: str = "compliant", contact: str = "hunt_crossley",
               activation: str = "opensim", glut_med_strength: float = 1.0,
-              knee_limit_deg: float = 3.0) -> str:
+              knee_limit_deg: float = -LIMITS["knee_angle"][1]) -> str:
     """The MJCF text of the H1922-like model with the named options (OPTIONS, SCALES)."""
     check_options({"muscles": muscles, "contact": contact, "activation": activation,
                    "glut_med_strength": glut_med_strength, "knee_limit_deg": knee_limit_deg})

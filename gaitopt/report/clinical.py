@@ -17,7 +17,8 @@ from gaitopt.errors import GaitoptError
 from gaitopt.evaluation import references
 from gaitopt.evaluation.features import Feature, gait_features
 from gaitopt.evaluation.knee import LOADS, KneeMoments, knee_moments, source_names, step_width
-from gaitopt.evaluation.profile import JOINTS, PELVIS, GaitProfile, foot_strikes, gait_profile
+from gaitopt.evaluation.profile import JOINTS, PELVIS, GaitProfile, gait_profile
+from gaitopt.evaluation.scoring import foot_strikes
 from gaitopt.report.load import RunResult
 from gaitopt.report.tables import fmt_cell
 
@@ -81,7 +82,7 @@ def clinical(run: RunResult) -> Clinical | None:
     width = math.nan
     knee = None
     if model is not None:
-        strikes = {s: foot_strikes(tr, s, cfg) for s in ("right", "left")}
+        strikes = {s: foot_strikes(tr, s, cfg)[0] for s in ("right", "left")}
         width = step_width(model, tr, strikes, (float(used[0]), float(used[-1])))
         knee = knee_moments(model, tr, used, side=side)
     feats = gait_features(ev, tr, step_width=width, step_width_note="" if model else why)
