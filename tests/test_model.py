@@ -157,8 +157,8 @@ def test_unknown_model_option_is_a_one_line_error():
     assert r.returncode == 2 and r.stderr.count("\n") == 1
     assert "model.muscles: unknown value 'elastic' (valid: compliant, rigid)" in r.stderr
     for spec, text in (({"tendons": "compliant"}, "model.tendons: unknown model option (valid: "
-                        "muscles, contact, activation, toes, glut_med_strength, knee_limit_deg, "
-                        "mtp_stiffness)"),
+                        "muscles, contact, activation, toes, off_axis, glut_med_strength, "
+                        "knee_limit_deg, mtp_stiffness, off_axis_stiffness)"),
                        ({"muscles": "rigid", "activation": "hyfydy"},
                         "model.activation: 'hyfydy' needs muscles: compliant"),
                        ({"name": "other.xml", "muscles": "compliant"}, "options apply only to"),
@@ -166,7 +166,12 @@ def test_unknown_model_option_is_a_one_line_error():
                         "in [0.5, 2], got 3"),
                        ({"knee_limit_deg": "strong"}, "in [0, 10], got 'strong'"),
                        ({"mtp_stiffness": 100}, "model.mtp_stiffness: needs toes: mtp"),
-                       ({"toes": "mtp", "mtp_stiffness": 500}, "in [1, 300], got 500")):
+                       ({"toes": "mtp", "mtp_stiffness": 500}, "in [1, 300], got 500"),
+                       ({"off_axis_stiffness": 1000}, "model.off_axis_stiffness: needs off_axis: "
+                        "springs"),
+                       ({"off_axis": "springs", "off_axis_stiffness": 5000},
+                        "in [50, 2000], got 5000"),
+                       ({"off_axis": "rigid"}, "unknown value 'rigid' (valid: none, springs)")):
         with pytest.raises(ModelError, match=re.escape(text)):
             load_model({"name": "h1922", **spec})
 
@@ -257,3 +262,54 @@ def test_ground_reaction_on_the_toes_counts_as_the_foot_s():
     assert f[0] > 0.0  # (body2="calcn_r" would read 0: the tip is on the toes' body)
     assert d.sensordata[toes.sensor["grf_r"]][2] == pytest.approx(f[0], rel=1e-9)
     assert np.all(d.sensordata[toes.sensor["grf_l"]] == 0.0)
+
+
+OFF_AXES = ("knee_rx", "knee_ry", "ankle_rx", "ankle_ry")
+
+
+def test_off_axis_springs_add_the_knee_and_ankle_off_axes():
+    base, off = load_model(), load_model({"name": "h1922", "off_axis": "springs"})
+    assert off.options == {"off_axis": "springs"} and off.mj.nv == base.mj.nv + 8
+    def knee(s: str) -> tuple[str, str]:
+        return f"knee_rx_{s}", f"knee_ry_{s}"
+
+    def ankle(s: str) -> tuple[str, str]:
+        return f"ankle_rx_{s}", f"ankle_ry_{s}"
+    # each leg: hip x 3, knee_angle, knee_rx, knee_ry, ankle_angle, ankle_rx, ankle_ry
+    assert off.dof_names == (*base.dof_names[:10], *knee("r"), base.dof_names[10], *ankle("r"),
+                             *base.dof_names[11:15], *knee("l"), base.dof_names[15],
+                             *ankle("l"), *base.dof_names[16:])
+    assert off.body_mass == pytest.approx(base.body_mass, rel=1e-12)
+    np.testing.assert_array_equal(off.fmax, base.fmax)
+
+
+def _off_pose(model, **q: float) -> mujoco.MjData:
+    d = mujoco.MjData(model.mj)
+    for k, v in q.items():
+        d.qpos[model.dof(k)] = v
+    mujoco.mj_forward(model.mj, d)
+    return d
+
+
+def test_off_axis_springs_resist_with_the_hip_s_signs():
+    """500 Nm/rad about 0 on each off axis (Hyfydy's joint_limit_stiffness), positive as the
+    hip's adduction and internal rotation on both sides: knee rx (varus) carries the ankle
+    medially, ry turns the toes in, ankle rx (inversion) lowers the lateral toe sphere."""
+    off = load_model({"name": "h1922", "off_axis": "springs"})
+    for s, medial in (("r", 1.0), ("l", -1.0)):  # MuJoCo's y points left
+        rest = _off_pose(off)
+        calcn = mujoco.mj_name2id(off.mj, mujoco.mjtObj.mjOBJ_BODY, f"calcn_{s}")
+        toe_med, toe_lat = (mujoco.mj_name2id(off.mj, mujoco.mjtObj.mjOBJ_GEOM, f"{g}_{s}")
+                            for g in ("toe_med", "toe_lat"))
+        for j in OFF_AXES:
+            d = _off_pose(off, **{f"{j}_{s}": 0.1})
+            assert d.qfrc_passive[off.dof(f"{j}_{s}")] == pytest.approx(-50.0, rel=1e-12)
+            moved = d.geom_xpos[toe_med] - rest.geom_xpos[toe_med]
+            assert medial * moved[1] > 0.003  # the toes move medially
+        d = _off_pose(off, **{f"knee_rx_{s}": 0.1})  # the ankle 0.43 m below: 0.43 sin 0.1
+        assert medial * (d.xpos[calcn] - rest.xpos[calcn])[1] == pytest.approx(0.0429, abs=5e-4)
+        d = _off_pose(off, **{f"ankle_rx_{s}": 0.1})
+        assert d.geom_xpos[toe_lat, 2] < rest.geom_xpos[toe_lat, 2] - 0.004
+    stiff = load_model({"name": "h1922", "off_axis": "springs", "off_axis_stiffness": 2000})
+    assert _off_pose(stiff, knee_ry_r=0.1).qfrc_passive[stiff.dof("knee_ry_r")] == \
+        pytest.approx(-200.0, rel=1e-12)

@@ -164,4 +164,6 @@ def test_every_shipped_scenario_and_sweep_config_loads():
                       "arm_knee_gate_placement": 0, "assist_curriculum": 4, "arm_abductors": 5,
                       "arm_knee_limit": 2, "arm_exptrack_start": 0, "arm_exptrack_wide": 0,
                       "arm_toes": 0, "arm_foot_placement_wide": 0, "arm_exptrack_anneal": 2,
-                      "arm_exptrack_long": 0}
+                      "arm_exptrack_long": 0, "arm_off_axis": 5,
+                      "arm_pelvis_anneal": 2, "arm_placement_sigma": 0, "arm_placement_pelvis": 2,
+                      "arm_placement_track": 2}

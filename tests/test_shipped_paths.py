@@ -227,7 +227,32 @@ def test_gait_region_table_is_analyse_py_s():
     tables = _tables(_script("experiments/gait_region/analyse.py").markdown(
         json.loads((ROOT / "docs" / "gait-region.json").read_text())))
     doc = (ROOT / "docs" / "gait-region.md").read_text()
-    assert len(tables) == 4 and [t for t in tables if t not in doc] == []
+    assert len(tables) == 5 and [t for t in tables if t not in doc] == []
+
+
+def test_gait_region_sensitivity_is_the_arms_neighbourhood():
+    """Each arm's record counts 2 steps per parameter of its scenario, and its earliest
+    recorded fall is what that one step does to the committed best.par (one 10 s walk)."""
+    from gaitopt.problem import build_problem
+    from gaitopt.problem.scenario import load_scenario
+    mod = _script("experiments/gait_region/sensitivity.py")
+    doc = json.loads((ROOT / "docs" / "gait-region.json").read_text())
+    recs = {r["arm"]: r for r in doc["sensitivity"]}
+    assert list(recs) == list(_script("experiments/gait_region/analyse.py").SENSITIVITY_ARMS)
+    def problem(arm: str):
+        folder = mod.last_stage(arm)
+        return build_problem(load_scenario(folder / "scenario.yaml"),
+                             init_file=str(folder / "best.par"))
+    for arm, r in recs.items():
+        p = problem(arm)
+        assert r["steps"] == 2 * len(p.params.names) and 0 < r["sideways"] <= r["falls"]
+    r, p = recs["baseline"], problem("baseline")
+    e = r["earliest"][0]
+    theta = p.params.mean.copy()
+    i = p.params.names.index(e["param"])
+    theta[i] += (1.0 if e["step"] == "+" else -1.0) * r["h"] * p.params.std[i]
+    fit = p.fitness(p.simulate(theta[None]))
+    assert bool(fit.fell[0]) and float(fit.end_time[0]) == e["end_time"]
 
 
 def test_gait_region_muscle_cost_is_the_arms_cot():

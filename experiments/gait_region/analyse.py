@@ -4,9 +4,10 @@ scores it (10 s, 2 cycles dropped, 5 averaged; the clinical view of docs/evaluat
     python experiments/gait_region/analyse.py            (from the repository root)
     python experiments/gait_region/analyse.py --tables   (the tables, from the JSON only)
 
-Writes docs/gait-region.json ({"protocol", "arms", "paths", "muscle_cost", "shipped"},
-paths relative to the repository; "paths": path.py's lines between two arms; "muscle_cost":
-three arms' CoT by muscle; "shipped" stays null until a gait of the new region is shipped)
+Writes docs/gait-region.json ({"protocol", "arms", "paths", "muscle_cost", "sensitivity",
+"shipped"}, paths relative to the repository; "paths": path.py's lines between two arms;
+"muscle_cost": three arms' CoT by muscle; "sensitivity": sensitivity.py's one-parameter
+steps around four arms; "shipped" stays null until a gait of the new region is shipped)
 and prints the Markdown tables of docs/gait-region.md.
 """
 
@@ -19,7 +20,7 @@ from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[2]
 sys.path.insert(0, str(ROOT))
-sys.path.insert(0, str(Path(__file__).resolve().parent))  # path.py beside it
+sys.path.insert(0, str(Path(__file__).resolve().parent))  # path.py, sensitivity.py beside it
 
 ARMS = ROOT / "results" / "gait_region"
 JSON = ROOT / "docs" / "gait-region.json"
@@ -47,7 +48,17 @@ CHANGES = {"baseline": "nothing (the common protocol)",
            "foot_placement_wide": "foot placement with a 15x wider prior spread on its gains",
            "exptrack_anneal": "the ExpTrack start, then ExpTrack 4 (50 generations) annealed "
                               "to the optimum alone (50)",
-           "exptrack_long": "the ExpTrack start at 8x the budget: 4 seeds x 200 generations"}
+           "exptrack_long": "the ExpTrack start at 8x the budget: 4 seeds x 200 generations",
+           "off_axis": "Hyfydy's off-axis springs at the knee and ankle (model option off_axis: "
+                       "springs), reached from 2000 Nm/rad down to 500 in five stages",
+           "pelvis_anneal": "ExpTrack 4 on the pelvis and hip adduction alone (50 generations) "
+                            "annealed to the optimum alone (50)",
+           "placement_sigma": "the start: foot_placement_wide's gait, at sigma 0.1 instead of "
+                              "0.03",
+           "placement_pelvis": "pelvis_anneal's curriculum from foot_placement_wide's gait at "
+                               "sigma 0.1",
+           "placement_track": "exptrack_anneal's curriculum from foot_placement_wide's gait at "
+                              "sigma 0.1"}
 FEATURES = ("knee_loading_peak", "knee_loading_peak_timing", "knee_midstance_mean",
             "pelvis_obliquity_single_stance", "grf_braking_peak")
 
@@ -103,7 +114,17 @@ def markdown(doc: dict) -> str:
     from path import markdown as path_markdown
     return "\n\n".join([arms_markdown(doc), *(path_markdown(p["points"])
                                                for p in doc.get("paths", [])),
-                         cost_markdown(doc["muscle_cost"])])
+                         cost_markdown(doc["muscle_cost"]),
+                         sensitivity_markdown(doc["sensitivity"])])
+
+
+def sensitivity_markdown(recs: list[dict]) -> str:
+    """How many one-parameter steps of one prior SD fell each arm's gait, and how."""
+    rows = ["| arm | parameters | steps of +-1 prior SD | fall | of them sideways | "
+            "median prior SD / \\|mean\\| |", "|" + "---|" * 6]
+    rows += [f"| {r['arm']} | {r['params']} | {r['steps']} | {r['falls']} | {r['sideways']} "
+             f"| {100 * r['median_std_over_mean']:.1f} % |" for r in recs]
+    return "\n".join(rows)
 
 
 def cost_markdown(cost: dict[str, dict[str, float]]) -> str:
@@ -144,6 +165,9 @@ def arms_markdown(doc: dict) -> str:
 PATHS = (("exptrack_start", "baseline"), ("exptrack_wide", "baseline"))
 # arms whose CoT is split by muscle (muscle_cost): the stiff knee, then the flexed ones
 COST_ARMS = ("baseline", "exptrack_start", "exptrack_long")
+# arms whose neighbourhood sensitivity.py measures: the robust gait's, with the two
+# foot-placement laws, and the flexed-knee start
+SENSITIVITY_ARMS = ("baseline", "foot_placement", "foot_placement_wide", "exptrack_start")
 
 
 def muscle_cost(folder: Path) -> dict[str, float]:
@@ -168,11 +192,12 @@ def muscle_cost(folder: Path) -> dict[str, float]:
 
 def record() -> dict:
     from path import path
+    from sensitivity import sensitivity
     arms = [arm_record(ARMS / n) for n in CHANGES if (ARMS / n / "summary.json").is_file()]
     paths = [{"from": a, "to": b, "points": path(a, b)} for a, b in PATHS]
     cost = {a: muscle_cost(ARMS / a) for a in COST_ARMS}
     return {"protocol": PROTOCOL, "arms": arms, "paths": paths, "muscle_cost": cost,
-            "shipped": None}
+            "sensitivity": [sensitivity(a) for a in SENSITIVITY_ARMS], "shipped": None}
 
 
 def main() -> None:

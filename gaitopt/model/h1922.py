@@ -36,7 +36,8 @@ HC_CONTACT = {"solref": "0.08 0.25", "solimp": "0 0.95 0.02", "solreffriction": 
 # first value of each is the default: Hyfydy-like physics (docs/physics.md). The shipped
 # rigid-tendon results pin `{muscles: rigid, contact: mujoco}`.
 OPTIONS = {"muscles": ("compliant", "rigid"), "contact": ("hunt_crossley", "mujoco"),
-           "activation": ("opensim", "hyfydy"), "toes": ("none", "mtp")}
+           "activation": ("opensim", "hyfydy"), "toes": ("none", "mtp"),
+           "off_axis": ("none", "springs")}
 RIGID = {"name": "h1922", "muscles": "rigid", "contact": "mujoco"}  # the first model
 # Compliant muscle (gaitopt/model/muscle.py): activation time constants and minimum excitation
 # (option `activation`): OpenSim's first-order time constants 10/40 ms, as the rigid
@@ -79,7 +80,14 @@ LIMITS = {
 # H1922's 3 (LIMITS' knee_angle, its default) or the study's text's 5.
 SCALES = {"glut_med_strength": (1.0, 0.5, 2.0),
           "knee_limit_deg": (-LIMITS["knee_angle"][1], 0.0, 10.0),
-          "mtp_stiffness": (25.0, 1.0, 300.0)}
+          "mtp_stiffness": (25.0, 1.0, 300.0), "off_axis_stiffness": (500.0, 50.0, 2000.0)}
+# `off_axis: springs` (issue 36's physics arm): Hyfydy's knee and ankle are 3-axis joints
+# whose off-axis limits are 0..0, so they turn about the forward (rx: adduction, varus at
+# the knee, inversion at the ankle) and long (ry: internal rotation) axes against
+# joint_limit_stiffness, 500 Nm/rad (docs/facts.md section 1.3; option
+# `off_axis_stiffness`). Hinges with a spring about 0, positive as the hip's on both sides.
+OFF_AXIS = ("rx", "ry")
+OFF_AXIS_DAMPING = 2.0  # Nm s/rad
 LUMBAR_MAX_TORQUE = 1000.0  # Nm
 LUMBAR_DAMPING = 20.0  # Nm s/rad
 # The lumbar DOFs, each driven by a motor of the same name (the trunk reflexes' targets).
@@ -142,7 +150,17 @@ HEAD = (0.04, 0.24, 0.0)  # head centre in the torso COM frame
 INITIAL_HEIGHT = 0.94  # pelvis height of InitStateH1922Gait10 (adjusted to 1 BW later)
 
 
-def _leg(side: str, ind: str, toes: bool = False, mtp_stiffness: float = 25.0) -> str:
+def _off_axis(joint: str, s: str, sign: float, stiffness: float | None, pad: str) -> str:
+    """The off-axis hinges of `joint` (OFF_AXIS), or nothing without `off_axis: springs`."""
+    if stiffness is None:
+        return ""
+    axes = {"rx": (sign, 0, 0), "ry": (0, 0, sign)}
+    return "".join(f"\n{pad}{hinge(f'{joint}_{a}_{s}', axes[a], stiffness=f'{stiffness:g}', springref=0, damping=f'{OFF_AXIS_DAMPING:g}')}"
+                   for a in OFF_AXIS)
+
+
+def _leg(side: str, ind: str, toes: bool = False, mtp_stiffness: float = 25.0,
+         off_axis: float | None = None) -> str:
     s = side
     sign = 1.0 if s == "r" else -1.0
     com = {b: mj(BODIES[b][2], s) for b in ("femur", "tibia", "calcn")}
@@ -171,12 +189,12 @@ def _leg(side: str, ind: str, toes: bool = False, mtp_stiffness: float = 25.0) -
 {ind}  {chr(10).join(sites["femur"])}
 {ind}  <body name="tibia_{s}" pos="{vec(knee)}">
 {ind}    {inertial(BODIES["tibia"], s)}
-{ind}    {hinge(f"knee_angle_{s}", (0, -1, 0))}
+{ind}    {hinge(f"knee_angle_{s}", (0, -1, 0))}{_off_axis("knee", s, sign, off_axis, ind + "    ")}
 {ind}    <geom name="tibia_{s}" class="bone" fromto="0 0 0 {vec(ankle)}" size="0.044"/>
 {ind}    {chr(10).join(sites["tibia"])}
 {ind}    <body name="calcn_{s}" pos="{vec(ankle)}">
 {ind}      {inertial(calcn or BODIES["calcn"], s)}
-{ind}      {hinge(f"ankle_angle_{s}", (0, -1, 0))}
+{ind}      {hinge(f"ankle_angle_{s}", (0, -1, 0))}{_off_axis("ankle", s, sign, off_axis, ind + "      ")}
 {spheres}
 {ind}      {chr(10).join(sites["calcn"])}{toe_body}
 {ind}    </body>
@@ -274,6 +292,9 @@ def check_options(options: dict[str, str | float], where: str = "model"
     if out["toes"] != "mtp" and out["mtp_stiffness"] != SCALES["mtp_stiffness"][0]:
         raise ValueError(f"{where}.mtp_stiffness: needs toes: mtp (H1922's foot has no MTP "
                          "joint)")
+    if out["off_axis"] != "springs" and out["off_axis_stiffness"] != SCALES["off_axis_stiffness"][0]:
+        raise ValueError(f"{where}.off_axis_stiffness: needs off_axis: springs (H1922's knee "
+                         "and ankle are hinges without it)")
     if out["activation"] != "opensim" and out["muscles"] != "compliant":
         raise ValueError(f"{where}.activation: '{out['activation']}' needs muscles: compliant "
                          "(MuJoCo's rigid muscle has OpenSim's activation law)")
@@ -283,13 +304,16 @@ def check_options(options: dict[str, str | float], where: str = "model"
 def build_xml(muscles: str = "compliant", contact: str = "hunt_crossley",
               activation: str = "opensim", glut_med_strength: float = 1.0,
               knee_limit_deg: float = -LIMITS["knee_angle"][1], toes: str = "none",
-              mtp_stiffness: float = SCALES["mtp_stiffness"][0]) -> str:
+              mtp_stiffness: float = SCALES["mtp_stiffness"][0], off_axis: str = "none",
+              off_axis_stiffness: float = SCALES["off_axis_stiffness"][0]) -> str:
     """The MJCF text of the H1922-like model with the named options (OPTIONS, SCALES)."""
     check_options({"muscles": muscles, "contact": contact, "activation": activation,
                    "glut_med_strength": glut_med_strength, "knee_limit_deg": knee_limit_deg,
-                   "toes": toes, "mtp_stiffness": mtp_stiffness})
+                   "toes": toes, "mtp_stiffness": mtp_stiffness, "off_axis": off_axis,
+                   "off_axis_stiffness": off_axis_stiffness})
     mtp = toes == "mtp"
-    legs = {s: _leg(s, "      ", mtp, mtp_stiffness) for s in ("r", "l")}
+    k_off = off_axis_stiffness if off_axis == "springs" else None
+    legs = {s: _leg(s, "      ", mtp, mtp_stiffness, k_off) for s in ("r", "l")}
     pelvis_sites = "\n      ".join(legs["r"][1] + legs["l"][1])
     tendons, muscles = _tendons_and_muscles(
         muscles == "compliant", activation,
