@@ -16,6 +16,7 @@ from __future__ import annotations
 import math
 
 from gaitopt.model.mjcf import add, hinge, inertial, mj, vec
+from gaitopt.model.off_axis import off_axis_hinges
 from gaitopt.model.toes import MTP_LIMITS, toes_body
 
 __all__ = ["MUSCLES", "MUSCLE_BASE_NAMES", "LUMBAR_DOFS", "GRAVITY", "build_xml", "GROUND_CONTACT",
@@ -81,13 +82,7 @@ LIMITS = {
 SCALES = {"glut_med_strength": (1.0, 0.5, 2.0),
           "knee_limit_deg": (-LIMITS["knee_angle"][1], 0.0, 10.0),
           "mtp_stiffness": (25.0, 1.0, 300.0), "off_axis_stiffness": (500.0, 50.0, 2000.0)}
-# `off_axis: springs` (issue 36's physics arm): Hyfydy's knee and ankle are 3-axis joints
-# whose off-axis limits are 0..0, so they turn about the forward (rx: adduction, varus at
-# the knee, inversion at the ankle) and long (ry: internal rotation) axes against
-# joint_limit_stiffness, 500 Nm/rad (docs/facts.md section 1.3; option
-# `off_axis_stiffness`). Hinges with a spring about 0, positive as the hip's on both sides.
-OFF_AXIS = ("rx", "ry")
-OFF_AXIS_DAMPING = 2.0  # Nm s/rad
+# `off_axis_stiffness`: the springs of `off_axis: springs` (gaitopt/model/off_axis.py).
 LUMBAR_MAX_TORQUE = 1000.0  # Nm
 LUMBAR_DAMPING = 20.0  # Nm s/rad
 # The lumbar DOFs, each driven by a motor of the same name (the trunk reflexes' targets).
@@ -150,15 +145,6 @@ HEAD = (0.04, 0.24, 0.0)  # head centre in the torso COM frame
 INITIAL_HEIGHT = 0.94  # pelvis height of InitStateH1922Gait10 (adjusted to 1 BW later)
 
 
-def _off_axis(joint: str, s: str, sign: float, stiffness: float | None, pad: str) -> str:
-    """The off-axis hinges of `joint` (OFF_AXIS), or nothing without `off_axis: springs`."""
-    if stiffness is None:
-        return ""
-    axes = {"rx": (sign, 0, 0), "ry": (0, 0, sign)}
-    return "".join(f"\n{pad}{hinge(f'{joint}_{a}_{s}', axes[a], stiffness=f'{stiffness:g}', springref=0, damping=f'{OFF_AXIS_DAMPING:g}')}"
-                   for a in OFF_AXIS)
-
-
 def _leg(side: str, ind: str, toes: bool = False, mtp_stiffness: float = 25.0,
          off_axis: float | None = None) -> str:
     s = side
@@ -189,12 +175,12 @@ def _leg(side: str, ind: str, toes: bool = False, mtp_stiffness: float = 25.0,
 {ind}  {chr(10).join(sites["femur"])}
 {ind}  <body name="tibia_{s}" pos="{vec(knee)}">
 {ind}    {inertial(BODIES["tibia"], s)}
-{ind}    {hinge(f"knee_angle_{s}", (0, -1, 0))}{_off_axis("knee", s, sign, off_axis, ind + "    ")}
+{ind}    {hinge(f"knee_angle_{s}", (0, -1, 0))}{off_axis_hinges("knee", s, off_axis, ind + "    ")}
 {ind}    <geom name="tibia_{s}" class="bone" fromto="0 0 0 {vec(ankle)}" size="0.044"/>
 {ind}    {chr(10).join(sites["tibia"])}
 {ind}    <body name="calcn_{s}" pos="{vec(ankle)}">
 {ind}      {inertial(calcn or BODIES["calcn"], s)}
-{ind}      {hinge(f"ankle_angle_{s}", (0, -1, 0))}{_off_axis("ankle", s, sign, off_axis, ind + "      ")}
+{ind}      {hinge(f"ankle_angle_{s}", (0, -1, 0))}{off_axis_hinges("ankle", s, off_axis, ind + "      ")}
 {spheres}
 {ind}      {chr(10).join(sites["calcn"])}{toe_body}
 {ind}    </body>
