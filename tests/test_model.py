@@ -157,8 +157,8 @@ def test_unknown_model_option_is_a_one_line_error():
     assert r.returncode == 2 and r.stderr.count("\n") == 1
     assert "model.muscles: unknown value 'elastic' (valid: compliant, rigid)" in r.stderr
     for spec, text in (({"tendons": "compliant"}, "model.tendons: unknown model option (valid: "
-                        "muscles, contact, activation, toes, off_axis, glut_med_strength, "
-                        "knee_limit_deg, mtp_stiffness, off_axis_stiffness)"),
+                        "muscles, contact, activation, toes, off_axis, glut_med_wrap, "
+                        "glut_med_strength, knee_limit_deg, mtp_stiffness, off_axis_stiffness)"),
                        ({"muscles": "rigid", "activation": "hyfydy"},
                         "model.activation: 'hyfydy' needs muscles: compliant"),
                        ({"name": "other.xml", "muscles": "compliant"}, "options apply only to"),
@@ -171,7 +171,9 @@ def test_unknown_model_option_is_a_one_line_error():
                         "springs"),
                        ({"off_axis": "springs", "off_axis_stiffness": 5000},
                         "in [50, 2000], got 5000"),
-                       ({"off_axis": "rigid"}, "unknown value 'rigid' (valid: none, springs)")):
+                       ({"off_axis": "rigid"}, "unknown value 'rigid' (valid: none, springs)"),
+                       ({"glut_med_wrap": "sphere"}, "model.glut_med_wrap: unknown value 'sphere' "
+                        "(valid: none, cylinder)")):
         with pytest.raises(ModelError, match=re.escape(text)):
             load_model({"name": "h1922", **spec})
 
@@ -313,3 +315,26 @@ def test_off_axis_springs_resist_with_the_hip_s_signs():
     stiff = load_model({"name": "h1922", "off_axis": "springs", "off_axis_stiffness": 2000})
     assert _off_pose(stiff, knee_ry_r=0.1).qfrc_passive[stiff.dof("knee_ry_r")] == \
         pytest.approx(-200.0, rel=1e-12)
+
+
+def _abduction_arm(model, side: str, adduction_deg: float, flexion_deg: float = 0.0) -> float:
+    """glut_med's moment arm about hip adduction [m], abduction positive (model_facts' -dL/dq,
+    negated: glut_med abducts)."""
+    facts = model_facts(model, {f"hip_adduction_{side}": np.radians(adduction_deg),
+                                f"hip_flexion_{side}": np.radians(flexion_deg)})
+    m = next(x for x in facts["muscles"] if x["name"] == f"glut_med_{side}")
+    return -m["moment_arms"][f"hip_adduction_{side}"]
+
+
+def test_glut_med_wrap_keeps_the_abduction_moment_arm_in_adduction():
+    base, wrap = load_model(), load_model({"name": "h1922", "glut_med_wrap": "cylinder"})
+    assert wrap.options == {"glut_med_wrap": "cylinder"} and wrap.dof_names == base.dof_names
+    for s in "rl":
+        # abducted, the straight path clears the 4.5 cm cylinder: the same arm
+        for deg in (-10.0, -5.0):
+            assert _abduction_arm(wrap, s, deg) == pytest.approx(_abduction_arm(base, s, deg),
+                                                                 rel=1e-9)
+        # adducted 20 deg: H1922's straight path has 3.5 cm left, the wrapped one the radius
+        assert _abduction_arm(base, s, 20.0) == pytest.approx(0.0351, abs=2e-4)
+        assert _abduction_arm(wrap, s, 20.0) == pytest.approx(0.045, abs=5e-4)
+        assert _abduction_arm(wrap, s, 20.0, 30.0) > _abduction_arm(base, s, 20.0, 30.0) + 0.008

@@ -58,7 +58,11 @@ CHANGES = {"baseline": "nothing (the common protocol)",
            "placement_pelvis": "pelvis_anneal's curriculum from foot_placement_wide's gait at "
                                "sigma 0.1",
            "placement_track": "exptrack_anneal's curriculum from foot_placement_wide's gait at "
-                              "sigma 0.1"}
+                              "sigma 0.1",
+           "exptrack_placement": "the ExpTrack start with foot_placement_wide's law: 60 "
+                                 "generations at sigma 0.03, then 40 at 0.1",
+           "glut_med_wrap": "glut_med over a cylinder at the hip that keeps its abduction "
+                            "moment arm near 4.5 cm in adduction (model option glut_med_wrap)"}
 FEATURES = ("knee_loading_peak", "knee_loading_peak_timing", "knee_midstance_mean",
             "pelvis_obliquity_single_stance", "grf_braking_peak")
 

@@ -18,6 +18,7 @@ import math
 from gaitopt.model.mjcf import add, hinge, inertial, mj, vec
 from gaitopt.model.off_axis import off_axis_hinges
 from gaitopt.model.toes import MTP_LIMITS, toes_body
+from gaitopt.model.wraps import femur_wrap, wrap_element
 
 __all__ = ["MUSCLES", "MUSCLE_BASE_NAMES", "LUMBAR_DOFS", "GRAVITY", "build_xml", "GROUND_CONTACT",
            "TIMESTEP", "OPTIONS", "RIGID"]
@@ -38,7 +39,7 @@ HC_CONTACT = {"solref": "0.08 0.25", "solimp": "0 0.95 0.02", "solreffriction": 
 # rigid-tendon results pin `{muscles: rigid, contact: mujoco}`.
 OPTIONS = {"muscles": ("compliant", "rigid"), "contact": ("hunt_crossley", "mujoco"),
            "activation": ("opensim", "hyfydy"), "toes": ("none", "mtp"),
-           "off_axis": ("none", "springs")}
+           "off_axis": ("none", "springs"), "glut_med_wrap": ("none", "cylinder")}
 RIGID = {"name": "h1922", "muscles": "rigid", "contact": "mujoco"}  # the first model
 # Compliant muscle (gaitopt/model/muscle.py): activation time constants and minimum excitation
 # (option `activation`): OpenSim's first-order time constants 10/40 ms, as the rigid
@@ -74,15 +75,13 @@ LIMITS = {
     "lumbar_rotation": (-10.0, 10.0, 500.0),
 }
 # Named numeric options: (default, lowest, highest). `glut_med_strength` (issue 36's abductor
-# arm) scales glut_med's max isometric force: at 1.5 the abductors' capacity rises from 1.52x
-# to about 2.3x the reference's peak hip abduction moment (issue 36, measured on this model);
-# its fibre damping and the Umberger muscle mass follow the force.
+# arm) scales glut_med's max isometric force (1.5: the abductors' capacity from 1.52x to about
+# 2.3x the reference's peak hip abduction moment); its fibre damping and muscle mass follow.
 # `knee_limit_deg`: where the knee's extension limit spring begins, in degrees of flexion,
-# H1922's 3 (LIMITS' knee_angle, its default) or the study's text's 5.
+# H1922's 3 (LIMITS' knee_angle) or the study's text's 5. `off_axis_stiffness`: off_axis.py.
 SCALES = {"glut_med_strength": (1.0, 0.5, 2.0),
           "knee_limit_deg": (-LIMITS["knee_angle"][1], 0.0, 10.0),
           "mtp_stiffness": (25.0, 1.0, 300.0), "off_axis_stiffness": (500.0, 50.0, 2000.0)}
-# `off_axis_stiffness`: the springs of `off_axis: springs` (gaitopt/model/off_axis.py).
 LUMBAR_MAX_TORQUE = 1000.0  # Nm
 LUMBAR_DAMPING = 20.0  # Nm s/rad
 # The lumbar DOFs, each driven by a motor of the same name (the trunk reflexes' targets).
@@ -146,7 +145,7 @@ INITIAL_HEIGHT = 0.94  # pelvis height of InitStateH1922Gait10 (adjusted to 1 BW
 
 
 def _leg(side: str, ind: str, toes: bool = False, mtp_stiffness: float = 25.0,
-         off_axis: float | None = None) -> str:
+         off_axis: float | None = None, glut_med_wrap: bool = False) -> str:
     s = side
     sign = 1.0 if s == "r" else -1.0
     com = {b: mj(BODIES[b][2], s) for b in ("femur", "tibia", "calcn")}
@@ -171,7 +170,7 @@ def _leg(side: str, ind: str, toes: bool = False, mtp_stiffness: float = 25.0,
 {ind}  {hinge(f"hip_rotation_{s}", (0, 0, sign), stiffness=stiff, springref=0)}
 {ind}  <geom name="femur_{s}" class="bone" fromto="0 0 0 {vec(knee)}" size="0.05"/>
 {ind}  <geom name="knee_wrap_{s}" class="wrap" pos="{vec(knee)}" zaxis="0 1 0" size="{KNEE_WRAP_RADIUS} 0.05"/>
-{ind}  <site name="knee_side_{s}" pos="{vec(add(knee, (0.05, 0, -0.01)))}"/>
+{ind}  <site name="knee_side_{s}" pos="{vec(add(knee, (0.05, 0, -0.01)))}"/>{femur_wrap(s, ind) if glut_med_wrap else ""}
 {ind}  {chr(10).join(sites["femur"])}
 {ind}  <body name="tibia_{s}" pos="{vec(knee)}">
 {ind}    {inertial(BODIES["tibia"], s)}
@@ -199,7 +198,8 @@ def _compliant_muscle(name: str, fmax: float, lopt: float, lslack: float, pen: f
 
 
 def _tendons_and_muscles(compliant: bool = False, activation: str = "opensim",
-                         strength: dict[str, float] | None = None) -> tuple[str, str]:
+                         strength: dict[str, float] | None = None,
+                         glut_med_wrap: bool = False) -> tuple[str, str]:
     tendons, muscles = [], []
     sh = MUSCLE_SHAPE
     r0, r1 = OPERATING_RANGE
@@ -214,6 +214,8 @@ def _tendons_and_muscles(compliant: bool = False, activation: str = "opensim",
                     els.append(f'    <geom geom="knee_wrap_{s}" sidesite="knee_side_{s}"/>')
                 else:
                     els.append(f'    <site site="{m}_{s}_{i}"/>')
+                if m == "glut_med" and i == 0 and glut_med_wrap:
+                    els.append(wrap_element(s))
             # the compliant fibre carries its own damping; the rigid one lives on the path
             damp = "" if compliant else f' damping="{damping:.6g}"'
             tendons.append(f'  <spatial name="{m}_{s}"{damp}>\n'
@@ -291,19 +293,21 @@ def build_xml(muscles: str = "compliant", contact: str = "hunt_crossley",
               activation: str = "opensim", glut_med_strength: float = 1.0,
               knee_limit_deg: float = -LIMITS["knee_angle"][1], toes: str = "none",
               mtp_stiffness: float = SCALES["mtp_stiffness"][0], off_axis: str = "none",
-              off_axis_stiffness: float = SCALES["off_axis_stiffness"][0]) -> str:
+              off_axis_stiffness: float = SCALES["off_axis_stiffness"][0],
+              glut_med_wrap: str = "none") -> str:
     """The MJCF text of the H1922-like model with the named options (OPTIONS, SCALES)."""
     check_options({"muscles": muscles, "contact": contact, "activation": activation,
                    "glut_med_strength": glut_med_strength, "knee_limit_deg": knee_limit_deg,
                    "toes": toes, "mtp_stiffness": mtp_stiffness, "off_axis": off_axis,
-                   "off_axis_stiffness": off_axis_stiffness})
+                   "off_axis_stiffness": off_axis_stiffness, "glut_med_wrap": glut_med_wrap})
     mtp = toes == "mtp"
     k_off = off_axis_stiffness if off_axis == "springs" else None
-    legs = {s: _leg(s, "      ", mtp, mtp_stiffness, k_off) for s in ("r", "l")}
+    wrap = glut_med_wrap == "cylinder"
+    legs = {s: _leg(s, "      ", mtp, mtp_stiffness, k_off, wrap) for s in ("r", "l")}
     pelvis_sites = "\n      ".join(legs["r"][1] + legs["l"][1])
     tendons, muscles = _tendons_and_muscles(
         muscles == "compliant", activation,
-        {"glut_med": glut_med_strength} if glut_med_strength != 1.0 else None)
+        {"glut_med": glut_med_strength} if glut_med_strength != 1.0 else None, wrap)
     hc = contact == "hunt_crossley"
     pairs = f"  <contact>\n{_contact_pairs(mtp)}\n  </contact>\n" if hc else ""
     foot = "subtree2" if mtp else "body2"  # the ground reaction on calcn (and its toes)
