@@ -62,7 +62,9 @@ CHANGES = {"baseline": "nothing (the common protocol)",
            "exptrack_placement": "the ExpTrack start with foot_placement_wide's law: 60 "
                                  "generations at sigma 0.03, then 40 at 0.1",
            "glut_med_wrap": "glut_med over a cylinder at the hip that keeps its abduction "
-                            "moment arm near 4.5 cm in adduction (model option glut_med_wrap)"}
+                            "moment arm near 4.5 cm in adduction (model option glut_med_wrap)",
+           "track_bound": "a bound, not an arm: ExpTrack 4 on the optimum from glut_med_wrap's "
+                          "gait at sigma 0.1, 200 generations"}
 FEATURES = ("knee_loading_peak", "knee_loading_peak_timing", "knee_midstance_mean",
             "pelvis_obliquity_single_stance", "grf_braking_peak")
 
@@ -169,9 +171,10 @@ def arms_markdown(doc: dict) -> str:
 PATHS = (("exptrack_start", "baseline"), ("exptrack_wide", "baseline"))
 # arms whose CoT is split by muscle (muscle_cost): the stiff knee, then the flexed ones
 COST_ARMS = ("baseline", "exptrack_start", "exptrack_long")
-# arms whose neighbourhood sensitivity.py measures: the robust gait's, with the two
-# foot-placement laws, and the flexed-knee start
-SENSITIVITY_ARMS = ("baseline", "foot_placement", "foot_placement_wide", "exptrack_start")
+# arms whose neighbourhood sensitivity.py measures: the robust gait's re-optimised, with the
+# glut_med wrap, with the two foot-placement laws and from the wider one; the flexed-knee start
+SENSITIVITY_ARMS = ("baseline", "glut_med_wrap", "foot_placement", "foot_placement_wide",
+                    "placement_sigma", "exptrack_start")
 
 
 def muscle_cost(folder: Path) -> dict[str, float]:
