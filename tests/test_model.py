@@ -272,11 +272,13 @@ OFF_AXES = ("knee_rx", "knee_ry", "ankle_rx", "ankle_ry")
 def test_off_axis_springs_add_the_knee_and_ankle_off_axes():
     base, off = load_model(), load_model({"name": "h1922", "off_axis": "springs"})
     assert off.options == {"off_axis": "springs"} and off.mj.nv == base.mj.nv + 8
+
     def knee(s: str) -> tuple[str, str]:
         return f"knee_rx_{s}", f"knee_ry_{s}"
 
     def ankle(s: str) -> tuple[str, str]:
         return f"ankle_rx_{s}", f"ankle_ry_{s}"
+
     # each leg: hip x 3, knee_angle, knee_rx, knee_ry, ankle_angle, ankle_rx, ankle_ry
     assert off.dof_names == (*base.dof_names[:10], *knee("r"), base.dof_names[10], *ankle("r"),
                              *base.dof_names[11:15], *knee("l"), base.dof_names[15],

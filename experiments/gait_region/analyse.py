@@ -7,7 +7,7 @@ scores it (10 s, 2 cycles dropped, 5 averaged; the clinical view of docs/evaluat
 Writes docs/gait-region.json ({"protocol", "arms", "paths", "muscle_cost", "sensitivity",
 "shipped"}, paths relative to the repository; "paths": path.py's lines between two arms;
 "muscle_cost": three arms' CoT by muscle; "sensitivity": sensitivity.py's one-parameter
-steps around four arms; "shipped" stays null until a gait of the new region is shipped)
+steps around six arms; "shipped" stays null until a gait of the new region is shipped)
 and prints the Markdown tables of docs/gait-region.md.
 """
 
