@@ -1,8 +1,8 @@
 # Arm "off-axis springs" (issue 36's physics change): Hyfydy's knee and ankle turn about
 # their off axes (varus/valgus and rotation at the knee, inversion and rotation at the
 # ankle) against 500 Nm/rad springs, where gaitopt's are hinges (model option
-# `off_axis: springs`, docs/physics.md). The robust gait falls within 1.6 s at 500 Nm/rad
-# and at 4.2 s at 2000, the stiffest that is stable at 2.5 ms, so the arm is a continuation
+# `off_axis: springs`, docs/physics.md). The robust gait falls at 1.7 s at 500 Nm/rad
+# and at 3.5 s at 2000, the stiffest that is stable at 2.5 ms, so the arm is a continuation
 # in five stages of 20 generations (the protocol's 100), 2000 down to H1922's 500 Nm/rad.
 include: ../../scenarios/h1922_predictive.yaml
 optimizer:
