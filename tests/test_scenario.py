@@ -167,4 +167,5 @@ def test_every_shipped_scenario_and_sweep_config_loads():
                       "arm_exptrack_long": 0, "arm_off_axis": 5,
                       "arm_pelvis_anneal": 2, "arm_placement_sigma": 0, "arm_placement_pelvis": 2,
                       "arm_placement_track": 2, "arm_exptrack_placement": 2,
-                      "arm_glut_med_wrap": 0, "arm_track_bound": 0}
+                      "arm_glut_med_wrap": 0, "arm_track_bound": 0,
+                      "arm_wrap_placement": 0}

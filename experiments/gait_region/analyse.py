@@ -7,7 +7,7 @@ scores it (10 s, 2 cycles dropped, 5 averaged; the clinical view of docs/evaluat
 Writes docs/gait-region.json ({"protocol", "arms", "paths", "muscle_cost", "sensitivity",
 "shipped"}, paths relative to the repository; "paths": path.py's lines between two arms;
 "muscle_cost": three arms' CoT by muscle; "sensitivity": sensitivity.py's one-parameter
-steps around six arms; "shipped" stays null until a gait of the new region is shipped)
+steps around seven arms; "shipped" stays null until a gait of the new region is shipped)
 and prints the Markdown tables of docs/gait-region.md.
 """
 
@@ -64,7 +64,9 @@ CHANGES = {"baseline": "nothing (the common protocol)",
            "glut_med_wrap": "glut_med over a cylinder at the hip that keeps its abduction "
                             "moment arm near 4.5 cm in adduction (model option glut_med_wrap)",
            "track_bound": "a bound, not an arm: ExpTrack 4 on the optimum from glut_med_wrap's "
-                          "gait at sigma 0.1, 200 generations"}
+                          "gait at sigma 0.1, 200 generations",
+           "wrap_placement": "the start: glut_med_wrap's gait, on its model, with "
+                             "foot_placement_wide's law (gains from 0)"}
 FEATURES = ("knee_loading_peak", "knee_loading_peak_timing", "knee_midstance_mean",
             "pelvis_obliquity_single_stance", "grf_braking_peak")
 
@@ -172,9 +174,10 @@ PATHS = (("exptrack_start", "baseline"), ("exptrack_wide", "baseline"))
 # arms whose CoT is split by muscle (muscle_cost): the stiff knee, then the flexed ones
 COST_ARMS = ("baseline", "exptrack_start", "exptrack_long")
 # arms whose neighbourhood sensitivity.py measures: the robust gait's re-optimised, with the
-# glut_med wrap, with the two foot-placement laws and from the wider one; the flexed-knee start
+# glut_med wrap, with the two foot-placement laws and from the wider one, with the wrap and a
+# law; the flexed-knee start
 SENSITIVITY_ARMS = ("baseline", "glut_med_wrap", "foot_placement", "foot_placement_wide",
-                    "placement_sigma", "exptrack_start")
+                    "placement_sigma", "wrap_placement", "exptrack_start")
 
 
 def muscle_cost(folder: Path) -> dict[str, float]:
