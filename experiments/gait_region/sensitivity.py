@@ -14,6 +14,7 @@ docs/gait-region.md ("Why every search is local") in docs/gait-region.json. Dete
 
 from __future__ import annotations
 
+import json
 import sys
 from pathlib import Path
 
@@ -26,10 +27,10 @@ SIDEWAYS = 0.5  # m/s of lateral COM speed at the end of a fall
 
 
 def last_stage(arm: str) -> Path:
-    """The folder whose scenario.yaml and best.par are the arm's result."""
+    """The folder whose scenario.yaml and best.par are the arm's result: a staged run's
+    final stage (its summary.json's `final_stage`), else the run itself."""
     folder = ARMS / arm
-    stages = sorted(p for p in folder.glob("0*_*") if p.is_dir())
-    return stages[-1] if stages else folder
+    return folder / json.loads((folder / "summary.json").read_text()).get("final_stage", "")
 
 
 def sensitivity(arm: str, h: float = 1.0) -> dict:

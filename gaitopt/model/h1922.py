@@ -82,6 +82,10 @@ LIMITS = {
 SCALES = {"glut_med_strength": (1.0, 0.5, 2.0),
           "knee_limit_deg": (-LIMITS["knee_angle"][1], 0.0, 10.0),
           "mtp_stiffness": (25.0, 1.0, 300.0), "off_axis_stiffness": (500.0, 50.0, 2000.0)}
+# a numeric option that only an option's value gives a meaning: (option, value, why)
+NEEDS = {"mtp_stiffness": ("toes", "mtp", "H1922's foot has no MTP joint"),
+         "off_axis_stiffness": ("off_axis", "springs", "H1922's knee and ankle are hinges "
+                                "without it")}
 LUMBAR_MAX_TORQUE = 1000.0  # Nm
 LUMBAR_DAMPING = 20.0  # Nm s/rad
 # The lumbar DOFs, each driven by a motor of the same name (the trunk reflexes' targets).
@@ -277,12 +281,9 @@ def check_options(options: dict[str, str | float], where: str = "model"
         if v not in OPTIONS[k]:
             raise ValueError(f"{where}.{k}: unknown value '{v}' (valid: {', '.join(OPTIONS[k])})")
         out[k] = v
-    if out["toes"] != "mtp" and out["mtp_stiffness"] != SCALES["mtp_stiffness"][0]:
-        raise ValueError(f"{where}.mtp_stiffness: needs toes: mtp (H1922's foot has no MTP "
-                         "joint)")
-    if out["off_axis"] != "springs" and out["off_axis_stiffness"] != SCALES["off_axis_stiffness"][0]:
-        raise ValueError(f"{where}.off_axis_stiffness: needs off_axis: springs (H1922's knee "
-                         "and ankle are hinges without it)")
+    for k, (option, value, why) in NEEDS.items():
+        if out[option] != value and out[k] != SCALES[k][0]:
+            raise ValueError(f"{where}.{k}: needs {option}: {value} ({why})")
     if out["activation"] != "opensim" and out["muscles"] != "compliant":
         raise ValueError(f"{where}.activation: '{out['activation']}' needs muscles: compliant "
                          "(MuJoCo's rigid muscle has OpenSim's activation law)")
