@@ -168,4 +168,5 @@ def test_every_shipped_scenario_and_sweep_config_loads():
                       "arm_pelvis_anneal": 2, "arm_placement_sigma": 0, "arm_placement_pelvis": 2,
                       "arm_placement_track": 2, "arm_exptrack_placement": 2,
                       "arm_glut_med_wrap": 0, "arm_track_bound": 0,
-                      "arm_wrap_placement": 0}
+                      "arm_wrap_placement": 0, "arm_exptrack_balance": 2,
+                      "arm_exptrack_wrap": 0, "arm_exptrack_robust": 0}

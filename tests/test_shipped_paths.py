@@ -5,6 +5,7 @@ every run folder simulates from its own scenario, and the docs' tables are their
 from __future__ import annotations
 
 import csv
+import dataclasses
 import importlib.util
 import json
 import os
@@ -13,6 +14,7 @@ from collections.abc import Iterator
 from pathlib import Path
 from types import ModuleType
 
+import numpy as np
 import pytest
 import yaml
 
@@ -227,7 +229,31 @@ def test_gait_region_table_is_analyse_py_s():
     tables = _tables(_script("experiments/gait_region/analyse.py").markdown(
         json.loads((ROOT / "docs" / "gait-region.json").read_text())))
     doc = (ROOT / "docs" / "gait-region.md").read_text()
-    assert len(tables) == 5 and [t for t in tables if t not in doc] == []
+    assert len(tables) == 6 and [t for t in tables if t not in doc] == []
+
+
+def test_gait_region_noise_is_the_arms_draws():
+    """Every arm that walks 10 s has a record of 20 draws, and its earliest recorded fall is
+    what that one draw does to the committed best.par, walked alone (one walk of <= 20 s)."""
+    from gaitopt.controller.noise import NoiseSpec
+    from gaitopt.problem import build_problem
+    from gaitopt.problem.scenario import load_scenario
+    doc = json.loads((ROOT / "docs" / "gait-region.json").read_text())
+    assert [r["arm"] for r in doc["noise"]] == [a["name"] for a in doc["arms"] if a["walks_10s"]]
+    for r in doc["noise"]:
+        falls = [t for t in r["end_time"] if t < r["duration"]]
+        assert r["draws"] == len(r["end_time"]) == 20 and r["walked"] + len(falls) == 20
+        assert r["sideways"] <= len(falls)
+    r = doc["noise"][0]
+    k = int(np.argmin(r["end_time"]))
+    assert r["arm"] == "baseline" and r["end_time"][k] < r["duration"]
+    folder = _script("experiments/gait_region/sensitivity.py").last_stage("baseline")
+    p = build_problem(load_scenario(folder / "scenario.yaml"), init_file=str(folder / "best.par"))
+    p = p.with_noise(NoiseSpec(motor=r["level"], seed=r["seed"], draws=r["draws"]))
+    sim = dataclasses.replace(p.scenario.simulation, duration=r["duration"])
+    p = dataclasses.replace(p, scenario=dataclasses.replace(p.scenario, simulation=sim))
+    traj = p.simulate(p.params.mean[None], draw=np.array([k]))
+    assert bool(traj.fell[0]) and round(float(traj.end_time[0]), 4) == r["end_time"][k]
 
 
 def test_gait_region_sensitivity_is_the_arms_neighbourhood():

@@ -5,9 +5,10 @@ scores it (10 s, 2 cycles dropped, 5 averaged; the clinical view of docs/evaluat
     python experiments/gait_region/analyse.py --tables   (the tables, from the JSON only)
 
 Writes docs/gait-region.json ({"protocol", "arms", "paths", "muscle_cost", "sensitivity",
-"shipped"}, paths relative to the repository; "paths": path.py's lines between two arms;
-"muscle_cost": three arms' CoT by muscle; "sensitivity": sensitivity.py's one-parameter
-steps around seven arms; "shipped" stays null until a gait of the new region is shipped)
+"noise", "shipped"}, paths relative to the repository; "paths": path.py's lines between two
+arms; "muscle_cost": three arms' CoT by muscle; "sensitivity": sensitivity.py's
+one-parameter steps around seven arms; "noise": noise.py's draws of motor noise for every
+arm that walks 10 s; "shipped" stays null until a gait of the new region is shipped)
 and prints the Markdown tables of docs/gait-region.md.
 """
 
@@ -20,7 +21,7 @@ from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[2]
 sys.path.insert(0, str(ROOT))
-sys.path.insert(0, str(Path(__file__).resolve().parent))  # path.py, sensitivity.py beside it
+sys.path.insert(0, str(Path(__file__).resolve().parent))  # path.py, sensitivity.py, noise.py
 
 ARMS = ROOT / "results" / "gait_region"
 JSON = ROOT / "docs" / "gait-region.json"
@@ -66,7 +67,14 @@ CHANGES = {"baseline": "nothing (the common protocol)",
            "track_bound": "a bound, not an arm: ExpTrack 4 on the optimum from glut_med_wrap's "
                           "gait at sigma 0.1, 200 generations",
            "wrap_placement": "the start: glut_med_wrap's gait, on its model, with "
-                             "foot_placement_wide's law (gains from 0)"}
+                             "foot_placement_wide's law (gains from 0)",
+           "exptrack_balance": "the ExpTrack start learns foot_placement_wide's law alone under "
+                               "1 % motor noise (30 generations), then every parameter at "
+                               "sigma 0.1 (40)",
+           "exptrack_wrap": "the ExpTrack start on glut_med_wrap's model",
+           "exptrack_robust": "not the protocol: exptrack_balance's gait through a robust "
+                              "stage, 30 generations of 20 s walks under 2 draws of 1 % "
+                              "motor noise"}
 FEATURES = ("knee_loading_peak", "knee_loading_peak_timing", "knee_midstance_mean",
             "pelvis_obliquity_single_stance", "grf_braking_peak")
 
@@ -118,12 +126,14 @@ def _f(x: object, nd: int = 3) -> str:
 
 
 def markdown(doc: dict) -> str:
-    """The tables of docs/gait-region.md: the arms', then one per path."""
+    """The tables of docs/gait-region.md: the arms', one per path, the CoT by muscle, the
+    sensitivity, the noise."""
     from path import markdown as path_markdown
     return "\n\n".join([arms_markdown(doc), *(path_markdown(p["points"])
                                                for p in doc.get("paths", [])),
                          cost_markdown(doc["muscle_cost"]),
-                         sensitivity_markdown(doc["sensitivity"])])
+                         sensitivity_markdown(doc["sensitivity"]),
+                         noise_markdown(doc["noise"])])
 
 
 def sensitivity_markdown(recs: list[dict]) -> str:
@@ -180,6 +190,17 @@ SENSITIVITY_ARMS = ("baseline", "glut_med_wrap", "foot_placement", "foot_placeme
                     "placement_sigma", "wrap_placement", "exptrack_start")
 
 
+def noise_markdown(recs: list[dict]) -> str:
+    """How many fresh draws of motor noise each arm's gait walks (the issue's bar: 18 of 20)."""
+    rows = ["| arm | draws of 1 % motor noise, 20 s | walk | fall | of them sideways | "
+            "first fall [s] |", "|" + "---|" * 6]
+    for r in recs:
+        falls = [t for t in r["end_time"] if t < r["duration"]]
+        rows.append(f"| {r['arm']} | {r['draws']} | {r['walked']} | {len(falls)} "
+                    f"| {r['sideways']} | {_f(min(falls) if falls else None, 2)} |")
+    return "\n".join(rows)
+
+
 def muscle_cost(folder: Path) -> dict[str, float]:
     """An arm's CoT split by muscle (both legs together) and basal, in J/(kg m): the
     objective's own sum (gaitopt.problem.objectives.cost_of_transport) over its 10 s walk."""
@@ -201,13 +222,15 @@ def muscle_cost(folder: Path) -> dict[str, float]:
 
 
 def record() -> dict:
+    from noise import noise
     from path import path
     from sensitivity import sensitivity
     arms = [arm_record(ARMS / n) for n in CHANGES if (ARMS / n / "summary.json").is_file()]
     paths = [{"from": a, "to": b, "points": path(a, b)} for a, b in PATHS]
     cost = {a: muscle_cost(ARMS / a) for a in COST_ARMS}
     return {"protocol": PROTOCOL, "arms": arms, "paths": paths, "muscle_cost": cost,
-            "sensitivity": [sensitivity(a) for a in SENSITIVITY_ARMS], "shipped": None}
+            "sensitivity": [sensitivity(a) for a in SENSITIVITY_ARMS],
+            "noise": [noise(a["name"]) for a in arms if a["walks_10s"]], "shipped": None}
 
 
 def main() -> None:
