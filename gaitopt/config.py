@@ -246,9 +246,12 @@ def load_yaml(path: Path, what: str = "scenario file") -> object:
         raise ScenarioError(f"{path}: cannot read ({e.strerror})") from None
 
 
-def load_mapping(path: str | Path, _seen: tuple[Path, ...] = ()) -> dict:
+def load_mapping(path: str | Path, rebase: Callable[[dict, Path, Path], dict] | None = None,
+                 _seen: tuple[Path, ...] = ()) -> dict:
     """Read a YAML scenario with its `include:` files (relative to it) merged underneath;
-    this file wins."""
+    this file wins. ``rebase(mapping, from_dir, to_dir)`` moves the relative file paths of
+    an included mapping from its own folder to the including file's, so that every path
+    resolves from the file that names it."""
     path = Path(path)
     if path.resolve() in _seen:
         raise ScenarioError(f"{path}: include cycle")
@@ -262,7 +265,10 @@ def load_mapping(path: str | Path, _seen: tuple[Path, ...] = ()) -> dict:
                             f"got {inc!r}")
     base: dict = {}
     for f in inc:
-        base = merge(base, load_mapping(path.parent / f, _seen + (path.resolve(),)))
+        sub = load_mapping(path.parent / f, rebase, _seen + (path.resolve(),))
+        if rebase is not None:
+            sub = rebase(sub, (path.parent / f).parent, path.parent)
+        base = merge(base, sub)
     return merge(base, d)
 
 

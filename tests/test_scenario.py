@@ -123,6 +123,22 @@ def test_include_and_overrides(tmp_path):
         load_scenario(f, ["optimizer.seeds"])
 
 
+def test_an_included_files_paths_resolve_from_that_file(tmp_path):
+    """A scenario elsewhere that includes a shipped one gets the shipped file's init_file
+    (`../results/...`, written from scenarios/), and a path of its own from itself."""
+    predictive = ROOT / "scenarios" / "h1922_predictive.yaml"
+    (tmp_path / "study").mkdir()
+    f = tmp_path / "study" / "mine.yaml"
+    f.write_text(f"include: {predictive}\n")
+    robust = (ROOT / "results" / "h1922_gait_robust" / "best.par").resolve()
+    written = load_mapping(predictive)["optimizer"]["init_file"]
+    assert written == "../results/h1922_gait_robust/best.par"
+    assert Path(load_scenario(f).optimizer.init_file) == robust
+    (tmp_path / "start.par").write_text("")
+    f.write_text(f"include: {predictive}\noptimizer: {{init_file: ../start.par}}\n")
+    assert Path(load_scenario(f).optimizer.init_file) == (tmp_path / "start.par").resolve()
+
+
 def test_every_shipped_scenario_and_sweep_config_loads():
     from gaitopt.methods import scenario_method
     from gaitopt.runfolder.stages import _stage_scenarios
@@ -169,4 +185,5 @@ def test_every_shipped_scenario_and_sweep_config_loads():
                       "arm_placement_track": 2, "arm_exptrack_placement": 2,
                       "arm_glut_med_wrap": 0, "arm_track_bound": 0,
                       "arm_wrap_placement": 0, "arm_exptrack_balance": 2,
-                      "arm_exptrack_wrap": 0, "arm_exptrack_robust": 0}
+                      "arm_exptrack_wrap": 0, "arm_exptrack_robust": 0,
+                      "arm_exptrack_noise": 3}

@@ -11,7 +11,8 @@ from pathlib import Path
 
 import yaml
 
-__all__ = ["BUILTIN_MODEL", "map_paths", "relative_path", "absolute_path", "stored_overrides"]
+__all__ = ["BUILTIN_MODEL", "map_paths", "rebase_paths", "relative_path", "absolute_path",
+           "stored_overrides"]
 
 BUILTIN_MODEL = "h1922"
 
@@ -47,6 +48,18 @@ def map_paths(d: dict, fn: Callable[[str], str]) -> dict:
                     if _is_path((section, k, var), src):
                         v[var] = fn(src)
     return d
+
+
+def rebase_paths(d: dict, src: Path, dst: Path) -> dict:
+    """A copy of an included scenario mapping whose relative file paths, written from the
+    folder ``src``, name the same files from the folder ``dst`` (the including file's).
+
+    >>> rebase_paths({"optimizer": {"init_file": "../results/a.par"}}, Path("scenarios"),
+    ...              Path("experiments/x"))["optimizer"]["init_file"]
+    '../../results/a.par'
+    """
+    return map_paths(d, lambda p: p if Path(p).is_absolute() else Path(
+        os.path.relpath(src / p, dst)).as_posix())
 
 
 def relative_path(path: str | Path, base: Path) -> str:

@@ -20,7 +20,7 @@ from gaitopt.evaluation import EvaluationConfig
 from gaitopt.model import h1922
 from gaitopt.optimiser.config import OptimizerConfig
 from gaitopt.problem.objectives import ObjectiveConfig
-from gaitopt.problem.paths import map_paths
+from gaitopt.problem.paths import map_paths, rebase_paths
 from gaitopt.problem.stages import Stage, parse_stages
 from gaitopt.simulation.config import SimConfig
 
@@ -101,7 +101,7 @@ def check_dof_names(scn: Scenario, dof_names: tuple[str, ...]) -> None:
 def load_scenario(path: str | Path, overrides: list[str] = ()) -> Scenario:
     """Load, merge includes, apply overrides and validate a scenario file."""
     path = Path(path)
-    d = apply_overrides(load_mapping(path), list(overrides), where=str(path))
+    d = apply_overrides(load_mapping(path, rebase_paths), list(overrides), where=str(path))
     return scenario_from_mapping(d, path=path)
 
 
