@@ -74,7 +74,12 @@ CHANGES = {"baseline": "nothing (the common protocol)",
            "exptrack_wrap": "the ExpTrack start on glut_med_wrap's model",
            "exptrack_robust": "not the protocol: exptrack_balance's gait through a robust "
                               "stage, 30 generations of 20 s walks under 2 draws of 1 % "
-                              "motor noise"}
+                              "motor noise",
+           "exptrack_noise": "not the protocol: exptrack_balance's gait through motor noise "
+                             "growing in stages, 0.4 % and 0.7 % (10 s walks), then "
+                             "exptrack_robust's 1 % stage",
+           "trunk_roll": "not the protocol: Song & Geyer's stance abduction (a trunk-roll PD "
+                         "on the stance glut_med and add_mag) in exptrack_noise's 1 % stage"}
 FEATURES = ("knee_loading_peak", "knee_loading_peak_timing", "knee_midstance_mean",
             "pelvis_obliquity_single_stance", "grf_braking_peak")
 
