@@ -79,7 +79,10 @@ CHANGES = {"baseline": "nothing (the common protocol)",
                              "growing in stages, 0.4 % and 0.7 % (10 s walks), then "
                              "exptrack_robust's 1 % stage",
            "trunk_roll": "not the protocol: Song & Geyer's stance abduction (a trunk-roll PD "
-                         "on the stance glut_med and add_mag) in exptrack_noise's 1 % stage"}
+                         "on the stance glut_med and add_mag) in exptrack_noise's 1 % stage",
+           "exptrack_horizon": "not the protocol: exptrack_balance's gait through 20 s and 30 s "
+                               "walks without noise, then exptrack_robust's 1 % stage"}
+HORIZON = 10.0  # s, the protocol's walks
 FEATURES = ("knee_loading_peak", "knee_loading_peak_timing", "knee_midstance_mean",
             "pelvis_obliquity_single_stance", "grf_braking_peak")
 
@@ -196,13 +199,18 @@ SENSITIVITY_ARMS = ("baseline", "glut_med_wrap", "foot_placement", "foot_placeme
 
 
 def noise_markdown(recs: list[dict]) -> str:
-    """How many fresh draws of motor noise each arm's gait walks (the issue's bar: 18 of 20)."""
-    rows = ["| arm | draws of 1 % motor noise, 20 s | walk | fall | of them sideways | "
-            "first fall [s] |", "|" + "---|" * 6]
+    """How many fresh draws of motor noise each arm's gait walks 10 s (the protocol's
+    horizon; the first 10 s of a draw's 20 s walk are its 10 s walk) and 20 s (the issue's
+    bar: 18 of 20), beside its 20 s walk without noise."""
+    rows = ["| arm | without noise, 20 s | draws of 1 % motor noise | walk 10 s | walk 20 s | "
+            "falls sideways | first fall [s] |", "|" + "---|" * 7]
     for r in recs:
         falls = [t for t in r["end_time"] if t < r["duration"]]
-        rows.append(f"| {r['arm']} | {r['draws']} | {r['walked']} | {len(falls)} "
-                    f"| {r['sideways']} | {_f(min(falls) if falls else None, 2)} |")
+        end = r["noise_free_end"]
+        quiet = "walks" if end >= r["duration"] else f"falls at {end:.1f} s"
+        rows.append(f"| {r['arm']} | {quiet} | {r['draws']} "
+                    f"| {sum(t >= HORIZON for t in r['end_time'])} | {r['walked']} "
+                    f"| {r['sideways']} of {len(falls)} | {_f(min(falls) if falls else None, 2)} |")
     return "\n".join(rows)
 
 

@@ -1,6 +1,8 @@
 """Does an arm's gait pass the issue's noise bar (issue 36)? 20 fresh draws of 1 % motor
 noise, 20 s each (`gaitopt robustness`'s check seed, which no optimisation used), under the
-arm's own last scenario; the bar is 18 of 20 walking. A fall counts as sideways as in
+arm's own last scenario; the bar is 18 of 20 walking. Beside them, the same 20 s walk without
+noise: the protocol optimises 10 s walks, and a gait that ends after 10 s without noise
+fails the bar on its horizon, not on the noise. A fall counts as sideways as in
 sensitivity.py: the centre of mass moving sideways at 0.5 m/s or more when it ends.
 
     python experiments/gait_region/noise.py [ARM ...]   (from the repository root;
@@ -36,23 +38,26 @@ def noise(arm: str, *, draws: int = DRAWS, level: float = LEVEL,
     from gaitopt.tools.robustness import CHECK_SEED
     folder = last_stage(arm)
     p = build_problem(load_scenario(folder / "scenario.yaml"), init_file=str(folder / "best.par"))
-    p = p.with_noise(NoiseSpec(motor=level, seed=CHECK_SEED, draws=draws))
     scn = p.scenario
     p = dataclasses.replace(p, scenario=dataclasses.replace(
         scn, simulation=dataclasses.replace(scn.simulation, duration=duration)))
+    quiet = p.with_noise(NoiseSpec()).simulate(p.params.mean[None])
+    p = p.with_noise(NoiseSpec(motor=level, seed=CHECK_SEED, draws=draws))
     traj = p.simulate(np.repeat(p.params.mean[None], draws, axis=0), draw=np.arange(draws))
     fell = traj.fell | traj.diverged
     last = traj.alive.sum(axis=1) - 1
     vy = traj.com_vel[np.arange(draws), last, 1]
     return {"arm": arm, "draws": draws, "level": level, "duration": duration,
-            "seed": CHECK_SEED, "walked": int((~fell).sum()),
+            "seed": CHECK_SEED, "noise_free_end": round(float(quiet.end_time[0]), 4),
+            "walked": int((~fell).sum()),
             "sideways": int((fell & (np.abs(vy) >= SIDEWAYS)).sum()),
             "end_time": [round(float(t), 4) for t in traj.end_time]}
 
 
 def line(rec: dict) -> str:
     falls = sorted(t for t in rec["end_time"] if t < rec["duration"])
-    return (f"{rec['arm']}: {rec['walked']} of {rec['draws']} draws of "
+    return (f"{rec['arm']}: without noise, ends at {rec['noise_free_end']:g} s; "
+            f"{rec['walked']} of {rec['draws']} draws of "
             f"{100 * rec['level']:g} % motor noise walk {rec['duration']:g} s; "
             f"{len(falls)} fall ({rec['sideways']} sideways)"
             + (f", the first at {falls[0]:.2f} s" if falls else ""))
