@@ -233,8 +233,9 @@ def test_gait_region_table_is_analyse_py_s():
 
 
 def test_gait_region_noise_is_the_arms_draws():
-    """Every arm that walks 10 s has a record of 20 draws, and its earliest recorded fall is
-    what that one draw does to the committed best.par, walked alone (one walk of <= 20 s)."""
+    """Every arm that walks 10 s has a record of 20 draws, its earliest recorded fall is what
+    that one draw does to the committed best.par, walked alone, and its walk without noise
+    ends where the record says (the baseline arm's before 20 s; two walks of <= 20 s)."""
     from gaitopt.controller.noise import NoiseSpec
     from gaitopt.problem import build_problem
     from gaitopt.problem.scenario import load_scenario
@@ -254,6 +255,8 @@ def test_gait_region_noise_is_the_arms_draws():
     p = dataclasses.replace(p, scenario=dataclasses.replace(p.scenario, simulation=sim))
     traj = p.simulate(p.params.mean[None], draw=np.array([k]))
     assert bool(traj.fell[0]) and round(float(traj.end_time[0]), 4) == r["end_time"][k]
+    quiet = p.with_noise(NoiseSpec()).simulate(p.params.mean[None])  # and without noise
+    assert round(float(quiet.end_time[0]), 4) == r["noise_free_end"] < r["duration"]
 
 
 def test_gait_region_sensitivity_is_the_arms_neighbourhood():
