@@ -83,7 +83,9 @@ CHANGES = {"baseline": "nothing (the common protocol)",
            "exptrack_horizon": "not the protocol: exptrack_balance's gait through 20 s and 30 s "
                                "walks without noise, then exptrack_robust's 1 % stage",
            "exptrack_noise10": "not the protocol: exptrack_noise's 0.7 % gait through 100 "
-                               "generations of 10 s walks under 2 draws of 1 % motor noise"}
+                               "generations of 10 s walks under 2 draws of 1 % motor noise",
+           "exptrack_long20": "not the protocol: exptrack_noise10's gait through 40 "
+                              "generations of 20 s walks under 2 draws of 1 % motor noise"}
 HORIZON = 10.0  # s, the protocol's walks
 FEATURES = ("knee_loading_peak", "knee_loading_peak_timing", "knee_midstance_mean",
             "pelvis_obliquity_single_stance", "grf_braking_peak")
