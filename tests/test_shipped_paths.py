@@ -5,7 +5,6 @@ every run folder simulates from its own scenario, and the docs' tables are their
 from __future__ import annotations
 
 import csv
-import dataclasses
 import importlib.util
 import json
 import os
@@ -236,9 +235,9 @@ def test_gait_region_noise_is_the_arms_draws():
     """Every arm that walks 10 s has a record of 20 draws, its earliest recorded fall is what
     that one draw does to the committed best.par, walked alone, and its walk without noise
     ends where the record says (the baseline arm's before 20 s; two walks of <= 20 s)."""
-    from gaitopt.controller.noise import NoiseSpec
     from gaitopt.problem import build_problem
     from gaitopt.problem.scenario import load_scenario
+    from gaitopt.tools.robustness import check_problem
     doc = json.loads((ROOT / "docs" / "gait-region.json").read_text())
     assert [r["arm"] for r in doc["noise"]] == [a["name"] for a in doc["arms"] if a["walks_10s"]]
     for r in doc["noise"]:
@@ -250,12 +249,11 @@ def test_gait_region_noise_is_the_arms_draws():
     assert r["arm"] == "baseline" and r["end_time"][k] < r["duration"]
     folder = _script("experiments/gait_region/sensitivity.py").last_stage("baseline")
     p = build_problem(load_scenario(folder / "scenario.yaml"), init_file=str(folder / "best.par"))
-    p = p.with_noise(NoiseSpec(motor=r["level"], seed=r["seed"], draws=r["draws"]))
-    sim = dataclasses.replace(p.scenario.simulation, duration=r["duration"])
-    p = dataclasses.replace(p, scenario=dataclasses.replace(p.scenario, simulation=sim))
-    traj = p.simulate(p.params.mean[None], draw=np.array([k]))
+    noisy = check_problem(p, duration=r["duration"], draws=r["draws"], motor_noise=r["level"],
+                          seed=r["seed"])
+    traj = noisy.simulate(p.params.mean[None], draw=np.array([k]))
     assert bool(traj.fell[0]) and round(float(traj.end_time[0]), 4) == r["end_time"][k]
-    quiet = p.with_noise(NoiseSpec()).simulate(p.params.mean[None])  # and without noise
+    quiet = check_problem(p, duration=r["duration"]).simulate(p.params.mean[None])  # no noise
     assert round(float(quiet.end_time[0]), 4) == r["noise_free_end"] < r["duration"]
 
 

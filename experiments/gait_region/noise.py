@@ -14,7 +14,6 @@ docs/gait-region.json. Deterministic: the draws are seeded.
 
 from __future__ import annotations
 
-import dataclasses
 import sys
 from pathlib import Path
 
@@ -23,7 +22,7 @@ import numpy as np
 ROOT = Path(__file__).resolve().parents[2]
 sys.path.insert(0, str(ROOT))
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from sensitivity import SIDEWAYS, last_stage  # noqa: E402
+from sensitivity import SIDEWAYS, last_stage, lateral_speed_at_end  # noqa: E402
 
 DRAWS, LEVEL, DURATION = 20, 0.01, 20.0  # the issue's bar: 18 of 20 walk
 
@@ -32,25 +31,20 @@ def noise(arm: str, *, draws: int = DRAWS, level: float = LEVEL,
           duration: float = DURATION) -> dict:
     """The arm's best.par under ``draws`` draws of motor noise at ``level``: how many walk
     ``duration`` seconds, and when and how the others fall."""
-    from gaitopt.controller.noise import NoiseSpec
     from gaitopt.problem import build_problem
     from gaitopt.problem.scenario import load_scenario
-    from gaitopt.tools.robustness import CHECK_SEED
+    from gaitopt.tools.robustness import CHECK_SEED, check_problem
     folder = last_stage(arm)
     p = build_problem(load_scenario(folder / "scenario.yaml"), init_file=str(folder / "best.par"))
-    scn = p.scenario
-    p = dataclasses.replace(p, scenario=dataclasses.replace(
-        scn, simulation=dataclasses.replace(scn.simulation, duration=duration)))
-    quiet = p.with_noise(NoiseSpec()).simulate(p.params.mean[None])
-    p = p.with_noise(NoiseSpec(motor=level, seed=CHECK_SEED, draws=draws))
-    traj = p.simulate(np.repeat(p.params.mean[None], draws, axis=0), draw=np.arange(draws))
+    theta = p.params.mean
+    quiet = check_problem(p, duration=duration).simulate(theta[None])
+    traj = check_problem(p, duration=duration, draws=draws, motor_noise=level).simulate(
+        np.repeat(theta[None], draws, axis=0), draw=np.arange(draws))
     fell = traj.fell | traj.diverged
-    last = traj.alive.sum(axis=1) - 1
-    vy = traj.com_vel[np.arange(draws), last, 1]
     return {"arm": arm, "draws": draws, "level": level, "duration": duration,
             "seed": CHECK_SEED, "noise_free_end": round(float(quiet.end_time[0]), 4),
             "walked": int((~fell).sum()),
-            "sideways": int((fell & (np.abs(vy) >= SIDEWAYS)).sum()),
+            "sideways": int((fell & (np.abs(lateral_speed_at_end(traj)) >= SIDEWAYS)).sum()),
             "end_time": [round(float(t), 4) for t in traj.end_time]}
 
 

@@ -33,6 +33,12 @@ def last_stage(arm: str) -> Path:
     return folder / json.loads((folder / "summary.json").read_text()).get("final_stage", "")
 
 
+def lateral_speed_at_end(traj) -> np.ndarray:
+    """(K,) the centre of mass's sideways speed at each world's last live sample [m/s]."""
+    last = traj.alive.sum(axis=1) - 1
+    return traj.com_vel[np.arange(len(last)), last, 1]
+
+
 def sensitivity(arm: str, h: float = 1.0) -> dict:
     """Falls among the 2 N one-parameter steps of +-h prior SDs from the arm's best.par."""
     from gaitopt.problem import build_problem
@@ -47,8 +53,7 @@ def sensitivity(arm: str, h: float = 1.0) -> dict:
     theta[2 * np.arange(n) + 1, np.arange(n)] -= h * std
     traj = problem.simulate(theta)
     fit = problem.fitness(traj)
-    last = traj.alive.sum(axis=1) - 1
-    vy = traj.com_vel[np.arange(2 * n), last, 1]
+    vy = lateral_speed_at_end(traj)
     fell = fit.fell
     order = np.argsort(np.where(fell, fit.end_time, np.inf), kind="stable")
     earliest = [{"param": names[k // 2], "step": "+-"[k % 2], "end_time": float(fit.end_time[k]),

@@ -18,8 +18,8 @@ import numpy as np
 from gaitopt.controller.noise import NoiseSpec
 from gaitopt.problem import Problem
 
-__all__ = ["CHECKS", "CHECK_SEED", "RobustnessResult", "check", "engine_timestep",
-           "standard_checks", "survival"]
+__all__ = ["CHECKS", "CHECK_SEED", "RobustnessResult", "check", "check_problem",
+           "engine_timestep", "standard_checks", "survival"]
 
 CHECK_SEED = 1_000_003  # noise seed of the check: unlike any optimisation's default (0)
 CHECKS = ("long", "half_timestep", "motor_noise", "param_noise")  # of `standard_checks`
@@ -69,6 +69,19 @@ def survival(result: RobustnessResult, n: int = 201) -> tuple[np.ndarray, np.nda
     return t, standing.mean(axis=1)
 
 
+def check_problem(problem: Problem, *, duration: float, draws: int = 1,
+                  motor_noise: float = 0.0, seed: int = CHECK_SEED,
+                  timestep: float | None = None) -> Problem:
+    """``problem`` as a check walks it: ``duration`` seconds, its objective's noise replaced
+    by ``draws`` draws of proportional motor noise ``motor_noise`` seeded from ``seed``
+    (none at 0), and ``timestep`` [s] (default: the engine's)."""
+    noisy = problem.with_noise(NoiseSpec(motor=motor_noise, seed=seed, draws=draws))
+    scn = noisy.scenario
+    sim = dataclasses.replace(scn.simulation, duration=duration,
+                              timestep=timestep or scn.simulation.timestep)
+    return dataclasses.replace(noisy, scenario=dataclasses.replace(scn, simulation=sim))
+
+
 def check(problem: Problem, theta: np.ndarray, *, duration: float, draws: int = 1,
           motor_noise: float = 0.0, param_noise: float = 0.0, seed: int = CHECK_SEED,
           timestep: float | None = None) -> RobustnessResult:
@@ -79,11 +92,8 @@ def check(problem: Problem, theta: np.ndarray, *, duration: float, draws: int = 
     parameter by (1 + param_noise x N(0, 1)), clipped to its bounds; draw 0 of a check
     without noise is the unperturbed gait. ``timestep`` [s] replaces the engine's.
     """
-    noisy = problem.with_noise(NoiseSpec(motor=motor_noise, seed=seed, draws=draws))
-    scn = noisy.scenario
-    sim = dataclasses.replace(scn.simulation, duration=duration,
-                              timestep=timestep or scn.simulation.timestep)
-    prob = dataclasses.replace(noisy, scenario=dataclasses.replace(scn, simulation=sim))
+    prob = check_problem(problem, duration=duration, draws=draws, motor_noise=motor_noise,
+                         seed=seed, timestep=timestep)
     X = np.repeat(np.asarray(theta, float)[None], draws, axis=0)
     if param_noise > 0:
         z = np.random.default_rng(np.random.SeedSequence(seed, spawn_key=(2,))).standard_normal(
