@@ -166,8 +166,11 @@ def test_unknown_model_option_is_a_one_line_error():
                         "in [0.5, 2], got 3"),
                        ({"knee_limit_deg": "strong"}, "in [0, 10], got 'strong'"),
                        ({"mtp_stiffness": 100}, "model.mtp_stiffness: needs toes: mtp"),
+                       ({"mtp_stiffness": 25}, "model.mtp_stiffness: needs toes: mtp"),
                        ({"toes": "mtp", "mtp_stiffness": 500}, "in [1, 300], got 500"),
                        ({"off_axis_stiffness": 1000}, "model.off_axis_stiffness: needs off_axis: "
+                        "springs"),
+                       ({"off_axis_stiffness": 500}, "model.off_axis_stiffness: needs off_axis: "
                         "springs"),
                        ({"off_axis": "springs", "off_axis_stiffness": 5000},
                         "in [50, 2000], got 5000"),

@@ -281,8 +281,8 @@ def check_options(options: dict[str, str | float], where: str = "model"
         if v not in OPTIONS[k]:
             raise ValueError(f"{where}.{k}: unknown value '{v}' (valid: {', '.join(OPTIONS[k])})")
         out[k] = v
-    for k, (option, value, why) in NEEDS.items():
-        if out[option] != value and out[k] != SCALES[k][0]:
+    for k, (option, value, why) in NEEDS.items():  # named, even at its default
+        if k in options and out[option] != value:
             raise ValueError(f"{where}.{k}: needs {option}: {value} ({why})")
     if out["activation"] != "opensim" and out["muscles"] != "compliant":
         raise ValueError(f"{where}.activation: '{out['activation']}' needs muscles: compliant "
@@ -297,10 +297,11 @@ def build_xml(muscles: str = "compliant", contact: str = "hunt_crossley",
               off_axis_stiffness: float = SCALES["off_axis_stiffness"][0],
               glut_med_wrap: str = "none") -> str:
     """The MJCF text of the H1922-like model with the named options (OPTIONS, SCALES)."""
-    check_options({"muscles": muscles, "contact": contact, "activation": activation,
-                   "glut_med_strength": glut_med_strength, "knee_limit_deg": knee_limit_deg,
-                   "toes": toes, "mtp_stiffness": mtp_stiffness, "off_axis": off_axis,
-                   "off_axis_stiffness": off_axis_stiffness, "glut_med_wrap": glut_med_wrap})
+    given = {"muscles": muscles, "contact": contact, "activation": activation,
+             "glut_med_strength": glut_med_strength, "knee_limit_deg": knee_limit_deg,
+             "toes": toes, "mtp_stiffness": mtp_stiffness, "off_axis": off_axis,
+             "off_axis_stiffness": off_axis_stiffness, "glut_med_wrap": glut_med_wrap}
+    check_options({k: v for k, v in given.items() if k not in NEEDS or v != SCALES[k][0]})
     mtp = toes == "mtp"
     k_off = off_axis_stiffness if off_axis == "springs" else None
     wrap = glut_med_wrap == "cylinder"
