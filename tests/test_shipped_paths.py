@@ -228,7 +228,26 @@ def test_gait_region_table_is_analyse_py_s():
     tables = _tables(_script("experiments/gait_region/analyse.py").markdown(
         json.loads((ROOT / "docs" / "gait-region.json").read_text())))
     doc = (ROOT / "docs" / "gait-region.md").read_text()
-    assert len(tables) == 6 and [t for t in tables if t not in doc] == []
+    assert len(tables) == 7 and [t for t in tables if t not in doc] == []
+
+
+def test_gait_region_stages_are_the_staged_runs_files():
+    """Each staged arm's start, then each of its finished stages, in order: what their
+    history.csv and summary.json say is what the record holds; its draws are noise.py's."""
+    mod = _script("experiments/gait_region/analyse.py")
+    doc = json.loads((ROOT / "docs" / "gait-region.json").read_text())
+    runs = []
+    for arm, start in mod.STAGED.items():
+        names = json.loads((RESULTS / "gait_region" / arm / "stages.json").read_text())["stages"]
+        runs += [(RESULTS / "gait_region" / start, start)] + [
+            (RESULTS / "gait_region" / arm / n, f"{arm}/{n}") for n in names
+            if (RESULTS / "gait_region" / arm / n / "summary.json").is_file()]
+    assert len(runs) >= 2 and [r["name"] for r in doc["stages"]] == [n for _, n in runs]
+    for (folder, name), r in zip(runs, doc["stages"]):
+        assert {k: v for k, v in r.items() if k != "noise"} == mod.stage_files_record(folder, name)
+        assert r["noise"]["arm"] == name and len(r["noise"]["end_time"]) == 20
+    start = doc["stages"][0]["noise"]
+    assert start == next(n for n in doc["noise"] if n["arm"] == start["arm"])  # the same draws
 
 
 def test_gait_region_noise_is_the_arms_draws():

@@ -5,10 +5,11 @@ scores it (10 s, 2 cycles dropped, 5 averaged; the clinical view of docs/evaluat
     python experiments/gait_region/analyse.py --tables   (the tables, from the JSON only)
 
 Writes docs/gait-region.json ({"protocol", "arms", "paths", "muscle_cost", "sensitivity",
-"noise", "shipped"}, paths relative to the repository; "paths": path.py's lines between two
-arms; "muscle_cost": three arms' CoT by muscle; "sensitivity": sensitivity.py's
+"noise", "stages", "shipped"}, paths relative to the repository; "paths": path.py's lines
+between two arms; "muscle_cost": three arms' CoT by muscle; "sensitivity": sensitivity.py's
 one-parameter steps around seven arms; "noise": noise.py's draws of motor noise for every
-arm that walks 10 s; "shipped" stays null until a gait of the new region is shipped)
+arm that walks 10 s; "stages": every finished stage of the STAGED arms, its search and its
+noise draws; "shipped" stays null until a gait of the new region is shipped)
 and prints the Markdown tables of docs/gait-region.md.
 """
 
@@ -148,7 +149,7 @@ def markdown(doc: dict) -> str:
                                                for p in doc.get("paths", [])),
                          cost_markdown(doc["muscle_cost"]),
                          sensitivity_markdown(doc["sensitivity"]),
-                         noise_markdown(doc["noise"])])
+                         noise_markdown(doc["noise"]), stages_markdown(doc["stages"])])
 
 
 def sensitivity_markdown(recs: list[dict]) -> str:
@@ -241,6 +242,70 @@ def muscle_cost(folder: Path) -> dict[str, float]:
     return out
 
 
+# staged arms whose every finished stage is recorded (stage_records), begun or finished,
+# each after the arm its first stage starts from
+STAGED = {"exptrack_staged": "exptrack_noise10"}
+
+
+def _history(folder: Path) -> list[dict]:
+    """A run's generations, every seed's (seeds/NNN/history.csv), as numbers."""
+    rows = []
+    for f in sorted((folder / "seeds").glob("*/history.csv")):
+        lines = f.read_text().splitlines()
+        keys = lines[0].split(",")
+        rows += [dict(zip(keys, map(float, line.split(",")))) for line in lines[1:]]
+    return rows
+
+
+def stage_files_record(folder: Path, name: str) -> dict:
+    """What a finished stage's files say: its generations, the share of each generation
+    that fell (the mean over its first and last 50), the best so far at its first and last
+    generation, and how often the final choice fell in its fresh draws."""
+    s = json.loads((folder / "summary.json").read_text())
+    h = _history(folder)
+    last = max(r["generation"] for r in h)
+    first50 = [r["fell"] for r in h if r["generation"] <= 50]
+    last50 = [r["fell"] for r in h if r["generation"] > last - 50]
+    v = s.get("validation")
+    chosen = next(c for c in v["candidates"] if c["candidate"] == v["chosen"]["candidate"]
+                  and c["seed"] == v["chosen"]["seed"]) if v else None
+    return {"name": name, "generations": int(last),
+            "fell_first50": round(sum(first50) / len(first50), 3),
+            "fell_last50": round(sum(last50) / len(last50), 3),
+            "best_first": min(r["best_so_far"] for r in h if r["generation"] == 1),
+            "best_last": min(r["best_so_far"] for r in h if r["generation"] == last),
+            "validation": None if v is None else {
+                "draws": v["draws"], "chosen": v["chosen"]["candidate"],
+                "falls": round(chosen["fell"] * v["draws"])}}
+
+
+def stage_records(arm: str, start: str) -> list[dict]:
+    """The arm a staged arm starts from, then its every finished stage: stage_files_record
+    and noise.py's draws of its best.par."""
+    from noise import noise_of
+    names = json.loads((ARMS / arm / "stages.json").read_text())["stages"]
+    runs = [(ARMS / start, start)] + [(ARMS / arm / n, f"{arm}/{n}") for n in names
+                                      if (ARMS / arm / n / "summary.json").is_file()]
+    return [{**stage_files_record(f, name), "noise": noise_of(f, name)} for f, name in runs]
+
+
+def stages_markdown(recs: list[dict]) -> str:
+    """The staged arms' table: each finished stage's search and its gait's noise bar."""
+    rows = ["| run | generations | fell, first 50 | fell, last 50 | best, first -> last | "
+            "final choice falls | without noise, 20 s | walk 10 s | walk 20 s |",
+            "|" + "---|" * 9]
+    for r in recs:
+        n, v = r["noise"], r["validation"]
+        end = n["noise_free_end"]
+        quiet = "walks" if end >= n["duration"] else f"falls at {end:.1f} s"
+        chosen = "n/a" if v is None else f"{v['falls']} of {v['draws']} ({v['chosen']})"
+        rows.append(f"| {r['name']} | {r['generations']} | {r['fell_first50']:.2f} "
+                    f"| {r['fell_last50']:.2f} | {r['best_first']:.2f} -> {r['best_last']:.2f} "
+                    f"| {chosen} | {quiet} | {sum(t >= HORIZON for t in n['end_time'])} of "
+                    f"{n['draws']} | {n['walked']} of {n['draws']} |")
+    return "\n".join(rows)
+
+
 def record() -> dict:
     from noise import noise
     from path import path
@@ -250,7 +315,9 @@ def record() -> dict:
     cost = {a: muscle_cost(ARMS / a) for a in COST_ARMS}
     return {"protocol": PROTOCOL, "arms": arms, "paths": paths, "muscle_cost": cost,
             "sensitivity": [sensitivity(a) for a in SENSITIVITY_ARMS],
-            "noise": [noise(a["name"]) for a in arms if a["walks_10s"]], "shipped": None}
+            "noise": [noise(a["name"]) for a in arms if a["walks_10s"]],
+            "stages": [r for a, start in STAGED.items() for r in stage_records(a, start)],
+            "shipped": None}
 
 
 def main() -> None:

@@ -31,10 +31,15 @@ def noise(arm: str, *, draws: int = DRAWS, level: float = LEVEL,
           duration: float = DURATION) -> dict:
     """The arm's best.par under ``draws`` draws of motor noise at ``level``: how many walk
     ``duration`` seconds, and when and how the others fall."""
+    return noise_of(last_stage(arm), arm, draws=draws, level=level, duration=duration)
+
+
+def noise_of(folder: Path, arm: str, *, draws: int = DRAWS, level: float = LEVEL,
+             duration: float = DURATION) -> dict:
+    """`noise` of one run folder (a stage's, say), recorded under the name ``arm``."""
     from gaitopt.problem import build_problem
     from gaitopt.problem.scenario import load_scenario
     from gaitopt.tools.robustness import CHECK_SEED, check_problem
-    folder = last_stage(arm)
     p = build_problem(load_scenario(folder / "scenario.yaml"), init_file=str(folder / "best.par"))
     theta = p.params.mean
     quiet = check_problem(p, duration=duration).simulate(theta[None])
