@@ -233,19 +233,31 @@ def test_gait_region_table_is_analyse_py_s():
 
 def test_gait_region_stages_are_the_staged_runs_files():
     """Each staged arm's start, then each of its finished stages, in order: what their
-    history.csv and summary.json say is what the record holds; its draws are noise.py's."""
+    history.csv and summary.json say is what the record holds, and each record's earliest
+    noisy fall and its walk without noise are what its best.par does (two walks of <= 20 s
+    a run)."""
+    from gaitopt.problem import build_problem
+    from gaitopt.problem.scenario import load_scenario
+    from gaitopt.tools.robustness import check_problem
     mod = _script("experiments/gait_region/analyse.py")
     doc = json.loads((ROOT / "docs" / "gait-region.json").read_text())
-    runs = []
-    for arm, start in mod.STAGED.items():
-        names = json.loads((RESULTS / "gait_region" / arm / "stages.json").read_text())["stages"]
-        runs += [(RESULTS / "gait_region" / start, start)] + [
-            (RESULTS / "gait_region" / arm / n, f"{arm}/{n}") for n in names
-            if (RESULTS / "gait_region" / arm / n / "summary.json").is_file()]
-    assert len(runs) >= 2 and [r["name"] for r in doc["stages"]] == [n for _, n in runs]
+    runs = [run for arm, start in mod.STAGED.items() for run in mod.stage_runs(arm, start)]
+    assert len(runs) >= 3 and [r["name"] for r in doc["stages"]] == [n for _, n in runs]
+    assert runs[0][1] == "exptrack_noise10" and runs[1][1] == "exptrack_staged/01_walk10s"
     for (folder, name), r in zip(runs, doc["stages"]):
-        assert {k: v for k, v in r.items() if k != "noise"} == mod.stage_files_record(folder, name)
-        assert r["noise"]["arm"] == name and len(r["noise"]["end_time"]) == 20
+        assert {k: v for k, v in r.items() if k not in ("quiet_10s", "noise")} == \
+            mod.stage_files_record(folder, name)
+        n = r["noise"]
+        assert n["arm"] == name and len(n["end_time"]) == n["draws"] == 20
+        p = build_problem(load_scenario(folder / "scenario.yaml"),
+                          init_file=str(folder / "best.par"))
+        k = int(np.argmin(n["end_time"]))
+        noisy = check_problem(p, duration=n["duration"], draws=n["draws"],
+                              motor_noise=n["level"], seed=n["seed"])
+        traj = noisy.simulate(p.params.mean[None], draw=np.array([k]))
+        assert round(float(traj.end_time[0]), 4) == n["end_time"][k] < n["duration"]
+        quiet = check_problem(p, duration=n["duration"]).simulate(p.params.mean[None])
+        assert round(float(quiet.end_time[0]), 4) == n["noise_free_end"]
     start = doc["stages"][0]["noise"]
     assert start == next(n for n in doc["noise"] if n["arm"] == start["arm"])  # the same draws
 

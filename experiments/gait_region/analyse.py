@@ -119,22 +119,26 @@ def files_record(folder: Path) -> dict:
             "objective": s["fitness"], "speed": s["speed"], "wall_s": wall}
 
 
-def arm_record(folder: Path) -> dict:
-    """One finished arm: files_record and its scores (features, GPS, r), None where its walk
-    is too short to score."""
+def scores(folder: Path) -> dict:
+    """A run folder's recorded walk as the report scores it: the features, GPS and r, None
+    where the walk is too short to score."""
     from gaitopt.evaluation.scoring import json_number
     from gaitopt.report.clinical import clinical
     from gaitopt.report.load import load_run
-    stages = _stages(folder)
-    run = load_run(folder / stages[-1]["folder"] if stages else folder)
+    run = load_run(folder)
     ev, cl = run.evaluation, clinical(run)
     head = cl.headline() if cl is not None else {"features": {}, "gps_deg": None}
     r = {k: json_number(ev.variables[v].r) if ev.ok else None for k, v in (
         ("pelvis_obliquity_r", "pelvis_list"), ("hip_adduction_r", "hip_adduction"),
         ("knee_moment_r", "knee_flexion_moment"))}
-    return {**files_record(folder),
-            "features": {k: head["features"].get(k) for k in FEATURES},
+    return {"features": {k: head["features"].get(k) for k in FEATURES},
             "gps": head["gps_deg"], "overall_r": json_number(ev.overall_r) if ev.ok else None, **r}
+
+
+def arm_record(folder: Path) -> dict:
+    """One finished arm: files_record and the scores of its last stage's recorded walk."""
+    stages = _stages(folder)
+    return {**files_record(folder), **scores(folder / stages[-1]["folder"] if stages else folder)}
 
 
 def _f(x: object, nd: int = 3) -> str:
@@ -206,6 +210,17 @@ SENSITIVITY_ARMS = ("baseline", "glut_med_wrap", "foot_placement", "foot_placeme
                     "placement_sigma", "wrap_placement", "exptrack_start")
 
 
+def _quiet(rec: dict) -> str:
+    """A noise record's walk without noise, as the tables give it."""
+    end = rec["noise_free_end"]
+    return "walks" if end >= rec["duration"] else f"falls at {end:.1f} s"
+
+
+def _walk_10s(rec: dict) -> int:
+    """How many of a noise record's draws walk the protocol's 10 s."""
+    return sum(t >= HORIZON for t in rec["end_time"])
+
+
 def noise_markdown(recs: list[dict]) -> str:
     """How many fresh draws of motor noise each arm's gait walks 10 s (the protocol's
     horizon; the first 10 s of a draw's 20 s walk are its 10 s walk) and 20 s (the issue's
@@ -214,10 +229,8 @@ def noise_markdown(recs: list[dict]) -> str:
             "falls sideways | first fall [s] |", "|" + "---|" * 7]
     for r in recs:
         falls = [t for t in r["end_time"] if t < r["duration"]]
-        end = r["noise_free_end"]
-        quiet = "walks" if end >= r["duration"] else f"falls at {end:.1f} s"
-        rows.append(f"| {r['arm']} | {quiet} | {r['draws']} "
-                    f"| {sum(t >= HORIZON for t in r['end_time'])} | {r['walked']} "
+        rows.append(f"| {r['arm']} | {_quiet(r)} | {r['draws']} "
+                    f"| {_walk_10s(r)} | {r['walked']} "
                     f"| {r['sideways']} of {len(falls)} | {_f(min(falls) if falls else None, 2)} |")
     return "\n".join(rows)
 
@@ -248,24 +261,34 @@ STAGED = {"exptrack_staged": "exptrack_noise10"}
 
 
 def _history(folder: Path) -> list[dict]:
-    """A run's generations, every seed's (seeds/NNN/history.csv), as numbers."""
+    """A run's generations, every seed's (seeds/NNN/history.csv), as numbers with the seed."""
     rows = []
     for f in sorted((folder / "seeds").glob("*/history.csv")):
         lines = f.read_text().splitlines()
         keys = lines[0].split(",")
-        rows += [dict(zip(keys, map(float, line.split(",")))) for line in lines[1:]]
+        rows += [{"seed": int(f.parent.name), **dict(zip(keys, map(float, line.split(","))))}
+                 for line in lines[1:]]
     return rows
 
 
+WINDOW = 50  # generations: a stage's first and last, for the share of its walks that fell
+
+
 def stage_files_record(folder: Path, name: str) -> dict:
-    """What a finished stage's files say: its generations, the share of each generation
-    that fell (the mean over its first and last 50), the best so far at its first and last
-    generation, and how often the final choice fell in its fresh draws."""
+    """What a finished stage's files say: its generations, the share of a generation's
+    walks (candidates x draws) that fell, as the mean over its first and last WINDOW, the
+    best so far at its first and last generation (of every seed), and how often the final
+    choice fell in its fresh draws."""
     s = json.loads((folder / "summary.json").read_text())
     h = _history(folder)
     last = max(r["generation"] for r in h)
-    first50 = [r["fell"] for r in h if r["generation"] <= 50]
-    last50 = [r["fell"] for r in h if r["generation"] > last - 50]
+    if last < 2 * WINDOW:
+        raise ValueError(f"{folder}: {last:g} generations, too few for two windows of {WINDOW}")
+    first50 = [r["fell"] for r in h if r["generation"] <= WINDOW]
+    last50 = [r["fell"] for r in h if r["generation"] > last - WINDOW]
+    ends: dict[float, dict] = {}  # each seed's last generation (a seed may stop early)
+    for r in h:
+        ends[r["seed"]] = r
     v = s.get("validation")
     chosen = next(c for c in v["candidates"] if c["candidate"] == v["chosen"]["candidate"]
                   and c["seed"] == v["chosen"]["seed"]) if v else None
@@ -273,50 +296,79 @@ def stage_files_record(folder: Path, name: str) -> dict:
             "fell_first50": round(sum(first50) / len(first50), 3),
             "fell_last50": round(sum(last50) / len(last50), 3),
             "best_first": min(r["best_so_far"] for r in h if r["generation"] == 1),
-            "best_last": min(r["best_so_far"] for r in h if r["generation"] == last),
+            "best_last": min(r["best_so_far"] for r in ends.values()),
             "validation": None if v is None else {
                 "draws": v["draws"], "chosen": v["chosen"]["candidate"],
                 "falls": round(chosen["fell"] * v["draws"])}}
 
 
-def stage_records(arm: str, start: str) -> list[dict]:
-    """The arm a staged arm starts from, then its every finished stage: stage_files_record
-    and noise.py's draws of its best.par."""
-    from noise import noise_of
+def quiet_scores(folder: Path) -> dict:
+    """A run's best.par walked HORIZON s without noise (`gaitopt simulate`), or until it
+    falls, scored as `scores` scores a recorded walk (None without the report's cycles)."""
+    import contextlib
+    import io
+    import tempfile
+
+    from gaitopt.cli import main as gaitopt
+    with tempfile.TemporaryDirectory() as tmp, contextlib.redirect_stdout(io.StringIO()):
+        out = Path(tmp) / "walk"
+        if gaitopt(["simulate", str(folder / "scenario.yaml"), "--params",
+                    str(folder / "best.par"), "--duration", f"{HORIZON:g}", "--set",
+                    "objective.noise={motor: 0.0}", "--set", "objective.draws=1", "--out",
+                    str(out), "--quiet"]) != 0:
+            raise RuntimeError(f"{folder}: gaitopt simulate failed")
+        return scores(out)
+
+
+def stage_runs(arm: str, start: str) -> list[tuple[Path, str]]:
+    """(folder, name) of the run a staged arm starts from, then of each finished stage."""
+    from sensitivity import last_stage
     names = json.loads((ARMS / arm / "stages.json").read_text())["stages"]
-    runs = [(ARMS / start, start)] + [(ARMS / arm / n, f"{arm}/{n}") for n in names
-                                      if (ARMS / arm / n / "summary.json").is_file()]
-    return [{**stage_files_record(f, name), "noise": noise_of(f, name)} for f, name in runs]
+    return [(last_stage(start), start)] + [(ARMS / arm / n, f"{arm}/{n}") for n in names
+                                           if (ARMS / arm / n / "summary.json").is_file()]
+
+
+def stage_records(arm: str, start: str, known: dict[str, dict] | None = None) -> list[dict]:
+    """stage_runs' every run: stage_files_record, its best.par's 10 s walk without noise
+    scored, and noise.py's draws of it (``known``: records already made, by name)."""
+    from noise import noise_of
+    known = known or {}
+    return [{**stage_files_record(f, name), "quiet_10s": quiet_scores(f),
+             "noise": known.get(name) or noise_of(f, name)} for f, name in stage_runs(arm, start)]
 
 
 def stages_markdown(recs: list[dict]) -> str:
     """The staged arms' table: each finished stage's search and its gait's noise bar."""
-    rows = ["| run | generations | fell, first 50 | fell, last 50 | best, first -> last | "
-            "final choice falls | without noise, 20 s | walk 10 s | walk 20 s |",
-            "|" + "---|" * 9]
+    rows = ["| run | generations | fell, first 50 | fell, last 50 | best so far, first -> "
+            "last | final choice falls | without noise, 20 s | walk 10 s | walk 20 s | "
+            "without noise, <= 10 s: knee LR peak [deg] (at %) | knee 25-45 % [deg] | "
+            "overall r |", "|" + "---|" * 12]
     for r in recs:
         n, v = r["noise"], r["validation"]
-        end = n["noise_free_end"]
-        quiet = "walks" if end >= n["duration"] else f"falls at {end:.1f} s"
+        q = {k: (x or {}).get("value") for k, x in r["quiet_10s"]["features"].items()}
         chosen = "n/a" if v is None else f"{v['falls']} of {v['draws']} ({v['chosen']})"
         rows.append(f"| {r['name']} | {r['generations']} | {r['fell_first50']:.2f} "
                     f"| {r['fell_last50']:.2f} | {r['best_first']:.2f} -> {r['best_last']:.2f} "
-                    f"| {chosen} | {quiet} | {sum(t >= HORIZON for t in n['end_time'])} of "
-                    f"{n['draws']} | {n['walked']} of {n['draws']} |")
+                    f"| {chosen} | {_quiet(n)} | {_walk_10s(n)} of {n['draws']} "
+                    f"| {n['walked']} of {n['draws']} "
+                    f"| {_f(q['knee_loading_peak'], 1)} ({_f(q['knee_loading_peak_timing'], 0)}) "
+                    f"| {_f(q['knee_midstance_mean'], 1)} | {_f(r['quiet_10s']['overall_r'])} |")
     return "\n".join(rows)
 
 
 def record() -> dict:
-    from noise import noise
+    from noise import noise as noise_of_arm
     from path import path
     from sensitivity import sensitivity
     arms = [arm_record(ARMS / n) for n in CHANGES if (ARMS / n / "summary.json").is_file()]
     paths = [{"from": a, "to": b, "points": path(a, b)} for a, b in PATHS]
     cost = {a: muscle_cost(ARMS / a) for a in COST_ARMS}
+    noise = [noise_of_arm(a["name"]) for a in arms if a["walks_10s"]]
     return {"protocol": PROTOCOL, "arms": arms, "paths": paths, "muscle_cost": cost,
             "sensitivity": [sensitivity(a) for a in SENSITIVITY_ARMS],
-            "noise": [noise(a["name"]) for a in arms if a["walks_10s"]],
-            "stages": [r for a, start in STAGED.items() for r in stage_records(a, start)],
+            "noise": noise,
+            "stages": [r for a, start in STAGED.items()
+                       for r in stage_records(a, start, {n["arm"]: n for n in noise})],
             "shipped": None}
 
 

@@ -3,10 +3,12 @@
 # the flexed-knee gait that learned to walk its 10 s under 1 % motor noise in 100 generations
 # (exptrack_noise10). The 40-generation tries of the next stage (exptrack_long20) and of the
 # horizon (exptrack_horizon) asked whether a short stage is enough; this asks whether the
-# robust gait's whole budget is. Each stage draws 2 (30 s: 3) new draws of 1 % motor noise per
-# generation and ends on the better of its best and its mean on 10 fresh draws.
+# robust gait's whole budget is, on one seed (the robust gait's had three). Each stage meets
+# 2 (30 s: 3) new draws of 1 % motor noise per generation, judges the speed on the last 5 s
+# (exptrack_noise10 judged the whole walk) and ends on the better of its best and its mean
+# on 10 fresh draws.
 #   walk10s   300 generations of 10 s walks (with exptrack_noise10's 100: the robust gait's 400)
-#   long20    400 generations of 20 s walks, the speed judged on the last 5 s
+#   long20    400 generations of 20 s walks
 #   long30    400 generations of 30 s walks, 3 draws
 # Not the protocol's budget: 1,100 generations x 17 candidates x 2-3 draws; hours on 2 cores,
 # resumable (arms.sh continues a begun folder).

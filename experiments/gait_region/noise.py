@@ -8,8 +8,8 @@ sensitivity.py: the centre of mass moving sideways at 0.5 m/s or more when it en
     python experiments/gait_region/noise.py [ARM ...]   (from the repository root;
                                                        default baseline)
 
-Prints one line per arm; analyse.py records every arm that walks 10 s in
-docs/gait-region.json. Deterministic: the draws are seeded.
+Prints one line per arm; analyse.py records every arm that walks 10 s, and every
+finished stage of a staged arm, in docs/gait-region.json. Deterministic: the draws are seeded.
 """
 
 from __future__ import annotations
@@ -34,9 +34,9 @@ def noise(arm: str, *, draws: int = DRAWS, level: float = LEVEL,
     return noise_of(last_stage(arm), arm, draws=draws, level=level, duration=duration)
 
 
-def noise_of(folder: Path, arm: str, *, draws: int = DRAWS, level: float = LEVEL,
+def noise_of(folder: Path, name: str, *, draws: int = DRAWS, level: float = LEVEL,
              duration: float = DURATION) -> dict:
-    """`noise` of one run folder (a stage's, say), recorded under the name ``arm``."""
+    """`noise` of one run folder (a stage's, say), recorded under ``name``."""
     from gaitopt.problem import build_problem
     from gaitopt.problem.scenario import load_scenario
     from gaitopt.tools.robustness import CHECK_SEED, check_problem
@@ -46,7 +46,7 @@ def noise_of(folder: Path, arm: str, *, draws: int = DRAWS, level: float = LEVEL
     traj = check_problem(p, duration=duration, draws=draws, motor_noise=level).simulate(
         np.repeat(theta[None], draws, axis=0), draw=np.arange(draws))
     fell = traj.fell | traj.diverged
-    return {"arm": arm, "draws": draws, "level": level, "duration": duration,
+    return {"arm": name, "draws": draws, "level": level, "duration": duration,
             "seed": CHECK_SEED, "noise_free_end": round(float(quiet.end_time[0]), 4),
             "walked": int((~fell).sum()),
             "sideways": int((fell & (np.abs(lateral_speed_at_end(traj)) >= SIDEWAYS)).sum()),

@@ -301,6 +301,8 @@ def build_xml(muscles: str = "compliant", contact: str = "hunt_crossley",
              "glut_med_strength": glut_med_strength, "knee_limit_deg": knee_limit_deg,
              "toes": toes, "mtp_stiffness": mtp_stiffness, "off_axis": off_axis,
              "off_axis_stiffness": off_axis_stiffness, "glut_med_wrap": glut_med_wrap}
+    # here a default cannot be told from an unnamed value; a scenario's options meet
+    # check_options as named (gaitopt.model._options)
     check_options({k: v for k, v in given.items() if k not in NEEDS or v != SCALES[k][0]})
     mtp = toes == "mtp"
     k_off = off_axis_stiffness if off_axis == "springs" else None
