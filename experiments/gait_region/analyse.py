@@ -89,7 +89,9 @@ CHANGES = {"baseline": "nothing (the common protocol)",
                               "generations of 20 s walks under 2 draws of 1 % motor noise",
            "exptrack_staged": "not the protocol: exptrack_noise10's gait through the robust "
                               "gait's stages in full: 300 more generations of 10 s walks, "
-                              "400 of 20 s, 400 of 30 s, under 1 % motor noise"}
+                              "400 of 20 s, 400 of 30 s, under 1 % motor noise",
+           "exptrack_quiet60": "not the protocol: exptrack_staged's 20 s gait through 400 "
+                               "generations of 60 s walks without noise"}
 HORIZON = 10.0  # s, the protocol's walks
 FEATURES = ("knee_loading_peak", "knee_loading_peak_timing", "knee_midstance_mean",
             "pelvis_obliquity_single_stance", "grf_braking_peak")
