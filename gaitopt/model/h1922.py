@@ -297,16 +297,13 @@ def build_xml(muscles: str = "compliant", contact: str = "hunt_crossley",
               off_axis_stiffness: float = SCALES["off_axis_stiffness"][0],
               glut_med_wrap: str = "none") -> str:
     """The MJCF text of the H1922-like model with the named options (OPTIONS, SCALES)."""
-    given = {"muscles": muscles, "contact": contact, "activation": activation,
-             "glut_med_strength": glut_med_strength, "knee_limit_deg": knee_limit_deg,
-             "toes": toes, "mtp_stiffness": mtp_stiffness, "off_axis": off_axis,
-             "off_axis_stiffness": off_axis_stiffness, "glut_med_wrap": glut_med_wrap}
-    # here a default cannot be told from an unnamed value; a scenario's options meet
-    # check_options as named (gaitopt.model._options)
+    given = dict(muscles=muscles, contact=contact, activation=activation, toes=toes,
+                 glut_med_strength=glut_med_strength, knee_limit_deg=knee_limit_deg,
+                 mtp_stiffness=mtp_stiffness, off_axis=off_axis, glut_med_wrap=glut_med_wrap,
+                 off_axis_stiffness=off_axis_stiffness)  # scenarios: checked as named
     check_options({k: v for k, v in given.items() if k not in NEEDS or v != SCALES[k][0]})
-    mtp = toes == "mtp"
+    mtp, wrap = toes == "mtp", glut_med_wrap == "cylinder"
     k_off = off_axis_stiffness if off_axis == "springs" else None
-    wrap = glut_med_wrap == "cylinder"
     legs = {s: _leg(s, "      ", mtp, mtp_stiffness, k_off, wrap) for s in ("r", "l")}
     pelvis_sites = "\n      ".join(legs["r"][1] + legs["l"][1])
     tendons, muscles = _tendons_and_muscles(
