@@ -262,17 +262,6 @@ def muscle_cost(folder: Path) -> dict[str, float]:
 STAGED = {"exptrack_staged": "exptrack_noise10"}
 
 
-def _history(folder: Path) -> list[dict]:
-    """A run's generations, every seed's (seeds/NNN/history.csv), as numbers with the seed."""
-    rows = []
-    for f in sorted((folder / "seeds").glob("*/history.csv")):
-        lines = f.read_text().splitlines()
-        keys = lines[0].split(",")
-        rows += [{"seed": int(f.parent.name), **dict(zip(keys, map(float, line.split(","))))}
-                 for line in lines[1:]]
-    return rows
-
-
 WINDOW = 50  # generations: a stage's first and last, for the share of its walks that fell
 
 
@@ -281,24 +270,22 @@ def stage_files_record(folder: Path, name: str) -> dict:
     walks (candidates x draws) that fell, as the mean over its first and last WINDOW, the
     best so far at its first and last generation (of every seed), and how often the final
     choice fell in its fresh draws."""
+    from gaitopt.report.convergence import seed_histories
     s = json.loads((folder / "summary.json").read_text())
-    h = _history(folder)
-    last = max(r["generation"] for r in h)
+    h = seed_histories(folder).values()  # a seed may stop early
+    last = max(x["generation"][-1] for x in h)
     if last < 2 * WINDOW:
         raise ValueError(f"{folder}: {last:g} generations, too few for two windows of {WINDOW}")
-    first50 = [r["fell"] for r in h if r["generation"] <= WINDOW]
-    last50 = [r["fell"] for r in h if r["generation"] > last - WINDOW]
-    ends: dict[float, dict] = {}  # each seed's last generation (a seed may stop early)
-    for r in h:
-        ends[r["seed"]] = r
+    first50 = [f for x in h for g, f in zip(x["generation"], x["fell"]) if g <= WINDOW]
+    last50 = [f for x in h for g, f in zip(x["generation"], x["fell"]) if g > last - WINDOW]
     v = s.get("validation")
     chosen = next(c for c in v["candidates"] if c["candidate"] == v["chosen"]["candidate"]
                   and c["seed"] == v["chosen"]["seed"]) if v else None
     return {"name": name, "generations": int(last),
-            "fell_first50": round(sum(first50) / len(first50), 3),
-            "fell_last50": round(sum(last50) / len(last50), 3),
-            "best_first": min(r["best_so_far"] for r in h if r["generation"] == 1),
-            "best_last": min(r["best_so_far"] for r in ends.values()),
+            "fell_first50": round(float(sum(first50) / len(first50)), 3),
+            "fell_last50": round(float(sum(last50) / len(last50)), 3),
+            "best_first": min(float(x["best_so_far"][0]) for x in h),
+            "best_last": min(float(x["best_so_far"][-1]) for x in h),
             "validation": None if v is None else {
                 "draws": v["draws"], "chosen": v["chosen"]["candidate"],
                 "falls": round(chosen["fell"] * v["draws"])}}
