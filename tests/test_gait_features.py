@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import json
 import math
+import re
 
 import matplotlib.pyplot as plt
 import numpy as np
@@ -18,6 +19,8 @@ from gaitopt.evaluation.knee import LOADS, knee_moment_samples, source_names
 from gaitopt.evaluation.profile import gait_profile, gps, gvs
 from gaitopt.problem import build_problem
 from gaitopt.problem.scenario import load_scenario
+from gaitopt.report.clinical import clinical
+from gaitopt.report.load import load_run
 from tests.shared import ROOT
 from tests.walks import DOFS, synthetic_walk
 
@@ -72,6 +75,23 @@ def test_reference_single_stance_from_one_leg_grf():
     assert np.flatnonzero(ss).tolist() == list(range(10, 50))
 
 
+def test_stance_hip_moment_is_read_over_the_obliquity_single_stance():
+    """Both frontal-plane features are plain means of their curves over the single stance
+    that the obliquity's note names (contiguous in the shipped gait)."""
+    run = load_run(PREDICTIVE / "walk10s")
+    feats = {f.name: f for f in clinical(run).features}
+    obl, hip = feats["pelvis_obliquity_single_stance"], feats["hip_abduction_moment_single_stance"]
+    (m0, m1), (r0, r1) = [tuple(map(int, g)) for g in
+                          re.findall(r"(\d+)-(\d+) %", obl.note)]
+    assert 8 <= m0 < m1 <= 55 and (r0, r1) == (13, 48)
+    for f, var in ((obl, "pelvis_list"), (hip, "hip_adduction_moment")):
+        v = run.evaluation.variables[var]
+        assert f.value == pytest.approx(np.mean(v.sim_mean[m0:m1 + 1]), rel=1e-12)
+        assert f.reference == pytest.approx(np.mean(v.exp_mean[r0:r1 + 1]), rel=1e-12)
+        assert f.reference_sd == pytest.approx(np.mean(v.exp_sd[r0:r1 + 1]), rel=1e-12)
+    assert hip.unit == "Nm/kg" and hip.deviation_sd > 1.5  # less abductor moment than the reference
+
+
 def test_knee_moment_parts_sum_to_the_net_moment_in_a_real_simulation():
     problem = build_problem(load_scenario(ROOT / "scenarios" / "h1922.yaml"))
     theta = problem.params.mean.copy()
@@ -109,10 +129,14 @@ def test_report_json_carries_gps_gvs_features_and_knee_parts(tmp_path, capsys):
     assert head["gps_deg"] == pytest.approx(8.04, abs=0.01)
     f = head["features"]
     assert set(f) == {"knee_loading_peak", "knee_loading_peak_timing", "knee_midstance_mean",
-                      "knee_swing_peak", "pelvis_obliquity_single_stance", "step_width",
+                      "knee_swing_peak", "pelvis_obliquity_single_stance",
+                      "hip_abduction_moment_single_stance", "step_width",
                       "pelvis_tilt_range", "grf_braking_peak", "grf_propulsive_peak",
                       "ankle_pushoff_power"}
     assert f["pelvis_obliquity_single_stance"]["value"] < 0  # the stance side drops
+    # ... and the abductors carry about half the reference's moment (compensated Trendelenburg)
+    hip = f["hip_abduction_moment_single_stance"]
+    assert -0.45 < hip["value"] < -0.25 and -0.70 < hip["reference"] < -0.55
     assert f["step_width"]["reference"] == 0.088 and f["step_width"]["deviation_sd"] is None
     assert f["knee_midstance_mean"]["deviation_sd"] == pytest.approx(
         (f["knee_midstance_mean"]["value"] - f["knee_midstance_mean"]["reference"])

@@ -91,10 +91,15 @@ CHANGES = {"baseline": "nothing (the common protocol)",
                               "gait's stages in full: 300 more generations of 10 s walks, "
                               "400 of 20 s, 400 of 30 s, under 1 % motor noise",
            "exptrack_quiet60": "not the protocol: exptrack_staged's 20 s gait through 400 "
-                               "generations of 60 s walks without noise"}
+                               "generations of 60 s walks without noise",
+           "abductors_rescaled": "glut_med's max isometric force x 1.3 from the robust gait "
+                                 "with its glut_med gains divided by 1.3 "
+                                 "(starts/glut_med_x1_3.par): the same forces at less "
+                                 "activation"}
 HORIZON = 10.0  # s, the protocol's walks
 FEATURES = ("knee_loading_peak", "knee_loading_peak_timing", "knee_midstance_mean",
-            "pelvis_obliquity_single_stance", "grf_braking_peak")
+            "pelvis_obliquity_single_stance", "hip_abduction_moment_single_stance",
+            "grf_braking_peak")
 
 
 def _stages(folder: Path) -> list[dict]:
@@ -182,9 +187,10 @@ def cost_markdown(cost: dict[str, dict[str, float]]) -> str:
 def arms_markdown(doc: dict) -> str:
     """The arms table of docs/gait-region.md."""
     head = ("| arm | walks 10 s | knee LR peak [deg] (at %) | knee 25-45 % [deg] | "
-            "pelvic obliquity [deg] | braking AP GRF [BW] | GPS [deg] | obliquity r | "
-            "hip adduction r | overall r | objective | evaluations | wall [s] |")
-    rows = [head, "|" + "---|" * 13]
+            "pelvic obliquity [deg] | stance hip moment [Nm/kg] | braking AP GRF [BW] | "
+            "GPS [deg] | obliquity r | hip adduction r | overall r | objective | evaluations | "
+            "wall [s] |")
+    rows = [head, "|" + "---|" * 14]
     for a in doc["arms"]:
         ft = a["features"]
         val = {k: (v or {}).get("value") for k, v in ft.items()}
@@ -194,6 +200,7 @@ def arms_markdown(doc: dict) -> str:
             f"| {_f(val['knee_loading_peak'], 1)} ({_f(val['knee_loading_peak_timing'], 0)}) "
             f"| {_f(val['knee_midstance_mean'], 1)} "
             f"| {_f(val['pelvis_obliquity_single_stance'], 1)} "
+            f"| {_f(val['hip_abduction_moment_single_stance'], 2)} "
             f"| {_f(val['grf_braking_peak'])} | {_f(a['gps'], 2)} "
             f"| {_f(a['pelvis_obliquity_r'])} | {_f(a['hip_adduction_r'])} "
             f"| {_f(a['overall_r'])} | {_f(a['objective'], 4)} | {a['evaluations']} "
