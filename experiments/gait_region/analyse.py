@@ -95,7 +95,9 @@ CHANGES = {"baseline": "nothing (the common protocol)",
            "abductors_rescaled": "glut_med's max isometric force x 1.3 from the robust gait "
                                  "with its glut_med gains divided by 1.3 "
                                  "(starts/glut_med_x1_3.par): the same forces at less "
-                                 "activation"}
+                                 "activation",
+           "baseline_seed2": "baseline on CMA-ES seed 2",
+           "abductors_rescaled_seed2": "abductors_rescaled on CMA-ES seed 2"}
 HORIZON = 10.0  # s, the protocol's walks
 FEATURES = ("knee_loading_peak", "knee_loading_peak_timing", "knee_midstance_mean",
             "pelvis_obliquity_single_stance", "hip_abduction_moment_single_stance",
