@@ -97,7 +97,9 @@ CHANGES = {"baseline": "nothing (the common protocol)",
                                  "(starts/glut_med_x1_3.par): the same forces at less "
                                  "activation",
            "baseline_seed2": "baseline on CMA-ES seed 2",
-           "abductors_rescaled_seed2": "abductors_rescaled on CMA-ES seed 2"}
+           "abductors_rescaled_seed2": "abductors_rescaled on CMA-ES seed 2",
+           "abductors_pelvis": "pelvis_anneal's curriculum on abductors_rescaled's model and "
+                               "start"}
 HORIZON = 10.0  # s, the protocol's walks
 FEATURES = ("knee_loading_peak", "knee_loading_peak_timing", "knee_midstance_mean",
             "pelvis_obliquity_single_stance", "hip_abduction_moment_single_stance",
