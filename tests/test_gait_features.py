@@ -80,7 +80,7 @@ def test_stance_hip_moment_is_read_over_the_obliquity_single_stance():
     that the obliquity's note names (contiguous in the shipped gait)."""
     run = load_run(PREDICTIVE / "walk10s")
     feats = {f.name: f for f in clinical(run).features}
-    obl, hip = feats["pelvis_obliquity_single_stance"], feats["hip_abduction_moment_single_stance"]
+    obl, hip = feats["pelvis_obliquity_single_stance"], feats["hip_adduction_moment_single_stance"]
     (m0, m1), (r0, r1) = [tuple(map(int, g)) for g in
                           re.findall(r"(\d+)-(\d+) %", obl.note)]
     assert 8 <= m0 < m1 <= 55 and (r0, r1) == (13, 48)
@@ -130,12 +130,12 @@ def test_report_json_carries_gps_gvs_features_and_knee_parts(tmp_path, capsys):
     f = head["features"]
     assert set(f) == {"knee_loading_peak", "knee_loading_peak_timing", "knee_midstance_mean",
                       "knee_swing_peak", "pelvis_obliquity_single_stance",
-                      "hip_abduction_moment_single_stance", "step_width",
+                      "hip_adduction_moment_single_stance", "step_width",
                       "pelvis_tilt_range", "grf_braking_peak", "grf_propulsive_peak",
                       "ankle_pushoff_power"}
     assert f["pelvis_obliquity_single_stance"]["value"] < 0  # the stance side drops
     # ... and the abductors carry about half the reference's moment (compensated Trendelenburg)
-    hip = f["hip_abduction_moment_single_stance"]
+    hip = f["hip_adduction_moment_single_stance"]
     assert -0.45 < hip["value"] < -0.25 and -0.70 < hip["reference"] < -0.55
     assert f["step_width"]["reference"] == 0.088 and f["step_width"]["deviation_sd"] is None
     assert f["knee_midstance_mean"]["deviation_sd"] == pytest.approx(

@@ -228,7 +228,7 @@ def test_gait_region_table_is_analyse_py_s():
     tables = _tables(_script("experiments/gait_region/analyse.py").markdown(
         json.loads((ROOT / "docs" / "gait-region.json").read_text())))
     doc = (ROOT / "docs" / "gait-region.md").read_text()
-    assert len(tables) == 7 and [t for t in tables if t not in doc] == []
+    assert len(tables) == 8 and [t for t in tables if t not in doc] == []
 
 
 def test_gait_region_stages_are_the_staged_runs_files():
@@ -260,6 +260,24 @@ def test_gait_region_stages_are_the_staged_runs_files():
         assert round(float(quiet.end_time[0]), 4) == n["noise_free_end"]
     start = doc["stages"][0]["noise"]
     assert start == next(n for n in doc["noise"] if n["arm"] == start["arm"])  # the same draws
+
+
+def test_gait_region_frontal_is_the_runs_stance_load():
+    """The frontal records are frontal.py's, of FRONTAL_RUNS, each rebuilt from its folder's
+    recorded walk (the baseline's and the flexed-knee start's rebuilt here); the hip
+    moment's net is the walk's own recorded moment, and the ground's demand is larger than
+    the net (the stance leg's own weight and inertia take the rest)."""
+    mod = _script("experiments/gait_region/analyse.py")
+    frontal = _script("experiments/gait_region/frontal.py").frontal
+    doc = json.loads((ROOT / "docs" / "gait-region.json").read_text())
+    assert [r["run"] for r in doc["frontal"]] == list(mod.FRONTAL_RUNS)
+    flat = lambda r: {**r, **r["hip_moment"], "hip_moment": None}  # noqa: E731
+    for rec in doc["frontal"][:2]:
+        assert flat(frontal(rec["run"])) == pytest.approx(flat(rec), rel=1e-9)
+    for rec in doc["frontal"]:
+        h = rec["hip_moment"]
+        assert rec["samples"] > 100 and -0.6 < h["net"] < -0.2 and h["ground"] < h["net"]
+        assert 0.3 < rec["toe_lat_share"] < 0.8
 
 
 def test_gait_region_noise_is_the_arms_draws():

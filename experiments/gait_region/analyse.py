@@ -5,11 +5,12 @@ scores it (10 s, 2 cycles dropped, 5 averaged; the clinical view of docs/evaluat
     python experiments/gait_region/analyse.py --tables   (the tables, from the JSON only)
 
 Writes docs/gait-region.json ({"protocol", "arms", "paths", "muscle_cost", "sensitivity",
-"noise", "stages", "shipped"}, paths relative to the repository; "paths": path.py's lines
+"noise", "stages", "frontal", "shipped"}, paths relative to the repository; "paths": path.py's lines
 between two arms; "muscle_cost": three arms' CoT by muscle; "sensitivity": sensitivity.py's
 one-parameter steps around seven arms; "noise": noise.py's draws of motor noise for every
 arm that walks 10 s; "stages": every finished stage of the STAGED arms, its search and its
-noise draws; "shipped" stays null until a gait of the new region is shipped)
+noise draws; "frontal": frontal.py's stance-leg load of FRONTAL_RUNS; "shipped" stays null
+until a gait of the new region is shipped)
 and prints the Markdown tables of docs/gait-region.md.
 """
 
@@ -99,10 +100,11 @@ CHANGES = {"baseline": "nothing (the common protocol)",
            "baseline_seed2": "baseline on CMA-ES seed 2",
            "abductors_rescaled_seed2": "abductors_rescaled on CMA-ES seed 2",
            "abductors_pelvis": "pelvis_anneal's curriculum on abductors_rescaled's model and "
-                               "start"}
+                               "start",
+           "abductors_long": "abductors_rescaled at 8x the budget: 4 seeds x 200 generations"}
 HORIZON = 10.0  # s, the protocol's walks
 FEATURES = ("knee_loading_peak", "knee_loading_peak_timing", "knee_midstance_mean",
-            "pelvis_obliquity_single_stance", "hip_abduction_moment_single_stance",
+            "pelvis_obliquity_single_stance", "hip_adduction_moment_single_stance",
             "grf_braking_peak")
 
 
@@ -158,13 +160,15 @@ def _f(x: object, nd: int = 3) -> str:
 
 def markdown(doc: dict) -> str:
     """The tables of docs/gait-region.md: the arms', one per path, the CoT by muscle, the
-    sensitivity, the noise."""
+    sensitivity, the noise, the stages, the frontal load."""
     from path import markdown as path_markdown
+    from frontal import markdown as frontal_markdown
     return "\n\n".join([arms_markdown(doc), *(path_markdown(p["points"])
                                                for p in doc.get("paths", [])),
                          cost_markdown(doc["muscle_cost"]),
                          sensitivity_markdown(doc["sensitivity"]),
-                         noise_markdown(doc["noise"]), stages_markdown(doc["stages"])])
+                         noise_markdown(doc["noise"]), stages_markdown(doc["stages"]),
+                         frontal_markdown(doc["frontal"])])
 
 
 def sensitivity_markdown(recs: list[dict]) -> str:
@@ -204,7 +208,7 @@ def arms_markdown(doc: dict) -> str:
             f"| {_f(val['knee_loading_peak'], 1)} ({_f(val['knee_loading_peak_timing'], 0)}) "
             f"| {_f(val['knee_midstance_mean'], 1)} "
             f"| {_f(val['pelvis_obliquity_single_stance'], 1)} "
-            f"| {_f(val['hip_abduction_moment_single_stance'], 2)} "
+            f"| {_f(val['hip_adduction_moment_single_stance'], 2)} "
             f"| {_f(val['grf_braking_peak'])} | {_f(a['gps'], 2)} "
             f"| {_f(a['pelvis_obliquity_r'])} | {_f(a['hip_adduction_r'])} "
             f"| {_f(a['overall_r'])} | {_f(a['objective'], 4)} | {a['evaluations']} "
@@ -221,6 +225,12 @@ COST_ARMS = ("baseline", "exptrack_start", "exptrack_long")
 # law; the flexed-knee start
 SENSITIVITY_ARMS = ("baseline", "glut_med_wrap", "foot_placement", "foot_placement_wide",
                     "placement_sigma", "wrap_placement", "exptrack_start")
+
+
+# runs whose stance-leg frontal load frontal.py measures: the stiff knee, the flexed one, the
+# cheaper abductors, the pelvis tracked on both models, tracking's bound, foot placement
+FRONTAL_RUNS = ("baseline", "exptrack_start", "abductors_rescaled", "pelvis_anneal/01_track",
+                "abductors_pelvis/01_track", "track_bound", "foot_placement_wide")
 
 
 def _quiet(rec: dict) -> str:
@@ -357,6 +367,7 @@ def stages_markdown(recs: list[dict]) -> str:
 
 
 def record() -> dict:
+    from frontal import frontal
     from noise import noise as noise_of_arm
     from path import path
     from sensitivity import sensitivity
@@ -369,6 +380,7 @@ def record() -> dict:
             "noise": noise,
             "stages": [r for a, start in STAGED.items()
                        for r in stage_records(a, start, {n["arm"]: n for n in noise})],
+            "frontal": [frontal(r) for r in FRONTAL_RUNS],
             "shipped": None}
 
 

@@ -169,10 +169,10 @@ def gait_features(ev: Evaluation, traj: Any, *, step_width: float = math.nan,
         f"< {100 * cfg.threshold_bw:g} % BW), reference {_span(ss_ref)} (its GRF shifted 50 %)"))
     sim, ref, sd, src = _curve(ev, "hip_adduction_moment")
     out.append(Feature(
-        "hip_abduction_moment_single_stance", "Mean hip adduction moment in single stance",
+        "hip_adduction_moment_single_stance", "Mean hip adduction moment in single stance",
         "Nm/kg", window_mean(sim, ss_model), window_mean(ref, ss_ref), window_mean(sd, ss_ref),
         src, "internal moment, - = abductor; a smaller abductor moment than the reference's "
-        "with the stance side dropping is compensated Trendelenburg (the load moved over the "
+        "with the stance side dropping is compensated Trendelenburg (the load carried close to the "
         "stance hip); the single stance of the obliquity's row"))
     out.append(Feature("step_width", "Step width (heel to heel at heel strike, across the "
                        "direction of walking)", "m", step_width, STEP_WIDTH_REFERENCE[0],

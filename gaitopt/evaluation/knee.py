@@ -59,16 +59,19 @@ def _set_state(model: Model, d: mujoco.MjData, traj: Trajectory, i: int) -> None
 
 
 def knee_moment_samples(model: Model, traj: Trajectory, *, side: str,
-                        samples: np.ndarray | None = None) -> dict[str, np.ndarray]:
+                        samples: np.ndarray | None = None, joint: str = "knee_angle",
+                        sign: float = KNEE_SIGN) -> dict[str, np.ndarray]:
     """Per-sample parts of one knee's moment, world 0, in Nm/kg, flexion positive.
 
     Returns {"muscle:<name>": ..., LIMIT, PASSIVE, INERTIA, GRAVITY, CONTACT, "net",
     "recorded"}, each (S,) for the S ``samples`` (default: all). "net" is MuJoCo's own
-    qfrc_actuator + qfrc_passive on the knee; "recorded" the trajectory's channel.
+    qfrc_actuator + qfrc_passive on the knee; "recorded" the trajectory's channel. Another
+    leg coordinate's row, in the report's sign of its moment: ``joint`` ("hip_adduction")
+    and ``sign`` (+1: the moment acts in the coordinate's positive direction).
     """
     mj = _engine(model)
     d, d0 = mujoco.MjData(mj), mujoco.MjData(mj)
-    k = model.dof(f"knee_angle_{_SUFFIX[side]}")
+    k = model.dof(f"{joint}_{_SUFFIX[side]}")
     idx = np.arange(traj.time.size) if samples is None else np.asarray(samples, int)
     lim = model.limit_ids[model.limit_dofs == k]
     mi = model.muscle_ids
@@ -94,7 +97,7 @@ def knee_moment_samples(model: Model, traj: Trajectory, *, side: str,
         cols[GRAVITY][j] = grav[k]
         cols[INERTIA][j] = macc[k] + d.qfrc_bias[k] - grav[k]
         cols[CONTACT][j] = -d.qfrc_constraint[k]
-    scale = KNEE_SIGN / model.body_mass
+    scale = sign / model.body_mass
     out = {n: scale * v for n, v in cols.items()}
     crosses = np.abs(arm).max(axis=0) > _MOMENT_ARM_EPS
     for m in np.flatnonzero(crosses):

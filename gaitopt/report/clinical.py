@@ -114,7 +114,7 @@ def _profile_table(runs: list[RunResult], cl: list[Clinical]) -> Table:
 def _feature_table(run: RunResult, c: Clinical) -> Table:
     head = ["feature", "unit", "model", "reference", "reference SD", "deviation [SD]",
             "reference source", "note"]
-    digits = {"BW": 3, "m": 3, "W/kg": 2}
+    digits = {"BW": 3, "m": 3, "W/kg": 2, "Nm/kg": 2}
     rows = [[f.label, f.unit, fmt_cell(f.value, digits.get(f.unit, 1)),
              fmt_cell(f.reference, digits.get(f.unit, 1)) if math.isfinite(f.reference) else "n/a",
              fmt_cell(f.reference_sd, digits.get(f.unit, 1)), fmt_cell(f.deviation_sd, 1),
