@@ -161,8 +161,8 @@ def _f(x: object, nd: int = 3) -> str:
 def markdown(doc: dict) -> str:
     """The tables of docs/gait-region.md: the arms', one per path, the CoT by muscle, the
     sensitivity, the noise, the stages, the frontal load."""
-    from path import markdown as path_markdown
     from frontal import markdown as frontal_markdown
+    from path import markdown as path_markdown
     return "\n\n".join([arms_markdown(doc), *(path_markdown(p["points"])
                                                for p in doc.get("paths", [])),
                          cost_markdown(doc["muscle_cost"]),
