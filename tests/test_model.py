@@ -171,10 +171,11 @@ def test_unknown_model_option_is_a_one_line_error():
                        ({"off_axis_stiffness": 1000}, "model.off_axis_stiffness: needs off_axis: "
                         "springs"),
                        ({"off_axis_stiffness": 500}, "model.off_axis_stiffness: needs off_axis: "
-                        "springs"),
+                        "springs or ankle"),
                        ({"off_axis": "springs", "off_axis_stiffness": 5000},
                         "in [50, 2000], got 5000"),
-                       ({"off_axis": "rigid"}, "unknown value 'rigid' (valid: none, springs)"),
+                       ({"off_axis": "rigid"}, "unknown value 'rigid' (valid: none, springs, "
+                        "ankle)"),
                        ({"glut_med_wrap": "sphere"}, "model.glut_med_wrap: unknown value 'sphere' "
                         "(valid: none, cylinder)")):
         with pytest.raises(ModelError, match=re.escape(text)):
@@ -288,6 +289,19 @@ def test_off_axis_springs_add_the_knee_and_ankle_off_axes():
                              *ankle("l"), *base.dof_names[16:])
     assert off.body_mass == pytest.approx(base.body_mass, rel=1e-12)
     np.testing.assert_array_equal(off.fmax, base.fmax)
+
+
+def test_off_axis_ankle_adds_the_ankle_off_axes_alone():
+    """`off_axis: ankle`: Hyfydy's ankle off axes (inversion, rotation) with the knee a hinge;
+    its stiffness option applies."""
+    base = load_model()
+    off = load_model({"name": "h1922", "off_axis": "ankle", "off_axis_stiffness": 1000})
+    assert off.mj.nv == base.mj.nv + 4
+    assert off.dof_names == (*base.dof_names[:11], "ankle_rx_r", "ankle_ry_r",
+                             *base.dof_names[11:16], "ankle_rx_l", "ankle_ry_l",
+                             *base.dof_names[16:])
+    d = _off_pose(off, ankle_rx_l=0.1)
+    assert d.qfrc_passive[off.dof("ankle_rx_l")] == pytest.approx(-100.0, rel=1e-12)
 
 
 def _off_pose(model, **q: float) -> mujoco.MjData:

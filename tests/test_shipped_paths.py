@@ -277,6 +277,7 @@ def test_gait_region_frontal_is_the_runs_stance_load():
     for rec in doc["frontal"]:
         h = rec["hip_moment"]
         assert rec["samples"] > 100 and -0.6 < h["net"] < -0.2 and h["ground"] < h["net"]
+        assert h["recorded"] == pytest.approx(h["net"], abs=0.01)
         assert 0.3 < rec["toe_lat_share"] < 0.8
 
 

@@ -6,8 +6,8 @@ over the samples of its scored cycles in single stance on the reference leg (its
 loaded, the other < 2 % BW):
 
 - the stance hip's adduction moment by part (gaitopt.evaluation.knee's exact balance on the
-  hip_adduction row; Nm/kg, + = adductor): the net, what the ground reaction demands, and
-  glut_med's and add_mag's parts;
+  hip_adduction row; Nm/kg, + = adductor): the net (and the trajectory's recorded channel),
+  what the ground reaction demands, and glut_med's and add_mag's parts;
 - how far medial of the stance hip centre the centre of pressure, the calcaneus origin and
   the centre of mass lie, across the direction of walking [mm];
 - the lateral forefoot sphere's share of the stance foot's normal force.
@@ -32,8 +32,8 @@ sys.path.insert(0, str(ROOT))
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 from sensitivity import ARMS, last_stage  # noqa: E402
 
-PARTS = {"net": "net", "ground": "ground contact", "glut_med": "muscle:glut_med_{s}",
-         "add_mag": "muscle:add_mag_{s}"}  # {s}: the side's suffix
+PARTS = {"net": "net", "recorded": "recorded", "ground": "ground contact",
+         "glut_med": "muscle:glut_med_{s}", "add_mag": "muscle:add_mag_{s}"}  # {s}: the side
 
 
 def run_folder(run: str) -> Path:

@@ -39,7 +39,7 @@ HC_CONTACT = {"solref": "0.08 0.25", "solimp": "0 0.95 0.02", "solreffriction": 
 # rigid-tendon results pin `{muscles: rigid, contact: mujoco}`.
 OPTIONS = {"muscles": ("compliant", "rigid"), "contact": ("hunt_crossley", "mujoco"),
            "activation": ("opensim", "hyfydy"), "toes": ("none", "mtp"),
-           "off_axis": ("none", "springs"), "glut_med_wrap": ("none", "cylinder")}
+           "off_axis": ("none", "springs", "ankle"), "glut_med_wrap": ("none", "cylinder")}
 RIGID = {"name": "h1922", "muscles": "rigid", "contact": "mujoco"}  # the first model
 # Compliant muscle (gaitopt/model/muscle.py): activation time constants and minimum excitation
 # (option `activation`): OpenSim's first-order time constants 10/40 ms, as the rigid
@@ -82,10 +82,9 @@ LIMITS = {
 SCALES = {"glut_med_strength": (1.0, 0.5, 2.0),
           "knee_limit_deg": (-LIMITS["knee_angle"][1], 0.0, 10.0),
           "mtp_stiffness": (25.0, 1.0, 300.0), "off_axis_stiffness": (500.0, 50.0, 2000.0)}
-# a numeric option that only an option's value gives a meaning: (option, value, why)
-NEEDS = {"mtp_stiffness": ("toes", "mtp", "H1922's foot has no MTP joint"),
-         "off_axis_stiffness": ("off_axis", "springs", "H1922's knee and ankle are hinges "
-                                "without it")}
+# a numeric option that only an option's other values give a meaning: (option, why)
+NEEDS = {"mtp_stiffness": ("toes", "H1922's foot has no MTP joint"),
+         "off_axis_stiffness": ("off_axis", "H1922's knee and ankle are hinges without it")}
 LUMBAR_MAX_TORQUE = 1000.0  # Nm
 LUMBAR_DAMPING = 20.0  # Nm s/rad
 # The lumbar DOFs, each driven by a motor of the same name (the trunk reflexes' targets).
@@ -149,7 +148,7 @@ INITIAL_HEIGHT = 0.94  # pelvis height of InitStateH1922Gait10 (adjusted to 1 BW
 
 
 def _leg(side: str, ind: str, toes: bool = False, mtp_stiffness: float = 25.0,
-         off_axis: float | None = None, glut_med_wrap: bool = False) -> str:
+         off_axis: dict | None = None, glut_med_wrap: bool = False) -> str:
     s = side
     sign = 1.0 if s == "r" else -1.0
     com = {b: mj(BODIES[b][2], s) for b in ("femur", "tibia", "calcn")}
@@ -281,9 +280,10 @@ def check_options(options: dict[str, str | float], where: str = "model"
         if v not in OPTIONS[k]:
             raise ValueError(f"{where}.{k}: unknown value '{v}' (valid: {', '.join(OPTIONS[k])})")
         out[k] = v
-    for k, (option, value, why) in NEEDS.items():  # named, even at its default
-        if k in options and out[option] != value:
-            raise ValueError(f"{where}.{k}: needs {option}: {value} ({why})")
+    for k, (option, why) in NEEDS.items():  # named, even at its default
+        if k in options and out[option] == OPTIONS[option][0]:
+            raise ValueError(f"{where}.{k}: needs {option}: {' or '.join(OPTIONS[option][1:])} "
+                             f"({why})")
     if out["activation"] != "opensim" and out["muscles"] != "compliant":
         raise ValueError(f"{where}.activation: '{out['activation']}' needs muscles: compliant "
                          "(MuJoCo's rigid muscle has OpenSim's activation law)")
@@ -303,7 +303,7 @@ def build_xml(muscles: str = "compliant", contact: str = "hunt_crossley",
                  off_axis_stiffness=off_axis_stiffness)  # scenarios: checked as named
     check_options({k: v for k, v in given.items() if k not in NEEDS or v != SCALES[k][0]})
     mtp, wrap = toes == "mtp", glut_med_wrap == "cylinder"
-    k_off = off_axis_stiffness if off_axis == "springs" else None
+    k_off = {j: off_axis_stiffness for j in ("knee", "ankle") if off_axis in ("springs", j)}
     legs = {s: _leg(s, "      ", mtp, mtp_stiffness, k_off, wrap) for s in ("r", "l")}
     pelvis_sites = "\n      ".join(legs["r"][1] + legs["l"][1])
     tendons, muscles = _tendons_and_muscles(

@@ -1,5 +1,5 @@
-"""The off-axis springs of model option `off_axis: springs` (gaitopt.model.h1922; docs/physics.md,
-"Off-axis springs").
+"""The off-axis springs of model option `off_axis: springs` (the knee and the ankle) or
+`off_axis: ankle` (the ankle alone) (gaitopt.model.h1922; docs/physics.md, "Off-axis springs").
 
 Hyfydy's knee and ankle are 3-axis joints whose off-axis limits are 0..0, so they turn
 about the forward (rx: adduction, varus at the knee, inversion at the ankle) and the long
@@ -21,11 +21,12 @@ OFF_AXIS = ("rx", "ry")
 OFF_AXIS_DAMPING = 2.0  # Nm s/rad
 
 
-def off_axis_hinges(joint: str, s: str, stiffness: float | None, pad: str) -> str:
-    """The MJCF lines of `joint`'s off-axis hinges on side s, each after a newline and pad;
-    nothing when stiffness is None (H1922's hinge)."""
-    if stiffness is None:
+def off_axis_hinges(joint: str, s: str, stiffness: dict | None, pad: str) -> str:
+    """The MJCF lines of `joint`'s off-axis hinges on side s, each after a newline and pad,
+    at ``stiffness[joint]``; nothing for a joint not in it (H1922's hinge)."""
+    if not stiffness or joint not in stiffness:
         return ""
+    stiffness = stiffness[joint]
     sign = 1.0 if s == "r" else -1.0
     axes = {"rx": (sign, 0, 0), "ry": (0, 0, sign)}
     return "".join(
