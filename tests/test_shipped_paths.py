@@ -271,9 +271,13 @@ def test_gait_region_frontal_is_the_runs_stance_load():
     frontal = _script("experiments/gait_region/frontal.py").frontal
     doc = json.loads((ROOT / "docs" / "gait-region.json").read_text())
     assert [r["run"] for r in doc["frontal"]] == list(mod.FRONTAL_RUNS)
-    flat = lambda r: {**r, **r["hip_moment"], "hip_moment": None}  # noqa: E731
+    def numbers(r: dict) -> dict:
+        return {k: v for k, v in {**r, **r["hip_moment"]}.items() if isinstance(v, float)}
     for rec in doc["frontal"][:2]:
-        assert flat(frontal(rec["run"])) == pytest.approx(flat(rec), rel=1e-9)
+        ours = frontal(rec["run"])
+        assert {k: v for k, v in ours.items() if not isinstance(v, dict | float)} == \
+            {k: v for k, v in rec.items() if not isinstance(v, dict | float)}
+        assert numbers(ours) == pytest.approx(numbers(rec), rel=1e-9)
     for rec in doc["frontal"]:
         h = rec["hip_moment"]
         assert rec["samples"] > 100 and -0.6 < h["net"] < -0.2 and h["ground"] < h["net"]

@@ -230,9 +230,11 @@ SENSITIVITY_ARMS = ("baseline", "glut_med_wrap", "foot_placement", "foot_placeme
 
 
 # runs whose stance-leg frontal load frontal.py measures: the stiff knee, the flexed one, the
-# cheaper abductors, the pelvis tracked on both models, tracking's bound, foot placement
-FRONTAL_RUNS = ("baseline", "exptrack_start", "abductors_rescaled", "pelvis_anneal/01_track",
-                "abductors_pelvis/01_track", "track_bound", "foot_placement_wide")
+# cheaper abductors (and at 8x the budget), the pelvis tracked on both models, tracking's
+# bound, foot placement, the ankle's roll at its softest walking stage
+FRONTAL_RUNS = ("baseline", "exptrack_start", "abductors_rescaled", "abductors_long",
+                "pelvis_anneal/01_track", "abductors_pelvis/01_track", "track_bound",
+                "foot_placement_wide", "ankle_roll/03_k1000")
 
 
 def _quiet(rec: dict) -> str:
