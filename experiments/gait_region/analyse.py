@@ -103,7 +103,9 @@ CHANGES = {"baseline": "nothing (the common protocol)",
                                "start",
            "abductors_long": "abductors_rescaled at 8x the budget: 4 seeds x 200 generations",
            "ankle_roll": "Hyfydy's ankle off axes alone (model option off_axis: ankle), reached "
-                         "from 2000 Nm/rad down to 500 in five stages"}
+                         "from 2000 Nm/rad down to 500 in five stages",
+           "pelvis_target": "the stance pelvis-list reflexes' target (P0) moved from level to "
+                            "the reference's stance-side-up list, -0.065 rad, in five stages"}
 HORIZON = 10.0  # s, the protocol's walks
 FEATURES = ("knee_loading_peak", "knee_loading_peak_timing", "knee_midstance_mean",
             "pelvis_obliquity_single_stance", "hip_adduction_moment_single_stance",
