@@ -104,6 +104,7 @@ def frontal(run: str) -> dict:
 
 
 def markdown(recs: list[dict]) -> str:
+    """The frontal table of docs/gait-region.md."""
     rows = ["| run | stance hip moment [Nm/kg] | demanded by the ground | glut_med | add_mag | "
             "centre of pressure medial of the hip [mm] | calcaneus medial of the hip [mm] | "
             "centre of mass medial of the hip [mm] | lateral forefoot's share |",
