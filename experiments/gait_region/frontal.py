@@ -45,14 +45,14 @@ def frontal(run: str) -> dict:
     """The frontal-plane load of the stance leg in one run folder's recorded walk."""
     import mujoco
 
-    from gaitopt.evaluation.knee import _engine, _set_state, knee_moment_samples
+    from gaitopt.evaluation.knee import balance_engine, knee_moment_samples, set_recorded_state
     from gaitopt.evaluation.variables import FOOT
-    from gaitopt.report.clinical import _model
+    from gaitopt.report.clinical import run_model
     from gaitopt.report.load import load_run
     folder = run_folder(run)
     res = load_run(folder)
     ev, tr = res.evaluation, res.trajectory
-    model, why = _model(res)
+    model, why = run_model(res)
     if model is None or not ev.ok:
         raise ValueError(f"{folder}: not scored or no model ({why})")
     side, cfg = ev.legs[0], ev.config
@@ -64,7 +64,7 @@ def frontal(run: str) -> dict:
                          & (oth < cfg.threshold_bw))
     parts = knee_moment_samples(model, tr, side=side, samples=idx, joint="hip_adduction",
                                 sign=1.0)
-    mj = _engine(model)
+    mj = balance_engine(model)
     d = mujoco.MjData(mj)
     s = side[0]
     body = {n: mujoco.mj_name2id(mj, mujoco.mjtObj.mjOBJ_BODY, f"{n}_{s}")
@@ -78,7 +78,7 @@ def frontal(run: str) -> dict:
     cop, foot, mass, lat = [], [], [], []
     f6 = np.zeros(6)
     for i in idx:
-        _set_state(model, d, tr, i)
+        set_recorded_state(model, d, tr, i)
         mujoco.mj_forward(mj, d)
         force, moment, toe_lat = 0.0, np.zeros(2), 0.0
         for j in range(d.ncon):

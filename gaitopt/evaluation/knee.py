@@ -30,8 +30,8 @@ from gaitopt.evaluation.scoring import json_number
 from gaitopt.model import Model
 from gaitopt.simulation.trajectory import Trajectory
 
-__all__ = ["KNEE_SIGN", "LOADS", "KneeMoments", "knee_moment_samples", "knee_moments",
-           "source_names", "step_width"]
+__all__ = ["KNEE_SIGN", "LOADS", "KneeMoments", "balance_engine", "knee_moment_samples",
+           "knee_moments", "set_recorded_state", "source_names", "step_width"]
 
 KNEE_SIGN = -1.0  # knee_flexion_moment = -(knee_angle generalised force) (variables.py)
 LIMIT, PASSIVE = "limit spring", "joint damping/stiffness"
@@ -40,14 +40,16 @@ _SUFFIX = {"right": "r", "left": "l"}
 _MOMENT_ARM_EPS = 1e-9  # m: a muscle with a smaller knee moment arm throughout does not cross it
 
 
-def _engine(model: Model) -> mujoco.MjModel:
+def balance_engine(model: Model) -> mujoco.MjModel:
     """The model with a tight constraint solve, so that the loads balance to ~1e-9 Nm."""
     mj = copy.copy(model.mj)
     mj.opt.tolerance, mj.opt.iterations, mj.opt.ls_iterations = 1e-12, 1000, 100
     return mj
 
 
-def _set_state(model: Model, d: mujoco.MjData, traj: Trajectory, i: int) -> None:
+def set_recorded_state(model: Model, d: mujoco.MjData, traj: Trajectory, i: int) -> None:
+    """World 0's recorded state at sample i in ``d``: positions, velocities, muscle states,
+    excitations and the lumbar motors' torques (mj_forward then rebuilds the rest)."""
     mi = model.muscle_ids
     adr, num = model.mj.actuator_actadr[mi], model.mj.actuator_actnum[mi]
     d.qpos[:], d.qvel[:] = traj.qpos[0, i], traj.qvel[0, i]
@@ -69,7 +71,7 @@ def knee_moment_samples(model: Model, traj: Trajectory, *, side: str,
     leg coordinate's row, in the report's sign of its moment: ``joint`` ("hip_adduction")
     and ``sign`` (+1: the moment acts in the coordinate's positive direction).
     """
-    mj = _engine(model)
+    mj = balance_engine(model)
     d, d0 = mujoco.MjData(mj), mujoco.MjData(mj)
     k = model.dof(f"{joint}_{_SUFFIX[side]}")
     idx = np.arange(traj.time.size) if samples is None else np.asarray(samples, int)
@@ -80,7 +82,7 @@ def knee_moment_samples(model: Model, traj: Trajectory, *, side: str,
     force = np.empty((idx.size, len(mi)))
     dense, macc, grav = np.zeros((mj.nu, mj.nv)), np.zeros(mj.nv), np.zeros(mj.nv)
     for j, i in enumerate(idx):
-        _set_state(model, d, traj, i)
+        set_recorded_state(model, d, traj, i)
         mujoco.mj_forward(mj, d)
         mujoco.mju_sparse2dense(dense, d.actuator_moment, d.moment_rownnz, d.moment_rowadr,
                                 d.moment_colind)

@@ -22,7 +22,7 @@ from gaitopt.evaluation.scoring import foot_strikes
 from gaitopt.report.load import RunResult
 from gaitopt.report.tables import fmt_cell
 
-__all__ = ["Clinical", "Table", "clinical", "clinical_tables", "table_md"]
+__all__ = ["Clinical", "Table", "clinical", "clinical_tables", "run_model", "table_md"]
 
 Table = tuple[str, list[str], list[list[str]], str]
 """(caption, header, rows, note under the table)."""
@@ -53,7 +53,7 @@ class Clinical:
                 "knee_moment_mean_0_50": d["knee_moment"]["mean"] if d["knee_moment"] else None}
 
 
-def _model(run: RunResult) -> tuple[Any, str]:
+def run_model(run: RunResult) -> tuple[Any, str]:
     """The run's compiled model, or None and why not."""
     if run.model_path is None:
         return None, "no model.xml in the run folder"
@@ -75,7 +75,7 @@ def clinical(run: RunResult) -> Clinical | None:
         return None
     cfg = ev.config
     profile = gait_profile(tr, references(cfg), config=cfg)
-    model, why = _model(run)
+    model, why = run_model(run)
     side = ev.legs[0]
     used = np.array(ev.heel_strikes[side])[cfg.skip_cycles:cfg.needed_cycles + 1]
     notes = [] if model else [f"knee moment parts and step width skipped: {why}"]
