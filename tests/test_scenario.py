@@ -192,4 +192,7 @@ def test_every_shipped_scenario_and_sweep_config_loads():
                       "arm_exptrack_quiet60": 0, "arm_abductors_rescaled": 0,
                       "arm_baseline_seed2": 0, "arm_abductors_rescaled_seed2": 0,
                       "arm_abductors_pelvis": 2, "arm_abductors_long": 0,
-                      "arm_ankle_roll": 5, "arm_pelvis_target": 5}
+                      "arm_ankle_roll": 5, "arm_pelvis_target": 5,
+                      "arm_hip_slant": 0, "arm_hip_slant_pelvis": 2,
+                      "arm_hip_slant_forced": 5, "arm_hip_slant_forced2": 5,
+                      "arm_glut_med_preload": 0}

@@ -105,11 +105,21 @@ CHANGES = {"baseline": "nothing (the common protocol)",
            "ankle_roll": "Hyfydy's ankle off axes alone (model option off_axis: ankle), reached "
                          "from 2000 Nm/rad down to 500 in five stages",
            "pelvis_target": "the stance pelvis-list reflexes' target (P0) moved from level to "
-                            "the reference's stance-side-up list, -0.065 rad, in five stages"}
+                            "the reference's stance-side-up list, -0.065 rad, in five stages",
+           "hip_slant": "a stance reflex of glut_med and add_mag on the stance hip's adduction "
+                        "(target 0.11 rad, the reference's single-stance mean), gains from 0",
+           "hip_slant_pelvis": "hip_slant's law in pelvis_anneal's curriculum",
+           "hip_slant_forced": "hip_slant's law with fixed gains raised in five stages "
+                               "(glut_med KP -k, add_mag KP +k, k 0.05 to 0.3)",
+           "hip_slant_forced2": "not the protocol: hip_slant_forced continued, k 0.5 to 2.0 "
+                                "in five more stages (3,400 evaluations in all)",
+           "glut_med_preload": "a constant excitation (C0) of glut_med and add_mag in the "
+                               "Landing state, terminal swing, from 0"}
 HORIZON = 10.0  # s, the protocol's walks
 FEATURES = ("knee_loading_peak", "knee_loading_peak_timing", "knee_midstance_mean",
             "pelvis_obliquity_single_stance", "hip_adduction_moment_single_stance",
-            "grf_braking_peak")
+            "grf_braking_peak", "knee_swing_peak", "step_width", "pelvis_tilt_range",
+            "grf_propulsive_peak", "ankle_pushoff_power")  # every named feature of the report
 
 
 def _stages(folder: Path) -> list[dict]:
@@ -163,11 +173,12 @@ def _f(x: object, nd: int = 3) -> str:
 
 
 def markdown(doc: dict) -> str:
-    """The tables of docs/gait-region.md: the arms', one per path, the CoT by muscle, the
-    sensitivity, the noise, the stages, the frontal load."""
+    """The tables of docs/gait-region.md: the arms', their other features, one per path,
+    the CoT by muscle, the sensitivity, the noise, the stages, the frontal load."""
     from frontal import markdown as frontal_markdown
     from path import markdown as path_markdown
-    return "\n\n".join([arms_markdown(doc), *(path_markdown(p["points"])
+    return "\n\n".join([arms_markdown(doc), features_markdown(doc),
+                         *(path_markdown(p["points"])
                                                for p in doc.get("paths", [])),
                          cost_markdown(doc["muscle_cost"]),
                          sensitivity_markdown(doc["sensitivity"]),
@@ -220,6 +231,25 @@ def arms_markdown(doc: dict) -> str:
     return "\n".join(rows)
 
 
+def features_markdown(doc: dict) -> str:
+    """The arms' named features that the arms table leaves out, the reference's row first."""
+    keys = ("knee_swing_peak", "step_width", "pelvis_tilt_range", "grf_propulsive_peak",
+            "ankle_pushoff_power")
+    digits = (1, 3, 1, 3, 2)
+    rows = ["| arm | peak swing knee [deg] | step width [m] | pelvic tilt range [deg] | "
+            "propulsive AP GRF [BW] | ankle push-off power [W/kg] | knee moment r |",
+            "|" + "---|" * 7]
+    ref = next(a["features"] for a in doc["arms"] if a["features"].get("step_width"))
+    rows.append("| reference | " + " | ".join(_f(ref[k]["reference"], d)
+                                              for k, d in zip(keys, digits)) + " | |")
+    for a in doc["arms"]:
+        ft = a["features"]
+        rows.append(f"| {a['name']} | " + " | ".join(_f((ft.get(k) or {}).get("value"), d)
+                                                    for k, d in zip(keys, digits))
+                    + f" | {_f(a['knee_moment_r'])} |")
+    return "\n".join(rows)
+
+
 # straight lines in parameter space between a flexed-knee arm and the stiff-knee one (path.py)
 PATHS = (("exptrack_start", "baseline"), ("exptrack_wide", "baseline"))
 # arms whose CoT is split by muscle (muscle_cost): the stiff knee, then the flexed ones
@@ -236,7 +266,8 @@ SENSITIVITY_ARMS = ("baseline", "glut_med_wrap", "foot_placement", "foot_placeme
 # bound, foot placement, the ankle's roll at its softest walking stage
 FRONTAL_RUNS = ("baseline", "exptrack_start", "abductors_rescaled", "abductors_long",
                 "pelvis_anneal/01_track", "abductors_pelvis/01_track", "track_bound",
-                "foot_placement_wide", "ankle_roll/03_k1000")
+                "foot_placement_wide", "ankle_roll/03_k1000", "hip_slant",
+                "hip_slant_pelvis/01_track")
 
 
 def _quiet(rec: dict) -> str:
