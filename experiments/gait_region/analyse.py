@@ -114,7 +114,9 @@ CHANGES = {"baseline": "nothing (the common protocol)",
            "hip_slant_forced2": "not the protocol: hip_slant_forced continued, k 0.5 to 2.0 "
                                 "in five more stages (3,400 evaluations in all)",
            "glut_med_preload": "a constant excitation (C0) of glut_med and add_mag in the "
-                               "Landing state, terminal swing, from 0"}
+                               "Landing state, terminal swing, from 0",
+           "lumbar_list": "the lumbar motor also answers the pelvis's list (lumbar_bending "
+                          "from pelvis_list, KP 10 to 70 Nm/rad in five stages)"}
 HORIZON = 10.0  # s, the protocol's walks
 FEATURES = ("knee_loading_peak", "knee_loading_peak_timing", "knee_midstance_mean",
             "pelvis_obliquity_single_stance", "hip_adduction_moment_single_stance",
