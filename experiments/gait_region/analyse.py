@@ -116,7 +116,11 @@ CHANGES = {"baseline": "nothing (the common protocol)",
            "glut_med_preload": "a constant excitation (C0) of glut_med and add_mag in the "
                                "Landing state, terminal swing, from 0",
            "lumbar_list": "the lumbar motor also answers the pelvis's list (lumbar_bending "
-                          "from pelvis_list, KP 10 to 70 Nm/rad in five stages)"}
+                          "from pelvis_list, KP 10 to 70 Nm/rad in five stages)",
+           "liftoff_early": "Liftoff also by the trailing leg's position (liftoff_threshold "
+                            "-0.44 to -0.36 leg lengths in five stages; H1922's: never)",
+           "lumbar_list2": "not the protocol: lumbar_list from its 50 Nm/rad stage, 56 to 80 "
+                           "Nm/rad in five more stages (3,400 evaluations in all)"}
 HORIZON = 10.0  # s, the protocol's walks
 FEATURES = ("knee_loading_peak", "knee_loading_peak_timing", "knee_midstance_mean",
             "pelvis_obliquity_single_stance", "hip_adduction_moment_single_stance",
@@ -269,7 +273,7 @@ SENSITIVITY_ARMS = ("baseline", "glut_med_wrap", "foot_placement", "foot_placeme
 FRONTAL_RUNS = ("baseline", "exptrack_start", "abductors_rescaled", "abductors_long",
                 "pelvis_anneal/01_track", "abductors_pelvis/01_track", "track_bound",
                 "foot_placement_wide", "ankle_roll/03_k1000", "hip_slant",
-                "hip_slant_pelvis/01_track")
+                "hip_slant_pelvis/01_track", "hip_slant_forced2/03_k100")
 
 
 def _quiet(rec: dict) -> str:
