@@ -120,7 +120,13 @@ CHANGES = {"baseline": "nothing (the common protocol)",
            "liftoff_early": "Liftoff also by the trailing leg's position (liftoff_threshold "
                             "-0.44 to -0.36 leg lengths in five stages; H1922's: never)",
            "lumbar_list2": "not the protocol: lumbar_list from its 50 Nm/rad stage, 56 to 80 "
-                           "Nm/rad in five more stages (3,400 evaluations in all)"}
+                           "Nm/rad in five more stages (3,400 evaluations in all)",
+           "lumbar_pelvis": "not the protocol: pelvis_anneal's curriculum from lumbar_list2's "
+                            "gait, its lumbar term at 80 Nm/rad",
+           "lumbar_list3": "not the protocol: lumbar_list2 continued, 84 to 110 Nm/rad in "
+                           "five more stages",
+           "lumbar_slant": "not the protocol: lumbar_list2's lumbar term at 80 Nm/rad with "
+                           "hip_slant_forced's law, its k 0.02 to 0.5 in five stages"}
 HORIZON = 10.0  # s, the protocol's walks
 FEATURES = ("knee_loading_peak", "knee_loading_peak_timing", "knee_midstance_mean",
             "pelvis_obliquity_single_stance", "hip_adduction_moment_single_stance",
