@@ -126,7 +126,10 @@ CHANGES = {"baseline": "nothing (the common protocol)",
            "lumbar_list3": "not the protocol: lumbar_list2 continued, 84 to 110 Nm/rad in "
                            "five more stages",
            "lumbar_slant": "not the protocol: lumbar_list2's lumbar term at 80 Nm/rad with "
-                           "hip_slant_forced's law, its k 0.02 to 0.5 in five stages"}
+                           "hip_slant_forced's law, its k 0.02 to 0.5 in five stages",
+           "lumbar_pelvis_long": "not the protocol: lumbar_pelvis's gait through 100 more "
+                                 "generations of the optimum alone",
+           "lumbar_pelvis_seed2": "not the protocol: lumbar_pelvis on CMA-ES seed 2"}
 HORIZON = 10.0  # s, the protocol's walks
 FEATURES = ("knee_loading_peak", "knee_loading_peak_timing", "knee_midstance_mean",
             "pelvis_obliquity_single_stance", "hip_adduction_moment_single_stance",
@@ -279,7 +282,7 @@ SENSITIVITY_ARMS = ("baseline", "glut_med_wrap", "foot_placement", "foot_placeme
 FRONTAL_RUNS = ("baseline", "exptrack_start", "abductors_rescaled", "abductors_long",
                 "pelvis_anneal/01_track", "abductors_pelvis/01_track", "track_bound",
                 "foot_placement_wide", "ankle_roll/03_k1000", "hip_slant",
-                "hip_slant_pelvis/01_track", "hip_slant_forced2/03_k100")
+                "hip_slant_pelvis/01_track", "hip_slant_forced2/03_k100", "lumbar_list2/05_k80")
 
 
 def _quiet(rec: dict) -> str:
