@@ -228,7 +228,7 @@ def test_gait_region_table_is_analyse_py_s():
     tables = _tables(_script("experiments/gait_region/analyse.py").markdown(
         json.loads((ROOT / "docs" / "gait-region.json").read_text())))
     doc = (ROOT / "docs" / "gait-region.md").read_text()
-    assert len(tables) == 9 and [t for t in tables if t not in doc] == []
+    assert len(tables) == 10 and [t for t in tables if t not in doc] == []
 
 
 def test_gait_region_stages_are_the_staged_runs_files():
@@ -283,6 +283,24 @@ def test_gait_region_frontal_is_the_runs_stance_load():
         assert rec["samples"] > 100 and -0.6 < h["net"] < -0.2 and h["ground"] < h["net"]
         assert h["recorded"] == pytest.approx(h["net"], abs=0.01)
         assert 0.3 < rec["toe_lat_share"] < 0.8
+
+
+def test_gait_region_stage_scores_are_the_stages_files():
+    """Every stage of the STAGE_SCORED arms, in order, holds what its summary.json says, and
+    an arm's last stage scores as the arm's own row does (the scores need a simulation)."""
+    mod = _script("experiments/gait_region/analyse.py")
+    doc = json.loads((ROOT / "docs" / "gait-region.json").read_text())
+    recs, arms = doc["stage_scores"], {a["name"]: a for a in doc["arms"]}
+    stages = [(a, st["folder"]) for a in mod.STAGE_SCORED for st in mod._stages(mod.ARMS / a)]
+    assert len(stages) >= 40 and [(r["arm"], r["stage"]) for r in recs] == stages
+    for r in recs:
+        s = json.loads((mod.ARMS / r["arm"] / r["stage"] / "summary.json").read_text())
+        assert (r["walks_10s"], r["end_time"], r["objective"]) == \
+            (not s["fell"], s["end_time"], s["fitness"])
+    keys = ("features", "gps", "overall_r", "pelvis_obliquity_r", "hip_adduction_r")
+    for a in mod.STAGE_SCORED:
+        last = [r for r in recs if r["arm"] == a][-1]
+        assert {k: last[k] for k in keys} == {k: arms[a][k] for k in keys}
 
 
 def test_gait_region_noise_is_the_arms_draws():

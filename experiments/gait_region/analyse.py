@@ -5,13 +5,14 @@ scores it (10 s, 2 cycles dropped, 5 averaged; the clinical view of docs/evaluat
     python experiments/gait_region/analyse.py --tables   (the tables, from the JSON only)
 
 Writes docs/gait-region.json ({"protocol", "arms", "paths", "muscle_cost", "sensitivity",
-"noise", "stages", "frontal", "shipped"}, paths relative to the repository; "paths": path.py's lines
-between two arms; "muscle_cost": three arms' CoT by muscle; "sensitivity": sensitivity.py's
-one-parameter steps around seven arms; "noise": noise.py's draws of motor noise for every
-arm that walks 10 s; "stages": every finished stage of the STAGED arms, its search and its
-noise draws; "frontal": frontal.py's stance-leg load of FRONTAL_RUNS; "shipped" stays null
-until a gait of the new region is shipped)
-and prints the Markdown tables of docs/gait-region.md.
+"noise", "stages", "frontal", "stage_scores", "shipped"}, paths relative to the repository;
+"paths": path.py's lines between two arms; "muscle_cost": three arms' CoT by muscle;
+"sensitivity": sensitivity.py's one-parameter steps around seven arms; "noise": noise.py's
+draws of motor noise for every arm that walks 10 s; "stages": every finished stage of the
+STAGED arms, its search and its noise draws; "frontal": frontal.py's stance-leg load of
+FRONTAL_RUNS; "stage_scores": every stage of the STAGE_SCORED arms, scored as an arm;
+"shipped" stays null until a gait of the new region is shipped) and prints the Markdown
+tables of docs/gait-region.md.
 """
 
 from __future__ import annotations
@@ -177,6 +178,17 @@ def scores(folder: Path) -> dict:
             "gps": head["gps_deg"], "overall_r": json_number(ev.overall_r) if ev.ok else None, **r}
 
 
+def stage_scores(arm: str) -> list[dict]:
+    """Every stage of a staged arm: what its files say and its recorded walk's scores."""
+    out = []
+    for st in _stages(ARMS / arm):
+        folder = ARMS / arm / st["folder"]
+        s = json.loads((folder / "summary.json").read_text())
+        out.append({"arm": arm, "stage": st["folder"], "walks_10s": not s["fell"],
+                    "end_time": s["end_time"], "objective": s["fitness"], **scores(folder)})
+    return out
+
+
 def arm_record(folder: Path) -> dict:
     """One finished arm: files_record and the scores of its last stage's recorded walk."""
     stages = _stages(folder)
@@ -198,7 +210,25 @@ def markdown(doc: dict) -> str:
                          cost_markdown(doc["muscle_cost"]),
                          sensitivity_markdown(doc["sensitivity"]),
                          noise_markdown(doc["noise"]), stages_markdown(doc["stages"]),
-                         frontal_markdown(doc["frontal"])])
+                         frontal_markdown(doc["frontal"]),
+                         stage_scores_markdown(doc["stage_scores"])])
+
+
+def stage_scores_markdown(recs: list[dict]) -> str:
+    """Every stage of the STAGE_SCORED arms, as the arms table scores a run."""
+    rows = ["| arm / stage | walks 10 s | pelvic obliquity [deg] | stance hip moment [Nm/kg] | "
+            "step width [m] | obliquity r | hip adduction r | overall r | objective |",
+            "|" + "---|" * 9]
+    for r in recs:
+        val = {k: (v or {}).get("value") for k, v in r["features"].items()}
+        walks = "yes" if r["walks_10s"] else f"falls at {r['end_time']:.1f} s"
+        rows.append(f"| {r['arm']}/{r['stage']} | {walks} "
+                    f"| {_f(val['pelvis_obliquity_single_stance'], 1)} "
+                    f"| {_f(val['hip_adduction_moment_single_stance'], 2)} "
+                    f"| {_f(val['step_width'])} | {_f(r['pelvis_obliquity_r'])} "
+                    f"| {_f(r['hip_adduction_r'])} | {_f(r['overall_r'])} "
+                    f"| {_f(r['objective'], 4)} |")
+    return "\n".join(rows)
 
 
 def sensitivity_markdown(recs: list[dict]) -> str:
@@ -276,9 +306,16 @@ SENSITIVITY_ARMS = ("baseline", "glut_med_wrap", "foot_placement", "foot_placeme
                     "placement_sigma", "wrap_placement", "exptrack_start")
 
 
+# staged arms whose every stage is scored ("stage_scores"): the continuations that change the
+# model or the controller in steps, and the curricula whose stages the text compares
+STAGE_SCORED = ("abductors", "knee_limit", "off_axis", "pelvis_anneal", "abductors_pelvis",
+                "ankle_roll", "pelvis_target", "hip_slant_pelvis", "hip_slant_forced",
+                "hip_slant_forced2", "liftoff_early", "lumbar_list", "lumbar_list2",
+                "lumbar_list3", "lumbar_slant", "lumbar_pelvis", "lumbar_pelvis_seed2")
 # runs whose stance-leg frontal load frontal.py measures: the stiff knee, the flexed one, the
 # cheaper abductors (and at 8x the budget), the pelvis tracked on both models, tracking's
-# bound, foot placement, the ankle's roll at its softest walking stage
+# bound, foot placement, the ankle's roll at its softest walking stage, the hip-slant law
+# searched (and tracked) and forced at k 1, the lumbar term at 80 Nm/rad
 FRONTAL_RUNS = ("baseline", "exptrack_start", "abductors_rescaled", "abductors_long",
                 "pelvis_anneal/01_track", "abductors_pelvis/01_track", "track_bound",
                 "foot_placement_wide", "ankle_roll/03_k1000", "hip_slant",
@@ -433,6 +470,7 @@ def record() -> dict:
             "stages": [r for a, start in STAGED.items()
                        for r in stage_records(a, start, {n["arm"]: n for n in noise})],
             "frontal": [frontal(r) for r in FRONTAL_RUNS],
+            "stage_scores": [r for a in STAGE_SCORED for r in stage_scores(a)],
             "shipped": None}
 
 

@@ -1,5 +1,5 @@
 # Arm "lumbar on the list, finer" (issue 36): lumbar_list walked at 50 Nm/rad with the pelvis
-# at -2.3 deg, and at 70 its best walk fell at 9.2 s, with the first positive single-stance
+# at -2.3 deg, and at 70 its best walk fell at 9.3 s, with the first positive single-stance
 # obliquity of these arms (+0.5 deg). From its 50 Nm/rad gait, smaller steps: 56, 62, 68, 74,
 # 80 Nm/rad in five 20-generation stages (another 1,700 evaluations). Does a gait walk with
 # the pelvis up?
