@@ -286,8 +286,9 @@ def test_gait_region_frontal_is_the_runs_stance_load():
 
 
 def test_gait_region_stage_scores_are_the_stages_files():
-    """Every stage of the STAGE_SCORED arms, in order, holds what its summary.json says, and
-    an arm's last stage scores as the arm's own row does (the scores need a simulation)."""
+    """Every stage of the STAGE_SCORED arms, in order, holds what its summary.json says, an
+    arm's last stage scores as the arm's own row does, and a stage walked in the middle of a
+    continuation scores as its recorded walk does (one rescored here, about 3 s)."""
     mod = _script("experiments/gait_region/analyse.py")
     doc = json.loads((ROOT / "docs" / "gait-region.json").read_text())
     recs, arms = doc["stage_scores"], {a["name"]: a for a in doc["arms"]}
@@ -301,6 +302,9 @@ def test_gait_region_stage_scores_are_the_stages_files():
     for a in mod.STAGE_SCORED:
         last = [r for r in recs if r["arm"] == a][-1]
         assert {k: last[k] for k in keys} == {k: arms[a][k] for k in keys}
+    mid = next(r for r in recs if r["arm"] == "hip_slant_forced2" and r["stage"] == "03_k100")
+    ours = json.loads(json.dumps(mod.scores(mod.ARMS / mid["arm"] / mid["stage"])))
+    assert ours == {k: mid[k] for k in ours} and ours["hip_adduction_r"] > -0.3
 
 
 def test_gait_region_noise_is_the_arms_draws():

@@ -130,7 +130,10 @@ CHANGES = {"baseline": "nothing (the common protocol)",
                            "hip_slant_forced's law, its k 0.02 to 0.5 in five stages",
            "lumbar_pelvis_long": "not the protocol: lumbar_pelvis's gait through 100 more "
                                  "generations of the optimum alone",
-           "lumbar_pelvis_seed2": "not the protocol: lumbar_pelvis on CMA-ES seed 2"}
+           "lumbar_pelvis_seed2": "not the protocol: lumbar_pelvis on CMA-ES seed 2",
+           "hip_slant_forced_seed2": "hip_slant_forced on CMA-ES seed 2",
+           "slant_lumbar": "not the protocol: from hip_slant_forced's gait, the lumbar term "
+                           "on the list raised from 10 to 70 Nm/rad in five stages"}
 HORIZON = 10.0  # s, the protocol's walks
 FEATURES = ("knee_loading_peak", "knee_loading_peak_timing", "knee_midstance_mean",
             "pelvis_obliquity_single_stance", "hip_adduction_moment_single_stance",
@@ -311,7 +314,8 @@ SENSITIVITY_ARMS = ("baseline", "glut_med_wrap", "foot_placement", "foot_placeme
 STAGE_SCORED = ("abductors", "knee_limit", "off_axis", "pelvis_anneal", "abductors_pelvis",
                 "ankle_roll", "pelvis_target", "hip_slant_pelvis", "hip_slant_forced",
                 "hip_slant_forced2", "liftoff_early", "lumbar_list", "lumbar_list2",
-                "lumbar_list3", "lumbar_slant", "lumbar_pelvis", "lumbar_pelvis_seed2")
+                "lumbar_list3", "lumbar_slant", "lumbar_pelvis", "lumbar_pelvis_seed2",
+                "hip_slant_forced_seed2", "slant_lumbar")
 # runs whose stance-leg frontal load frontal.py measures: the stiff knee, the flexed one, the
 # cheaper abductors (and at 8x the budget), the pelvis tracked on both models, tracking's
 # bound, foot placement, the ankle's roll at its softest walking stage, the hip-slant law
