@@ -133,7 +133,11 @@ CHANGES = {"baseline": "nothing (the common protocol)",
            "lumbar_pelvis_seed2": "not the protocol: lumbar_pelvis on CMA-ES seed 2",
            "hip_slant_forced_seed2": "hip_slant_forced on CMA-ES seed 2",
            "slant_lumbar": "not the protocol: from hip_slant_forced's gait, the lumbar term "
-                           "on the list raised from 10 to 70 Nm/rad in five stages"}
+                           "on the list raised from 10 to 70 Nm/rad in five stages",
+           "slant_lumbar_pelvis": "not the protocol: pelvis_anneal's curriculum from "
+                                  "slant_lumbar's gait, both laws held",
+           "slant_lumbar2": "not the protocol: slant_lumbar continued, 80 to 130 Nm/rad in "
+                            "five more stages"}
 HORIZON = 10.0  # s, the protocol's walks
 FEATURES = ("knee_loading_peak", "knee_loading_peak_timing", "knee_midstance_mean",
             "pelvis_obliquity_single_stance", "hip_adduction_moment_single_stance",
@@ -315,7 +319,8 @@ STAGE_SCORED = ("abductors", "knee_limit", "off_axis", "pelvis_anneal", "abducto
                 "ankle_roll", "pelvis_target", "hip_slant_pelvis", "hip_slant_forced",
                 "hip_slant_forced2", "liftoff_early", "lumbar_list", "lumbar_list2",
                 "lumbar_list3", "lumbar_slant", "lumbar_pelvis", "lumbar_pelvis_seed2",
-                "hip_slant_forced_seed2", "slant_lumbar")
+                "hip_slant_forced_seed2", "slant_lumbar", "slant_lumbar_pelvis",
+                "slant_lumbar2")
 # runs whose stance-leg frontal load frontal.py measures: the stiff knee, the flexed one, the
 # cheaper abductors (and at 8x the budget), the pelvis tracked on both models, tracking's
 # bound, foot placement, the ankle's roll at its softest walking stage, the hip-slant law
