@@ -202,6 +202,16 @@ def arm_record(folder: Path) -> dict:
     return {**files_record(folder), **scores(folder / stages[-1]["folder"] if stages else folder)}
 
 
+def _values(rec: dict) -> dict:
+    """A scored record's feature values, None where the walk was too short to score."""
+    return {k: (v or {}).get("value") for k, v in rec["features"].items()}
+
+
+def _walks(rec: dict) -> str:
+    """The "walks 10 s" cell of a record."""
+    return "yes" if rec["walks_10s"] else f"falls at {rec['end_time']:.1f} s"
+
+
 def _f(x: object, nd: int = 3) -> str:
     return "n/a" if x is None or (isinstance(x, float) and math.isnan(x)) else f"{x:.{nd}f}"
 
@@ -227,8 +237,7 @@ def stage_scores_markdown(recs: list[dict]) -> str:
             "step width [m] | obliquity r | hip adduction r | overall r | objective |",
             "|" + "---|" * 9]
     for r in recs:
-        val = {k: (v or {}).get("value") for k, v in r["features"].items()}
-        walks = "yes" if r["walks_10s"] else f"falls at {r['end_time']:.1f} s"
+        val, walks = _values(r), _walks(r)
         rows.append(f"| {r['arm']}/{r['stage']} | {walks} "
                     f"| {_f(val['pelvis_obliquity_single_stance'], 1)} "
                     f"| {_f(val['hip_adduction_moment_single_stance'], 2)} "
@@ -267,9 +276,7 @@ def arms_markdown(doc: dict) -> str:
             "wall [s] |")
     rows = [head, "|" + "---|" * 14]
     for a in doc["arms"]:
-        ft = a["features"]
-        val = {k: (v or {}).get("value") for k, v in ft.items()}
-        walks = "yes" if a["walks_10s"] else f"falls at {a['end_time']:.1f} s"
+        val, walks = _values(a), _walks(a)
         rows.append(
             f"| {a['name']} | {walks} "
             f"| {_f(val['knee_loading_peak'], 1)} ({_f(val['knee_loading_peak_timing'], 0)}) "
@@ -295,9 +302,8 @@ def features_markdown(doc: dict) -> str:
     rows.append("| reference | " + " | ".join(_f(ref[k]["reference"], d)
                                               for k, d in zip(keys, digits)) + " | |")
     for a in doc["arms"]:
-        ft = a["features"]
-        rows.append(f"| {a['name']} | " + " | ".join(_f((ft.get(k) or {}).get("value"), d)
-                                                    for k, d in zip(keys, digits))
+        val = _values(a)
+        rows.append(f"| {a['name']} | " + " | ".join(_f(val[k], d) for k, d in zip(keys, digits))
                     + f" | {_f(a['knee_moment_r'])} |")
     return "\n".join(rows)
 
