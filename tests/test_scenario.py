@@ -200,4 +200,9 @@ def test_every_shipped_scenario_and_sweep_config_loads():
                       "arm_lumbar_pelvis": 2, "arm_lumbar_list3": 5, "arm_lumbar_slant": 5,
                       "arm_lumbar_pelvis_long": 0, "arm_lumbar_pelvis_seed2": 2,
                       "arm_hip_slant_forced_seed2": 5, "arm_slant_lumbar": 5,
-                      "arm_slant_lumbar_pelvis": 2, "arm_slant_lumbar2": 5}
+                      "arm_slant_lumbar_pelvis": 2, "arm_slant_lumbar2": 5,
+                      "arm_double_support": 2, "arm_preswing_forced": 5,
+                      "arm_preswing_knee": 0, "arm_landing_vasti": 0,
+                      "arm_slant_lumbar_pelvis_seed2": 2, "arm_slant_lumbar_noise": 0,
+                      "arm_double_support_seed2": 2, "arm_double_support_long": 0,
+                      "arm_double_support_noise": 0}

@@ -137,7 +137,24 @@ CHANGES = {"baseline": "nothing (the common protocol)",
            "slant_lumbar_pelvis": "not the protocol: pelvis_anneal's curriculum from "
                                   "slant_lumbar's gait, both laws held",
            "slant_lumbar2": "not the protocol: slant_lumbar continued, 80 to 130 Nm/rad in "
-                            "five more stages"}
+                            "five more stages",
+           "double_support": "not the protocol: pelvis_anneal's curriculum from "
+                             "slant_lumbar_pelvis's gait with frontal laws of the two legs in "
+                             "double support (Liftoff, EarlyStance) on the list, gains from 0",
+           "preswing_forced": "a constant bifemsh excitation in Liftoff (the trailing knee in "
+                              "double support), fixed and raised from 0.1 to 0.6 in five "
+                              "stages",
+           "preswing_knee": "a constant bifemsh and gastroc excitation in Liftoff, from 0",
+           "landing_vasti": "a constant vasti excitation in the Landing state, terminal swing, "
+                            "from 0",
+           "slant_lumbar_pelvis_seed2": "not the protocol: slant_lumbar_pelvis on CMA-ES seed 2",
+           "slant_lumbar_noise": "not the protocol: slant_lumbar_pelvis's optimum through 100 "
+                                 "generations under 1 % motor noise (2 draws)",
+           "double_support_seed2": "not the protocol: double_support on CMA-ES seed 2",
+           "double_support_long": "not the protocol: double_support's gait through 100 more "
+                                  "generations of the optimum alone",
+           "double_support_noise": "not the protocol: double_support's optimum through 100 "
+                                   "generations under 1 % motor noise (2 draws)"}
 HORIZON = 10.0  # s, the protocol's walks
 FEATURES = ("knee_loading_peak", "knee_loading_peak_timing", "knee_midstance_mean",
             "pelvis_obliquity_single_stance", "hip_adduction_moment_single_stance",
@@ -326,7 +343,8 @@ STAGE_SCORED = ("abductors", "knee_limit", "off_axis", "pelvis_anneal", "abducto
                 "hip_slant_forced2", "liftoff_early", "lumbar_list", "lumbar_list2",
                 "lumbar_list3", "lumbar_slant", "lumbar_pelvis", "lumbar_pelvis_seed2",
                 "hip_slant_forced_seed2", "slant_lumbar", "slant_lumbar_pelvis",
-                "slant_lumbar2")
+                "slant_lumbar2", "double_support", "preswing_forced",
+                "slant_lumbar_pelvis_seed2", "double_support_seed2")
 # runs whose stance-leg frontal load frontal.py measures: the stiff knee, the flexed one, the
 # cheaper abductors (and at 8x the budget), the pelvis tracked on both models, tracking's
 # bound, foot placement, the ankle's roll at its softest walking stage, the hip-slant law

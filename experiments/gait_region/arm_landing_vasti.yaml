@@ -1,0 +1,14 @@
+# Arm "vasti at landing" (issue 36): the leading knee lands at 13-15 deg and flexes to 24-27
+# deg by 7 % of the cycle (the reference: 21 deg at 12 %), which drops the leading side in
+# double support (preswing_knee). The vasti act in stance only, so they answer the load
+# after the leg's state changes and their 0.02 s delay; Perry's (1992) vasti are on from
+# 95 % of the cycle (gaitopt/data/reference/perry1992_emg_onoff.csv). A constant excitation
+# of the vasti in the Landing state, from 0, prior SD 1; the protocol's start and budget.
+include: ../../scenarios/h1922_predictive.yaml
+optimizer:
+  init_file: ../../results/h1922_gait_robust/best.par   # paths resolve from this file
+  seeds: 1
+  generations: 100
+controller:
+  extra_reflexes:
+    - {states: [Landing], target: vasti, delay: 0.01, C0: "0~1<-0.5,1>"}
