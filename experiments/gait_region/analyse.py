@@ -154,7 +154,11 @@ CHANGES = {"baseline": "nothing (the common protocol)",
            "double_support_long": "not the protocol: double_support's gait through 100 more "
                                   "generations of the optimum alone",
            "double_support_noise": "not the protocol: double_support's optimum through 100 "
-                                   "generations under 1 % motor noise (2 draws)"}
+                                   "generations under 1 % motor noise (2 draws)",
+           "double_support_preswing": "not the protocol: preswing_forced's constant on "
+                                      "double_support's gait, 0.05 to 0.3 in five stages",
+           "preswing_forced2": "not the protocol: preswing_forced continued, 0.7 to 1.0 in "
+                               "four more stages (3,060 evaluations in all)"}
 HORIZON = 10.0  # s, the protocol's walks
 FEATURES = ("knee_loading_peak", "knee_loading_peak_timing", "knee_midstance_mean",
             "pelvis_obliquity_single_stance", "hip_adduction_moment_single_stance",
@@ -344,7 +348,8 @@ STAGE_SCORED = ("abductors", "knee_limit", "off_axis", "pelvis_anneal", "abducto
                 "lumbar_list3", "lumbar_slant", "lumbar_pelvis", "lumbar_pelvis_seed2",
                 "hip_slant_forced_seed2", "slant_lumbar", "slant_lumbar_pelvis",
                 "slant_lumbar2", "double_support", "preswing_forced",
-                "slant_lumbar_pelvis_seed2", "double_support_seed2")
+                "slant_lumbar_pelvis_seed2", "double_support_seed2",
+                "double_support_preswing", "preswing_forced2")
 # runs whose stance-leg frontal load frontal.py measures: the stiff knee, the flexed one, the
 # cheaper abductors (and at 8x the budget), the pelvis tracked on both models, tracking's
 # bound, foot placement, the ankle's roll at its softest walking stage, the hip-slant law
