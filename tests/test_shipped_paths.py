@@ -228,7 +228,7 @@ def test_gait_region_table_is_analyse_py_s():
     tables = _tables(_script("experiments/gait_region/analyse.py").markdown(
         json.loads((ROOT / "docs" / "gait-region.json").read_text())))
     doc = (ROOT / "docs" / "gait-region.md").read_text()
-    assert len(tables) == 10 and [t for t in tables if t not in doc] == []
+    assert len(tables) == 11 and [t for t in tables if t not in doc] == []
 
 
 def test_gait_region_stages_are_the_staged_runs_files():
@@ -283,6 +283,33 @@ def test_gait_region_frontal_is_the_runs_stance_load():
         assert rec["samples"] > 100 and -0.6 < h["net"] < -0.2 and h["ground"] < h["net"]
         assert h["recorded"] == pytest.approx(h["net"], abs=0.01)
         assert 0.3 < rec["toe_lat_share"] < 0.8
+
+
+def test_gait_region_double_support_is_the_runs_walks():
+    """The double-support records are double_support.py's, of DOUBLE_SUPPORT_RUNS (the
+    baseline's rebuilt here); the reference's window is its own, every run's legs' parts sum
+    to the hips' change, and the reference's pelvis rolls the leading side up, the baseline's
+    down."""
+    mod = _script("experiments/gait_region/analyse.py")
+    double_support = _script("experiments/gait_region/double_support.py").double_support
+    doc = json.loads((ROOT / "docs" / "gait-region.json").read_text())
+    recs = doc["double_support"]
+    assert [r["run"] for r in recs] == list(mod.DOUBLE_SUPPORT_RUNS)
+    def leaves(x: object, at: str = "") -> dict:  # nested dicts and lists, flattened
+        items = x.items() if isinstance(x, dict) else enumerate(x) if isinstance(x, list) else ()
+        return {f"{at}/{k}": v for key, val in items
+                for k, v in leaves(val, str(key)).items()} if items else {at: x}
+    ours, theirs = leaves(double_support(recs[0]["run"])), leaves(recs[0])
+    floats = [k for k, v in theirs.items() if isinstance(v, float)]
+    assert {k: v for k, v in ours.items() if k not in floats} == \
+        {k: v for k, v in theirs.items() if k not in floats} and len(floats) >= 14
+    assert [ours[k] for k in floats] == pytest.approx([theirs[k] for k in floats], rel=1e-9)
+    for r in recs:
+        m = r["model"]
+        assert m["hips_mm"] == pytest.approx(m["thighs_mm"] + m["shanks_mm"] + m["ankles_mm"])
+        assert r["reference"] == recs[0]["reference"] and 8 <= m["end_pct"] <= 20
+    ref, base = recs[0]["reference"]["obliquity"], recs[0]["model"]["obliquity"]
+    assert ref[1] - ref[0] > 5 and base[1] - base[0] < -2
 
 
 def test_gait_region_stage_scores_are_the_stages_files():

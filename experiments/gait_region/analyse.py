@@ -239,7 +239,9 @@ def _f(x: object, nd: int = 3) -> str:
 
 def markdown(doc: dict) -> str:
     """The tables of docs/gait-region.md: the arms', their other features, one per path,
-    the CoT by muscle, the sensitivity, the noise, the stages, the frontal load."""
+    the CoT by muscle, the sensitivity, the noise, the stages, the frontal load, the stages
+    scored, the double support."""
+    from double_support import markdown as double_support_markdown
     from frontal import markdown as frontal_markdown
     from path import markdown as path_markdown
     return "\n\n".join([arms_markdown(doc), features_markdown(doc),
@@ -249,7 +251,8 @@ def markdown(doc: dict) -> str:
                          sensitivity_markdown(doc["sensitivity"]),
                          noise_markdown(doc["noise"]), stages_markdown(doc["stages"]),
                          frontal_markdown(doc["frontal"]),
-                         stage_scores_markdown(doc["stage_scores"])])
+                         stage_scores_markdown(doc["stage_scores"]),
+                         double_support_markdown(doc["double_support"])])
 
 
 def stage_scores_markdown(recs: list[dict]) -> str:
@@ -358,6 +361,10 @@ FRONTAL_RUNS = ("baseline", "exptrack_start", "abductors_rescaled", "abductors_l
                 "pelvis_anneal/01_track", "abductors_pelvis/01_track", "track_bound",
                 "foot_placement_wide", "ankle_roll/03_k1000", "hip_slant",
                 "hip_slant_pelvis/01_track", "hip_slant_forced2/03_k100", "lumbar_list2/05_k80")
+# runs whose first double support double_support.py measures: the stiff knee, the flexed one,
+# the best objective before the double-support laws and with them, the trailing knee forced
+DOUBLE_SUPPORT_RUNS = ("baseline", "exptrack_start", "slant_lumbar_pelvis", "double_support",
+                       "preswing_forced", "preswing_forced2", "double_support_preswing")
 
 
 def _quiet(rec: dict) -> str:
@@ -494,6 +501,7 @@ def stages_markdown(recs: list[dict]) -> str:
 
 
 def record() -> dict:
+    from double_support import double_support
     from frontal import frontal
     from noise import noise as noise_of_arm
     from path import path
@@ -509,6 +517,7 @@ def record() -> dict:
                        for r in stage_records(a, start, {n["arm"]: n for n in noise})],
             "frontal": [frontal(r) for r in FRONTAL_RUNS],
             "stage_scores": [r for a in STAGE_SCORED for r in stage_scores(a)],
+            "double_support": [double_support(r) for r in DOUBLE_SUPPORT_RUNS],
             "shipped": None}
 
 
