@@ -158,7 +158,9 @@ CHANGES = {"baseline": "nothing (the common protocol)",
            "double_support_preswing": "not the protocol: preswing_forced's constant on "
                                       "double_support's gait, 0.05 to 0.3 in five stages",
            "preswing_forced2": "not the protocol: preswing_forced continued, 0.7 to 1.0 in "
-                               "four more stages (3,060 evaluations in all)"}
+                               "four more stages (3,060 evaluations in all)",
+           "double_support_knee": "not the protocol: preswing_knee's constants on "
+                                  "double_support's gait, from 0"}
 HORIZON = 10.0  # s, the protocol's walks
 FEATURES = ("knee_loading_peak", "knee_loading_peak_timing", "knee_midstance_mean",
             "pelvis_obliquity_single_stance", "hip_adduction_moment_single_stance",
@@ -364,7 +366,8 @@ FRONTAL_RUNS = ("baseline", "exptrack_start", "abductors_rescaled", "abductors_l
 # runs whose first double support double_support.py measures: the stiff knee, the flexed one,
 # the best objective before the double-support laws and with them, the trailing knee forced
 DOUBLE_SUPPORT_RUNS = ("baseline", "exptrack_start", "slant_lumbar_pelvis", "double_support",
-                       "preswing_forced", "preswing_forced2", "double_support_preswing")
+                       "preswing_knee", "preswing_forced", "preswing_forced2",
+                       "double_support_preswing", "double_support_knee")
 
 
 def _quiet(rec: dict) -> str:

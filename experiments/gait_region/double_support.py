@@ -4,11 +4,10 @@ toe-off, where single stance begins: the pelvic obliquity (+: the reference leg'
 and the knee flexion of the leading leg (the reference leg, 0 % on) and of the trailing one
 (the same curve 50 % later: the gaits and the reference are taken as symmetric), beside the
 reference's over its own double support (its vertical GRF shifted by 50 %, as the report's
-single stance). The leg's shortening is the hip-to-ankle distance's change for thigh and
-shank lengths THIGH and SHANK at that knee flexion, the joints' other angles held. For the
-model also what the legs do: the change over its double support of the leading hip centre's
-height less the trailing one's, split into the thighs', the shanks' and the ankles' part
-(each segment's vertical extent, leading less trailing, from the recorded states).
+single stance). For the model also what the legs do: the change over its double support of
+the leading hip centre's height less the trailing one's, split into the thighs', the shanks'
+and the ankles' part (each segment's vertical extent, leading less trailing, from the
+recorded states; the ankle: the calcaneus body's origin, the ankle joint's centre).
 
     python experiments/gait_region/double_support.py [RUN ...]   (from the repository root;
                                                                   default baseline)
@@ -29,26 +28,12 @@ sys.path.insert(0, str(ROOT))
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 from frontal import run_folder  # noqa: E402
 
-THIGH, SHANK = 0.396, 0.43  # m, H1922's hip-knee and knee-ankle (its OpenSim twin's joints)
-
-
-def leg_length(knee_deg: float) -> float:
-    """Hip-to-ankle distance [m] at a knee flexion [deg], the leg otherwise straight.
-
-    >>> round(leg_length(0.0), 3), round(leg_length(90.0), 3)
-    (0.826, 0.585)
-    """
-    c = np.cos(np.radians(knee_deg))
-    return float(np.sqrt(THIGH**2 + SHANK**2 + 2 * THIGH * SHANK * c))
-
 
 def _window(pelvis: np.ndarray, knee: np.ndarray, end: int) -> dict:
     """The double support 0..end % of one set of cycle curves (101 points)."""
-    lead, trail = (knee[0], knee[end]), (knee[50], knee[50 + end])
     return {"end_pct": int(end), "obliquity": [float(pelvis[0]), float(pelvis[end])],
-            "knee_leading": [float(x) for x in lead], "knee_trailing": [float(x) for x in trail],
-            "shortening_leading_mm": 1000 * (leg_length(lead[0]) - leg_length(lead[1])),
-            "shortening_trailing_mm": 1000 * (leg_length(trail[0]) - leg_length(trail[1]))}
+            "knee_leading": [float(knee[0]), float(knee[end])],
+            "knee_trailing": [float(knee[50]), float(knee[50 + end])]}
 
 
 def _heights(model, tr, samples: list[tuple[int, int]]) -> dict:
@@ -60,7 +45,9 @@ def _heights(model, tr, samples: list[tuple[int, int]]) -> dict:
     mj = balance_engine(model)
     d = mujoco.MjData(mj)
     ids = {f"{b}_{s}": mujoco.mj_name2id(mj, mujoco.mjtObj.mjOBJ_BODY, f"{b}_{s}")
-           for b in ("femur", "tibia", "talus") for s in "rl"}
+           for b in ("femur", "tibia", "calcn") for s in "rl"}
+    if min(ids.values()) < 0:
+        raise ValueError(f"no body {min(ids, key=ids.get)} in the run's model")
 
     def parts(i: int) -> np.ndarray:
         set_recorded_state(model, d, tr, i)
@@ -68,7 +55,7 @@ def _heights(model, tr, samples: list[tuple[int, int]]) -> dict:
         z = {k: d.xpos[v, 2] for k, v in ids.items()}
         lead_less_trail = lambda a, b: (z[f"{a}_r"] - z[f"{b}_r"]) - (z[f"{a}_l"] - z[f"{b}_l"])  # noqa: E731
         return np.array([z["femur_r"] - z["femur_l"], lead_less_trail("femur", "tibia"),
-                         lead_less_trail("tibia", "talus"), z["talus_r"] - z["talus_l"]])
+                         lead_less_trail("tibia", "calcn"), z["calcn_r"] - z["calcn_l"]])
     change = 1000 * np.mean([parts(b) - parts(a) for a, b in samples], axis=0)
     return dict(zip(("hips_mm", "thighs_mm", "shanks_mm", "ankles_mm"), map(float, change)))
 
@@ -113,16 +100,14 @@ def _row(name: str, w: dict) -> str:
     legs = " | ".join(f"{w[k]:+.0f}" if k in w else "n/a"
                       for k in ("hips_mm", "thighs_mm", "shanks_mm", "ankles_mm"))
     return (f"| {name} | 0-{w['end_pct']} % | {o[0]:+.1f} -> {o[1]:+.1f} | {a[0]:.1f} -> "
-            f"{a[1]:.1f} | {b[0]:.1f} -> {b[1]:.1f} | {w['shortening_leading_mm']:.0f} "
-            f"| {w['shortening_trailing_mm']:.0f} | {legs} |")
+            f"{a[1]:.1f} | {b[0]:.1f} -> {b[1]:.1f} | {legs} |")
 
 
 def markdown(recs: list[dict]) -> str:
     """The double-support table of docs/gait-region.md: the reference's row first."""
     rows = ["| run | double support | pelvic obliquity [deg] | leading knee [deg] | trailing "
-            "knee [deg] | leading leg shortens [mm] | trailing leg shortens [mm] | leading "
-            "less trailing hip height, change [mm] | of it: thighs | shanks | ankles |",
-            "|" + "---|" * 11, _row("reference", recs[0]["reference"])]
+            "knee [deg] | leading less trailing hip height, change [mm] | of it: thighs | "
+            "shanks | ankles |", "|" + "---|" * 9, _row("reference", recs[0]["reference"])]
     return "\n".join(rows + [_row(r["run"], r["model"]) for r in recs])
 
 
