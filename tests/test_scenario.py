@@ -206,4 +206,5 @@ def test_every_shipped_scenario_and_sweep_config_loads():
                       "arm_slant_lumbar_pelvis_seed2": 2, "arm_slant_lumbar_noise": 0,
                       "arm_double_support_seed2": 2, "arm_double_support_long": 0,
                       "arm_double_support_noise": 0, "arm_double_support_preswing": 5,
-                      "arm_preswing_forced2": 4, "arm_double_support_knee": 0}
+                      "arm_preswing_forced2": 4, "arm_double_support_knee": 0,
+                      "arm_double_support_long20": 0}

@@ -160,7 +160,9 @@ CHANGES = {"baseline": "nothing (the common protocol)",
            "preswing_forced2": "not the protocol: preswing_forced continued, 0.7 to 1.0 in "
                                "four more stages (3,060 evaluations in all)",
            "double_support_knee": "not the protocol: preswing_knee's constants on "
-                                  "double_support's gait, from 0"}
+                                  "double_support's gait, from 0",
+           "double_support_long20": "not the protocol: double_support_noise's gait through 50 "
+                                    "generations of 20 s walks under 1 % motor noise"}
 HORIZON = 10.0  # s, the protocol's walks
 FEATURES = ("knee_loading_peak", "knee_loading_peak_timing", "knee_midstance_mean",
             "pelvis_obliquity_single_stance", "hip_adduction_moment_single_stance",
