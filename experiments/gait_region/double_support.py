@@ -20,6 +20,7 @@ from __future__ import annotations
 
 import sys
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 
@@ -36,7 +37,7 @@ def _window(pelvis: np.ndarray, knee: np.ndarray, end: int) -> dict:
             "knee_trailing": [float(knee[50]), float(knee[50 + end])]}
 
 
-def _heights(model, tr, samples: list[tuple[int, int]]) -> dict:
+def _heights(model: Any, tr: Any, samples: list[tuple[int, int]]) -> dict:
     """Mean change [mm] from each (heel strike, single stance) sample pair of the leading
     (right) less the trailing (left) hip height, and its thigh, shank and ankle parts."""
     import mujoco
@@ -53,9 +54,10 @@ def _heights(model, tr, samples: list[tuple[int, int]]) -> dict:
         set_recorded_state(model, d, tr, i)
         mujoco.mj_forward(mj, d)
         z = {k: d.xpos[v, 2] for k, v in ids.items()}
-        lead_less_trail = lambda a, b: (z[f"{a}_r"] - z[f"{b}_r"]) - (z[f"{a}_l"] - z[f"{b}_l"])  # noqa: E731
-        return np.array([z["femur_r"] - z["femur_l"], lead_less_trail("femur", "tibia"),
-                         lead_less_trail("tibia", "calcn"), z["calcn_r"] - z["calcn_l"]])
+        extent = {s: [z[f"femur_{s}"] - z[f"tibia_{s}"], z[f"tibia_{s}"] - z[f"calcn_{s}"]]
+                  for s in "rl"}  # the thigh's and the shank's vertical extent
+        return np.array([z["femur_r"] - z["femur_l"], *np.subtract(extent["r"], extent["l"]),
+                         z["calcn_r"] - z["calcn_l"]])
     change = 1000 * np.mean([parts(b) - parts(a) for a, b in samples], axis=0)
     return dict(zip(("hips_mm", "thighs_mm", "shanks_mm", "ankles_mm"), map(float, change)))
 
@@ -73,15 +75,15 @@ def double_support(run: str) -> dict:
     if not ev.ok:
         raise ValueError(f"{folder}: not scored ({ev.message})")
     side, cfg = ev.legs[0], ev.config
-    other = "left" if side == "right" else "right"
+    if side != "right":
+        raise ValueError(f"{folder}: scored on the {side} leg; the legs' split needs the right")
+    other = "left"
     strikes = np.array(ev.heel_strikes[side])[cfg.skip_cycles:cfg.needed_cycles + 1]
     fz_other = normalise_cycles(tr.time, tr.grf[0, :, FOOT[other], 2:3] / tr.body_weight,
                                 strikes).mean(axis=0)[:, 0]
     grf, pelvis, knee = (ev.variables[v] for v in ("grf_vertical", "pelvis_list", "knee_flexion"))
     ss_model = single_stance(fz_other, grf.sim_mean, cfg.threshold_bw)
     ss_ref = reference_single_stance(grf.exp_mean, cfg.threshold_bw)
-    if side != "right":
-        raise ValueError(f"{folder}: scored on the {side} leg; the legs' split needs the right")
     t, fz = tr.time, tr.grf[0, :, FOOT[other], 2] / tr.body_weight
     samples = []
     for hs in strikes[:-1]:  # the sample at heel strike, and the first without the other foot
