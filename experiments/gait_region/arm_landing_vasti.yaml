@@ -1,6 +1,6 @@
-# Arm "vasti at landing" (issue 36): the leading knee lands at 13-15 deg and flexes to 24-27
-# deg by 7 % of the cycle (the reference: 21 deg at 12 %), which drops the leading side in
-# double support (preswing_knee). The vasti act in stance only, so they answer the load
+# Arm "vasti at landing" (issue 36): the leading knee lands at 12.6 deg and peaks at 27 deg
+# at 7 % of the cycle (the reference: 7.5, and 21.7 at 12 %), while the pelvis's leading side
+# sinks through double support (double_support.py). The vasti act in stance only, so they answer the load
 # after the leg's state changes and their 0.02 s delay; Perry's (1992) vasti are on from
 # 95 % of the cycle (gaitopt/data/reference/perry1992_emg_onoff.csv). A constant excitation
 # of the vasti in the Landing state, from 0, prior SD 1; the protocol's start and budget.

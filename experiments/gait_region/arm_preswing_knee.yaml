@@ -1,9 +1,9 @@
-# Arm "pre-swing knee" (issue 36): in the baseline's double support (80 ms from the leading
-# leg's load) the pelvis rolls by +2.8 deg, the leading side down. The leading knee flexes
-# from 14 to 24 deg (the leg 11-14 mm shorter), the trailing one from 3.7 to 16 deg only
-# (7-9 mm; the reference's from 20 to 41 deg), so the leading side sinks. In Liftoff (the
-# trailing leg's double support) a constant excitation of the knee's flexors, bifemsh and
-# gastroc, from 0, prior SD 1 (+-0.03 at sigma 0.03); the protocol's start and budget.
+# Arm "pre-swing knee" (issue 36): in the first double support (0-13 % of the cycle,
+# double_support.py) the reference lifts the leading side of the pelvis by 7.9 deg and the
+# baseline lowers it by 3.4; the trailing knee starts on its limit spring (3.3 deg; the
+# reference's 17.6) and flexes to 31.8 deg (50.7). In Liftoff (the trailing leg's double
+# support) a constant excitation of the knee's flexors, bifemsh and gastroc, from 0, prior
+# SD 1 (+-0.03 at sigma 0.03); the protocol's start and budget.
 include: ../../scenarios/h1922_predictive.yaml
 optimizer:
   init_file: ../../results/h1922_gait_robust/best.par   # paths resolve from this file
