@@ -64,8 +64,7 @@ def _heights(model: Any, tr: Any, samples: list[tuple[int, int]]) -> dict:
 
 def double_support(run: str) -> dict:
     """One run folder's first double support and the reference's."""
-    from gaitopt.evaluation.cycles import normalise_cycles
-    from gaitopt.evaluation.features import reference_single_stance, single_stance
+    from gaitopt.evaluation.features import model_other_foot, reference_single_stance, single_stance
     from gaitopt.evaluation.variables import FOOT
     from gaitopt.report.clinical import run_model
     from gaitopt.report.load import load_run
@@ -77,14 +76,11 @@ def double_support(run: str) -> dict:
     side, cfg = ev.legs[0], ev.config
     if side != "right":
         raise ValueError(f"{folder}: scored on the {side} leg; the legs' split needs the right")
-    other = "left"
     strikes = np.array(ev.heel_strikes[side])[cfg.skip_cycles:cfg.needed_cycles + 1]
-    fz_other = normalise_cycles(tr.time, tr.grf[0, :, FOOT[other], 2:3] / tr.body_weight,
-                                strikes).mean(axis=0)[:, 0]
     grf, pelvis, knee = (ev.variables[v] for v in ("grf_vertical", "pelvis_list", "knee_flexion"))
-    ss_model = single_stance(fz_other, grf.sim_mean, cfg.threshold_bw)
+    ss_model = single_stance(model_other_foot(ev, tr), grf.sim_mean, cfg.threshold_bw)
     ss_ref = reference_single_stance(grf.exp_mean, cfg.threshold_bw)
-    t, fz = tr.time, tr.grf[0, :, FOOT[other], 2] / tr.body_weight
+    t, fz = tr.time, tr.grf[0, :, FOOT["left"], 2] / tr.body_weight
     samples = []
     for hs in strikes[:-1]:  # the sample at heel strike, and the first without the other foot
         i = int(np.searchsorted(t, hs))

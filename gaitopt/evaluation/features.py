@@ -21,8 +21,8 @@ from gaitopt.evaluation.cycles import normalise_cycles
 from gaitopt.evaluation.scoring import Evaluation, json_number
 from gaitopt.evaluation.variables import FOOT
 
-__all__ = ["STEP_WIDTH_REFERENCE", "Feature", "gait_features", "peak", "peak_feature",
-           "reference_single_stance", "single_stance", "window_mean"]
+__all__ = ["STEP_WIDTH_REFERENCE", "Feature", "gait_features", "model_other_foot", "peak",
+           "peak_feature", "reference_single_stance", "single_stance", "window_mean"]
 
 STEP_WIDTH_REFERENCE = (0.088, "falisse2019_subject1_3d (one subject, 1.32 m/s; step width "
                                "from its file, gaitopt/data/reference/README.md; no SD)")
@@ -106,7 +106,7 @@ def _span(mask: np.ndarray) -> str:
     return f"{i.min()}-{i.max()} %" if i.size else "none"
 
 
-def _model_other_foot(ev: Evaluation, traj: Any) -> np.ndarray:
+def model_other_foot(ev: Evaluation, traj: Any) -> np.ndarray:
     """Cycle average of the other foot's vertical GRF on the first leg's cycles [BW]."""
     side, cfg = ev.legs[0], ev.config
     other = "left" if side == "right" else "right"
@@ -158,7 +158,7 @@ def gait_features(ev: Evaluation, traj: Any, *, step_width: float = math.nan,
     out += _peak_features(ev, "knee_flexion", "knee_swing_peak", "Peak swing knee flexion",
                           50, 100, "max")
     grf_sim, grf_ref = ev.variables["grf_vertical"].sim_mean, ev.variables["grf_vertical"].exp_mean
-    ss_model = single_stance(_model_other_foot(ev, traj), grf_sim, cfg.threshold_bw)
+    ss_model = single_stance(model_other_foot(ev, traj), grf_sim, cfg.threshold_bw)
     ss_ref = reference_single_stance(grf_ref, cfg.threshold_bw)
     sim, ref, sd, src = _curve(ev, "pelvis_list")
     out.append(Feature(
