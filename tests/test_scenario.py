@@ -207,4 +207,7 @@ def test_every_shipped_scenario_and_sweep_config_loads():
                       "arm_double_support_seed2": 2, "arm_double_support_long": 0,
                       "arm_double_support_noise": 0, "arm_double_support_preswing": 5,
                       "arm_preswing_forced2": 4, "arm_double_support_knee": 0,
-                      "arm_double_support_long20": 0}
+                      "arm_double_support_long20": 0, "arm_late_vasti_forced": 5,
+                      "arm_late_vasti": 0, "arm_double_support_long20b": 0,
+                      "arm_double_support_knee_noise": 0,
+                      "arm_double_support_knee_long20": 0}

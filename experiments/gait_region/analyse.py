@@ -162,7 +162,18 @@ CHANGES = {"baseline": "nothing (the common protocol)",
            "double_support_knee": "not the protocol: preswing_knee's constants on "
                                   "double_support's gait, from 0",
            "double_support_long20": "not the protocol: double_support_noise's gait through 50 "
-                                    "generations of 20 s walks under 1 % motor noise"}
+                                    "generations of 20 s walks under 1 % motor noise",
+           "late_vasti_forced": "a negative constant on the vasti in LateStance, fixed and "
+                                "lowered from -0.03 to -0.15 in five stages",
+           "late_vasti": "a constant on the vasti in LateStance, from 0",
+           "double_support_long20b": "not the protocol: double_support_long20 continued, 350 "
+                                     "more generations of 20 s walks under 1 % motor noise",
+           "double_support_knee_noise": "not the protocol: double_support_knee's optimum "
+                                        "through 100 generations under 1 % motor noise "
+                                        "(2 draws)",
+           "double_support_knee_long20": "not the protocol: double_support_knee_noise's gait "
+                                         "through 50 generations of 20 s walks under 1 % "
+                                         "motor noise"}
 HORIZON = 10.0  # s, the protocol's walks
 FEATURES = ("knee_loading_peak", "knee_loading_peak_timing", "knee_midstance_mean",
             "pelvis_obliquity_single_stance", "hip_adduction_moment_single_stance",
@@ -356,7 +367,7 @@ STAGE_SCORED = ("abductors", "knee_limit", "off_axis", "pelvis_anneal", "abducto
                 "hip_slant_forced_seed2", "slant_lumbar", "slant_lumbar_pelvis",
                 "slant_lumbar2", "double_support", "preswing_forced",
                 "slant_lumbar_pelvis_seed2", "double_support_seed2",
-                "double_support_preswing", "preswing_forced2")
+                "double_support_preswing", "preswing_forced2", "late_vasti_forced")
 # runs whose stance-leg frontal load frontal.py measures: the stiff knee, the flexed one, the
 # cheaper abductors (and at 8x the budget), the pelvis tracked on both models, tracking's
 # bound, foot placement, the ankle's roll at its softest walking stage, the hip-slant law
