@@ -20,6 +20,9 @@ import numpy as np
 
 ROOT = Path(__file__).resolve().parents[2]
 sys.path.insert(0, str(ROOT))
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+from path import walks  # noqa: E402
+
 START = ROOT / "results/h1922_gait_robust/best.par"
 FREE = "0~1<-10,10>"  # a free parameter, so that each world sets its own value
 # (label, added reflex or None, the parameter varied, its values); states as docs/controller.md
@@ -41,8 +44,6 @@ LEVERS = (
 
 def lever(reflex: dict | None, name: str, values: tuple[float, ...]) -> list[dict]:
     """One record per value: the walk's end, objective and knee features."""
-    from gaitopt.evaluation.features import gait_features
-    from gaitopt.evaluation.scoring import evaluate, json_number
     from gaitopt.problem import build_problem
     from gaitopt.problem.scenario import load_mapping, rebase_paths, scenario_from_mapping
     path = ROOT / "experiments/gait_region/arm_baseline.yaml"
@@ -52,18 +53,7 @@ def lever(reflex: dict | None, name: str, values: tuple[float, ...]) -> list[dic
     problem = build_problem(scenario_from_mapping(d, path=path), init_file=str(START))
     theta = np.tile(problem.params.mean, (len(values), 1))
     theta[:, problem.params.names.index(name)] = values
-    traj = problem.simulate(theta)
-    fit = problem.fitness(traj)
-    out = []
-    for k, v in enumerate(values):
-        ev = evaluate(traj, config=problem.scenario.evaluation, world=k)
-        ft = {f.name: f.value for f in gait_features(ev, traj.world(k))} if ev.ok else {}
-        out.append({"value": v, "fitness": float(fit.total[k]), "fell": bool(fit.fell[k]),
-                    "end_time": float(fit.end_time[k]),
-                    **{f: json_number(ft.get(f)) for f in (
-                        "knee_midstance_mean", "knee_loading_peak",
-                        "pelvis_obliquity_single_stance")}})
-    return out
+    return [{"value": v, **w} for v, w in zip(values, walks(problem, theta))]
 
 
 def markdown() -> str:
@@ -72,10 +62,12 @@ def markdown() -> str:
              "knee LR peak [deg] | pelvic obliquity [deg] |", "|" + "---|" * 7]
     for label, reflex, name, values in LEVERS:
         for r in lever(reflex, name, values):
-            walks = "yes" if not r["fell"] else f"falls at {r['end_time']:.1f} s"
-            lines.append(f"| {label} | {r['value']:g} | {walks} | {r['fitness']:.3f} "
-                         f"| {f(r['knee_midstance_mean'], 1)} | {f(r['knee_loading_peak'], 1)} "
-                         f"| {f(r['pelvis_obliquity_single_stance'], 1)} |")
+            ft = r["features"]
+            walked = "yes" if not r["fell"] else f"falls at {r['end_time']:.1f} s"
+            lines.append(f"| {label} | {r['value']:g} | {walked} | {r['fitness']:.3f} "
+                         f"| {f(ft.get('knee_midstance_mean'), 1)} "
+                         f"| {f(ft.get('knee_loading_peak'), 1)} "
+                         f"| {f(ft.get('pelvis_obliquity_single_stance'), 1)} |")
     return "\n".join(lines)
 
 

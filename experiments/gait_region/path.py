@@ -25,29 +25,41 @@ ARMS = ROOT / "results" / "gait_region"
 STEPS = np.array([0.0, 0.02, 0.05, 0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9, 0.95, 0.98, 1.0])
 
 
-def path(start: str, end: str, steps: np.ndarray = STEPS) -> list[dict]:
-    """One record per point: a, fitness, its terms, walks, and the knee features."""
+def walks(problem, theta: np.ndarray) -> list[dict]:
+    """Each row of theta walked as one world: its fitness, fall, criteria, named features
+    ({} when too short to score) and overall r."""
     from gaitopt.evaluation.features import gait_features
     from gaitopt.evaluation.scoring import evaluate, json_number
+    traj = problem.simulate(theta)
+    fit = problem.fitness(traj)
+    out = []
+    for k in range(len(theta)):
+        ev = evaluate(traj, config=problem.scenario.evaluation, world=k)
+        out.append({"fitness": float(fit.total[k]), "fell": bool(fit.fell[k]),
+                    "end_time": float(fit.end_time[k]),
+                    "criteria": {c: float(v[k]) for c, v in fit.raw.items()},
+                    "features": ({f.name: json_number(f.value)
+                                  for f in gait_features(ev, traj.world(k))} if ev.ok else {}),
+                    "overall_r": json_number(ev.overall_r) if ev.ok else None})
+    return out
+
+
+def path(start: str, end: str, steps: np.ndarray = STEPS) -> list[dict]:
+    """One record per point: a, fitness, its terms, walks, and the knee features."""
     from gaitopt.problem import build_problem
     from gaitopt.problem.scenario import load_scenario
     scn = load_scenario(ROOT / "experiments/gait_region/arm_baseline.yaml")  # init_use_best
     a0, a1 = (build_problem(scn, init_file=str(ARMS / arm / "best.par")).params.mean
               for arm in (start, end))
-    problem = build_problem(scn)
     theta = (1 - steps[:, None]) * a0 + steps[:, None] * a1
-    traj = problem.simulate(theta)
-    fit = problem.fitness(traj)
     out = []
-    for k, a in enumerate(steps):
-        ev = evaluate(traj, config=problem.scenario.evaluation, world=k)
-        ft = {f.name: f.value for f in gait_features(ev, traj.world(k))} if ev.ok else {}
-        out.append({"a": float(a), "fitness": float(fit.total[k]), "fell": bool(fit.fell[k]),
-                    "end_time": float(fit.end_time[k]),
-                    "criteria": {c: float(v[k]) for c, v in fit.raw.items()},
-                    "knee_midstance_mean": json_number(ft.get("knee_midstance_mean")),
-                    "knee_loading_peak": json_number(ft.get("knee_loading_peak")),
-                    "overall_r": json_number(ev.overall_r) if ev.ok else None})
+    for a, w in zip(steps, walks(build_problem(scn), theta)):
+        ft = w.pop("features")
+        out.append({"a": float(a), **{k: w[k] for k in ("fitness", "fell", "end_time",
+                                                         "criteria")},
+                    "knee_midstance_mean": ft.get("knee_midstance_mean"),
+                    "knee_loading_peak": ft.get("knee_loading_peak"),
+                    "overall_r": w["overall_r"]})
     return out
 
 
