@@ -173,7 +173,10 @@ CHANGES = {"baseline": "nothing (the common protocol)",
                                         "(2 draws)",
            "double_support_knee_long20": "not the protocol: double_support_knee_noise's gait "
                                          "through 50 generations of 20 s walks under 1 % "
-                                         "motor noise"}
+                                         "motor noise",
+           "double_support_knee_long20b": "not the protocol: double_support_knee_long20 "
+                                          "continued, 100 more generations of 20 s walks "
+                                          "under 1 % motor noise"}
 HORIZON = 10.0  # s, the protocol's walks
 FEATURES = ("knee_loading_peak", "knee_loading_peak_timing", "knee_midstance_mean",
             "pelvis_obliquity_single_stance", "hip_adduction_moment_single_stance",
