@@ -15,8 +15,12 @@ from __future__ import annotations
 
 import sys
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import numpy as np
+
+if TYPE_CHECKING:
+    from gaitopt.problem import Problem
 
 ROOT = Path(__file__).resolve().parents[2]
 sys.path.insert(0, str(ROOT))
@@ -25,7 +29,7 @@ ARMS = ROOT / "results" / "gait_region"
 STEPS = np.array([0.0, 0.02, 0.05, 0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9, 0.95, 0.98, 1.0])
 
 
-def walks(problem, theta: np.ndarray) -> list[dict]:
+def walks(problem: Problem, theta: np.ndarray) -> list[dict]:
     """Each row of theta walked as one world: its fitness, fall, criteria, named features
     ({} when too short to score) and overall r."""
     from gaitopt.evaluation.features import gait_features
