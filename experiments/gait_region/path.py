@@ -73,8 +73,8 @@ def markdown(rows: list[dict]) -> str:
              "knee 25-45 % [deg] | knee LR peak [deg] | overall r |", "|" + "---|" * 10]
     for r in rows:
         c = r["criteria"]
-        walks = "yes" if not r["fell"] else f"falls at {r['end_time']:.1f} s"
-        lines.append(f"| {r['a']:.2f} | {walks} | {r['fitness']:.4f} | {c['CoT']:.3f} "
+        walked = "yes" if not r["fell"] else f"falls at {r['end_time']:.1f} s"
+        lines.append(f"| {r['a']:.2f} | {walked} | {r['fitness']:.4f} | {c['CoT']:.3f} "
                      f"| {c['MusAct']:.3f} | {c['HeadStab']:.3f} | {c['FGImpact']:.3f} "
                      f"| {f(r['knee_midstance_mean'], 1)} | {f(r['knee_loading_peak'], 1)} "
                      f"| {f(r['overall_r'], 3)} |")
