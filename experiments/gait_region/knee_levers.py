@@ -21,7 +21,7 @@ import numpy as np
 ROOT = Path(__file__).resolve().parents[2]
 sys.path.insert(0, str(ROOT))
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from path import walks  # noqa: E402
+from path import cell, walked, walks  # noqa: E402
 
 START = ROOT / "results/h1922_gait_robust/best.par"
 FREE = "0~1<-10,10>"  # a free parameter, so that each world sets its own value
@@ -57,17 +57,15 @@ def lever(reflex: dict | None, name: str, values: tuple[float, ...]) -> list[dic
 
 
 def markdown() -> str:
-    f = lambda x, nd: "n/a" if x is None else f"{x:.{nd}f}"  # noqa: E731
     lines = ["| lever | value | walks 10 s | objective | knee 25-45 % [deg] | "
              "knee LR peak [deg] | pelvic obliquity [deg] |", "|" + "---|" * 7]
     for label, reflex, name, values in LEVERS:
         for r in lever(reflex, name, values):
             ft = r["features"]
-            walked = "yes" if not r["fell"] else f"falls at {r['end_time']:.1f} s"
-            lines.append(f"| {label} | {r['value']:g} | {walked} | {r['fitness']:.3f} "
-                         f"| {f(ft.get('knee_midstance_mean'), 1)} "
-                         f"| {f(ft.get('knee_loading_peak'), 1)} "
-                         f"| {f(ft.get('pelvis_obliquity_single_stance'), 1)} |")
+            lines.append(f"| {label} | {r['value']:g} | {walked(r)} | {r['fitness']:.3f} | "
+                         + " | ".join(cell(ft.get(k), 1) for k in (
+                             "knee_midstance_mean", "knee_loading_peak",
+                             "pelvis_obliquity_single_stance")) + " |")
     return "\n".join(lines)
 
 

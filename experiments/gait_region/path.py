@@ -67,17 +67,25 @@ def path(start: str, end: str, steps: np.ndarray = STEPS) -> list[dict]:
     return out
 
 
+def cell(x: float | None, nd: int) -> str:
+    """A table cell: x to nd decimals, n/a where the walk was too short to score."""
+    return "n/a" if x is None else f"{x:.{nd}f}"
+
+
+def walked(rec: dict) -> str:
+    """The "walks 10 s" cell of a walks() record."""
+    return "yes" if not rec["fell"] else f"falls at {rec['end_time']:.1f} s"
+
+
 def markdown(rows: list[dict]) -> str:
-    f = lambda x, nd: "n/a" if x is None else f"{x:.{nd}f}"  # noqa: E731
     lines = ["| a | walks 10 s | objective | CoT | MusAct | HeadStab | FGImpact | "
              "knee 25-45 % [deg] | knee LR peak [deg] | overall r |", "|" + "---|" * 10]
     for r in rows:
         c = r["criteria"]
-        walked = "yes" if not r["fell"] else f"falls at {r['end_time']:.1f} s"
-        lines.append(f"| {r['a']:.2f} | {walked} | {r['fitness']:.4f} | {c['CoT']:.3f} "
+        lines.append(f"| {r['a']:.2f} | {walked(r)} | {r['fitness']:.4f} | {c['CoT']:.3f} "
                      f"| {c['MusAct']:.3f} | {c['HeadStab']:.3f} | {c['FGImpact']:.3f} "
-                     f"| {f(r['knee_midstance_mean'], 1)} | {f(r['knee_loading_peak'], 1)} "
-                     f"| {f(r['overall_r'], 3)} |")
+                     f"| {cell(r['knee_midstance_mean'], 1)} | {cell(r['knee_loading_peak'], 1)} "
+                     f"| {cell(r['overall_r'], 3)} |")
     return "\n".join(lines)
 
 
