@@ -142,10 +142,13 @@ def _parser() -> argparse.ArgumentParser:
     sp.add_argument("--threads", type=int, nargs="+", default=[1, 2], help="engine thread counts")
     sp.add_argument("--baseline", help="a gaitopt source checkout to measure beside this one, "
                     "or JSON from an earlier `gaitopt bench --json`")
-    sp.add_argument("--muscles", nargs="+", choices=["rigid", "compliant", "default"],
+    sp.add_argument("--muscles", nargs="+", choices=["rigid", "compliant", "default",
+                                                      "predictive", "predictive_ds"],
                     default=["rigid"], help="models to measure (rigid: the shipped gait; "
                     "compliant: the same with compliant tendons; default: the default model "
-                    "on its own walk; other than rigid: this checkout, 1 thread)")
+                    "on its own walk; predictive, predictive_ds: the predictive gaits without "
+                    "and with the double-support terms; other than rigid: this checkout, "
+                    "1 thread)")
     sp.add_argument("--physics", action="store_true", help="engine settings by cost against "
                     "error instead (the first --worlds value, e.g. --worlds 17, and the "
                     "first --muscles model)")

@@ -26,7 +26,10 @@ TRACK = ROOT / "results" / "h1922_gait_track"  # `gaitopt run scenarios/h1922_ga
 TRACK_R = ROOT / "results" / "h1922_gait_track_r"  # `... scenarios/h1922_gait_track_r.yaml`
 # the study's optimum as a predictive gait (docs/budget-scaling.md): its run folder
 PREDICTIVE = ROOT / "results" / "h1922_predictive" / "01_robust30"
-ROBUST_GAITS = {"robust": ROBUST, "track": TRACK, "track_r": TRACK_R, "predictive": PREDICTIVE}
+# the same with the double-support terms (issue 36, results/h1922_predictive_ds): its run folder
+PREDICTIVE_DS = ROOT / "results" / "gait_region" / "double_support_knee_long20b"
+ROBUST_GAITS = {"robust": ROBUST, "track": TRACK, "track_r": TRACK_R, "predictive": PREDICTIVE,
+                "predictive_ds": PREDICTIVE_DS}
 
 
 def reproduce_args(folder: Path) -> list[str]:

@@ -9,6 +9,7 @@ from gaitopt.cli import main
 from gaitopt.runfolder.fingerprint import REPRODUCTION, describe_difference, fingerprint
 from tests.reproductions import (
     PREDICTIVE,
+    PREDICTIVE_DS,
     ROBUST,
     ROBUST_GAITS,
     TRACK,
@@ -32,7 +33,8 @@ def test_shipped_gait_walks_the_full_10_s(capsys):
 
 
 GAITS = [(ROBUST, "h1922.yaml"), (TRACK, "h1922.yaml"), (TRACK_R, "h1922_gait_track_r.yaml"),
-         (PREDICTIVE, "h1922.yaml")]  # the scenario that has the gait's controller
+         (PREDICTIVE, "h1922.yaml"), (PREDICTIVE_DS, "h1922_predictive_ds.yaml")]
+# (the scenario that has the gait's controller)
 IDS = list(ROBUST_GAITS)
 
 
@@ -46,6 +48,20 @@ def test_robust_gaits_walk_30_s_without_noise(capsys, folder, scenario):
     assert s["speed"] >= 0.75 and s["skipped_parameters"] == []
 
 
+def test_shipped_double_support_gait_is_its_run_folders():
+    """results/h1922_predictive_ds ships its run's best.par, and its scenario holds the
+    run's controller: the same free parameters within the same bounds."""
+    from gaitopt.problem import build_problem
+    from gaitopt.problem.scenario import load_scenario
+
+    shipped = ROOT / "results" / "h1922_predictive_ds" / "best.par"
+    assert shipped.read_bytes() == (PREDICTIVE_DS / "best.par").read_bytes()
+    ours, run = (build_problem(load_scenario(p)).params for p in (
+        ROOT / "scenarios" / "h1922_predictive_ds.yaml", PREDICTIVE_DS / "scenario.yaml"))
+    assert ours.names == run.names and len(ours.names) == 106  # H1922RS2v3's 93 and 13
+    assert (ours.lower == run.lower).all() and (ours.upper == run.upper).all()
+
+
 # Two kinds of reproduction (docs/reliability.md, "What reproduces"):
 # - bit for bit, against reproduction.json, where this platform is the one it was recorded
 #   on (gaitopt.runfolder.fingerprint: CPU, flags, libc, compiled packages), skipped elsewhere;
@@ -57,7 +73,8 @@ def test_robust_gaits_walk_30_s_without_noise(capsys, folder, scenario):
 #   1 % of 30 s adds 1, 12 % of the robust gait's 8.2).
 ALL = [SHIPPED, *ROBUST_GAITS.values()]
 ALL_IDS = ["rigid", *ROBUST_GAITS]
-TOLERANCE = {SHIPPED: 1e-6, ROBUST: 1e-2, TRACK: 1e-2, TRACK_R: 1e-2, PREDICTIVE: 1e-2}
+TOLERANCE = {SHIPPED: 1e-6, ROBUST: 1e-2, TRACK: 1e-2, TRACK_R: 1e-2, PREDICTIVE: 1e-2,
+             PREDICTIVE_DS: 1e-2}
 
 
 def _recorded(folder: Path) -> dict:

@@ -417,3 +417,15 @@ def test_gait_region_json_is_the_arms_record():
     ours = [mod.files_record(f) for f in folders if (f / "summary.json").is_file()]
     assert ours and [{k: a[k] for k in ours[0]} for a in doc["arms"]] == ours
     assert all((ROOT / a["scenario"]).is_file() for a in doc["arms"])
+
+
+def test_gait_region_shipped_is_the_shipped_gaits_walk():
+    """"shipped" names committed files, the arm's own best.par, and its scores are those of
+    the walks it names (no simulation: the committed trajectories)."""
+    mod = _script("experiments/gait_region/analyse.py")
+    rec = json.loads((ROOT / "docs" / "gait-region.json").read_text())["shipped"]
+    assert rec == mod.shipped()
+    assert (ROOT / rec["params"]).read_bytes() == (
+        RESULTS / "gait_region" / rec["arm"] / "best.par").read_bytes()
+    assert all((ROOT / rec[k]).exists() for k in ("scenario", "walk", "robustness", "before"))
+    assert rec["scores"]["overall_r"] > rec["before_scores"]["overall_r"]

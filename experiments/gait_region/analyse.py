@@ -11,8 +11,8 @@ Writes docs/gait-region.json ({"protocol", "arms", "paths", "muscle_cost", "sens
 draws of motor noise for every arm that walks 10 s; "stages": every finished stage of the
 STAGED arms, its search and its noise draws; "frontal": frontal.py's stance-leg load of
 FRONTAL_RUNS; "stage_scores": every stage of the STAGE_SCORED arms, scored as an arm;
-"shipped" stays null until a gait of the new region is shipped) and prints the Markdown
-tables of docs/gait-region.md.
+"shipped": the shipped predictive gait, SHIPPED's files and its 10 s walk scored beside the
+robust gait's predictive gait's) and prints the Markdown tables of docs/gait-region.md.
 """
 
 from __future__ import annotations
@@ -33,6 +33,14 @@ PROTOCOL = {"start": "results/h1922_gait_robust/best.par", "sigma": 0.03,
                          "+ FGImpact 1, the study's penalties)",
             "budget": "1 seed x 100 generations x lambda 17 (1,700 evaluations), 10 s walks",
             "runner": "experiments/gait_region/arms.sh"}
+# the shipped predictive gait (results/h1922_predictive_ds/README.md): the arm that passes the
+# robustness bars with the highest overall r; its knee is still the old shape's
+SHIPPED = {"scenario": "scenarios/h1922_predictive_ds.yaml",
+           "params": "results/h1922_predictive_ds/best.par",
+           "arm": "double_support_knee_long20b",
+           "walk": "results/h1922_predictive_ds/walk10s",
+           "robustness": "results/h1922_predictive_ds/check/robustness.json",
+           "before": "results/h1922_predictive/walk10s"}
 # (arm, what it changes), in the table's order
 CHANGES = {"baseline": "nothing (the common protocol)",
            "knee_gate": "Geyer & Herr's knee-overextension gate on the stance vasti",
@@ -537,7 +545,14 @@ def record() -> dict:
             "frontal": [frontal(r) for r in FRONTAL_RUNS],
             "stage_scores": [r for a in STAGE_SCORED for r in stage_scores(a)],
             "double_support": [double_support(r) for r in DOUBLE_SUPPORT_RUNS],
-            "shipped": None}
+            "shipped": shipped()}
+
+
+def shipped() -> dict:
+    """SHIPPED with its 10 s walk's scores and the robust gait's predictive gait's before it
+    (noise-free walks, as `gaitopt report` scores them)."""
+    return {**SHIPPED, "scores": scores(ROOT / SHIPPED["walk"]),
+            "before_scores": scores(ROOT / SHIPPED["before"])}
 
 
 def main() -> None:

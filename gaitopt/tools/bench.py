@@ -40,7 +40,13 @@ MODELS = {
     # the default model (compliant + hunt_crossley) on its own 10 s walk
     "default": ("scenarios/h1922.yaml", "results/h1922_compliant/curriculum/03_wide/best.par",
                 []),
+    # the shipped predictive gait of the study's optimum, and the same with the double-support
+    # terms (issue 36): what those terms cost the closed loop
+    "predictive": ("scenarios/h1922.yaml", "results/h1922_predictive/best.par", []),
+    "predictive_ds": ("scenarios/h1922_predictive_ds.yaml",
+                      "results/h1922_predictive_ds/best.par", []),
 }
+SHORT = {"compliant": "compl", "default": "dflt", "predictive": "pred", "predictive_ds": "predds"}
 METHOD = "walking-worlds-v2"
 
 
@@ -82,7 +88,8 @@ def measure(K: int, *, seconds: float, nthread: int, overlap: bool = True,
 
     overlap: world groups side by side (SimConfig.overlap; older checkouts have only a
     thread pool). muscles: which of MODELS (rigid: the shipped gait's; compliant: the same
-    with compliant tendons; default: the default model on its own gait). physics:
+    with compliant tendons; default: the default model on its own gait; predictive and
+    predictive_ds: the predictive gaits without and with the double-support terms). physics:
     SimConfig engine settings.
     """
     import mujoco.batch
@@ -240,7 +247,7 @@ def run_bench(*, worlds: list[int], seconds: float = 1.0, nthreads: list[int] = 
 
 def _mode(r: dict) -> str:
     m = r.get("muscles", "rigid")
-    return r.get("mode", "pool") if m == "rigid" else {"compliant": "compl", "default": "dflt"}[m]
+    return r.get("mode", "pool") if m == "rigid" else SHORT[m]
 
 
 def _table(rows: list[dict]) -> list[str]:
