@@ -228,7 +228,7 @@ def test_gait_region_table_is_analyse_py_s():
     tables = _tables(_script("experiments/gait_region/analyse.py").markdown(
         json.loads((ROOT / "docs" / "gait-region.json").read_text())))
     doc = (ROOT / "docs" / "gait-region.md").read_text()
-    assert len(tables) == 11 and [t for t in tables if t not in doc] == []
+    assert len(tables) == 12 and [t for t in tables if t not in doc] == []
 
 
 def test_gait_region_stages_are_the_staged_runs_files():

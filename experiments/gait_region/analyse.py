@@ -266,7 +266,7 @@ def _f(x: object, nd: int = 3) -> str:
 def markdown(doc: dict) -> str:
     """The tables of docs/gait-region.md: the arms', their other features, one per path,
     the CoT by muscle, the sensitivity, the noise, the stages, the frontal load, the stages
-    scored, the double support."""
+    scored, the double support, the shipped gait."""
     from double_support import markdown as double_support_markdown
     from frontal import markdown as frontal_markdown
     from path import markdown as path_markdown
@@ -278,7 +278,8 @@ def markdown(doc: dict) -> str:
                          noise_markdown(doc["noise"]), stages_markdown(doc["stages"]),
                          frontal_markdown(doc["frontal"]),
                          stage_scores_markdown(doc["stage_scores"]),
-                         double_support_markdown(doc["double_support"])])
+                         double_support_markdown(doc["double_support"]),
+                         shipped_markdown(doc["shipped"])])
 
 
 def stage_scores_markdown(recs: list[dict]) -> str:
@@ -553,6 +554,42 @@ def shipped() -> dict:
     (noise-free walks, as `gaitopt report` scores them)."""
     return {**SHIPPED, "scores": scores(ROOT / SHIPPED["walk"]),
             "before_scores": scores(ROOT / SHIPPED["before"])}
+
+
+def shipped_markdown(rec: dict) -> str:
+    """The shipped gait beside the one before it, with the issue's bars; the noise rows are
+    their robustness.json's (the before's in its check/)."""
+    gaits = [(rec["before_scores"], Path(rec["before"]).parent / "check" / "robustness.json"),
+             (rec["scores"], Path(rec["robustness"]))]
+    names = [Path(rec["before"]).parent.name, Path(rec["walk"]).parent.name]
+    rows = ["| | " + " | ".join(f"`{n}`" for n in names) + " | the issue's bar |",
+            "|" + "---|" * 4]
+
+    def row(label: str, cell, bar: str = "") -> None:
+        rows.append(f"| {label} | " + " | ".join(cell(*g) for g in gaits) + f" | {bar} |")
+
+    def feat(sc: dict, k: str, nd: int = 1) -> str:
+        return _f(sc["features"][k]["value"], nd)
+
+    def rob(path: Path) -> dict:
+        return json.loads((ROOT / path).read_text())
+
+    row("overall r", lambda sc, _: _f(sc["overall_r"]), ">= 0.68")
+    row("pelvic obliquity r / hip adduction r",
+        lambda sc, _: f"{_f(sc['pelvis_obliquity_r'], 2)} / {_f(sc['hip_adduction_r'], 2)}",
+        ">= 0 / >= 0")
+    row("knee flexion moment r", lambda sc, _: _f(sc["knee_moment_r"], 2))
+    row("knee 25-45 % [deg]", lambda sc, _: feat(sc, "knee_midstance_mean"), ">= 5")
+    row("knee loading peak [deg]", lambda sc, _: f"{feat(sc, 'knee_loading_peak')} at "
+        f"{feat(sc, 'knee_loading_peak_timing', 0)} %", "10-25")
+    row("pelvic obliquity in single stance [deg]",
+        lambda sc, _: feat(sc, "pelvis_obliquity_single_stance"))
+    row("GPS [deg]", lambda sc, _: _f(sc["gps"], 2))
+    row("1 % motor-noise draws walking 20 s", lambda _, p: "{walked} of {draws}".format(
+        **rob(p)["motor_noise"]), ">= 18")
+    row("walks 30 s without noise",
+        lambda _, p: "yes" if rob(p)["long"]["walked"] else "no", "yes")
+    return "\n".join(rows)
 
 
 def main() -> None:
