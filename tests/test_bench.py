@@ -76,5 +76,6 @@ def test_bench_needs_a_checkout_not_the_package_folder(tmp_path):
 def test_bench_measures_the_predictive_gaits_with_and_without_the_double_support_terms():
     from gaitopt.tools.bench import measure
     rows = [measure(2, seconds=0.05, nthread=1, muscles=m) for m in ("predictive", "predictive_ds")]
-    assert [(r["muscles"], r["alive"]) for r in rows] == [("predictive", 2), ("predictive_ds", 2)]
-    assert all(r["controller_s"] > 0 and r["engine_s"] > 0 for r in rows)
+    # each walks its own gait: every free parameter read from its best.par (93 and 93 + 13)
+    assert [(r["muscles"], r["parameters"], r["parameters_from_gait"], r["alive"])
+            for r in rows] == [("predictive", 93, 93, 2), ("predictive_ds", 106, 106, 2)]

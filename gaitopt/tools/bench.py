@@ -141,7 +141,8 @@ def measure(K: int, *, seconds: float, nthread: int, overlap: bool = True,
     # the engine's CPU time is measurable in the threads that step it: not in a pool's
     engine_cpu = timer.engine_cpu + timer.setup_cpu if groups or cores == 1 else 0.0
     return {"worlds": K, "nthread": nthread, "mode": "groups" if groups else "pool",
-            "muscles": muscles,
+            "muscles": muscles, "parameters": len(spec.names),
+            "parameters_from_gait": sum(n in par.best for n in spec.names),
             "simulated_s": seconds, "alive": int(traj.alive[:, -1].sum()),
             "engine_s": timer.engine, "controller_s": timer.controller, "setup_s": timer.setup,
             "engine_cpu_s": engine_cpu or math.nan, "controller_cpu_s": timer.controller_cpu,
