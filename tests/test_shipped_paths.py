@@ -189,11 +189,11 @@ def _tables(md: str) -> list[str]:
     return blocks
 
 
-def test_study_tables_are_compare_py_s():
-    """Its Figures 4-5 read results/sweep_study/runs/*/evaluation.json: this waits on the
+@pytest.mark.parametrize("sweep", ["sweep_study", "sweep_study_ds"])
+def test_study_tables_are_compare_py_s(sweep):
+    """Its Figures 4-5 read results/<sweep>/runs/*/evaluation.json: this waits on the
     sweep like test_every_sweep_row_has_its_run_folder."""
-    tables = _tables(_script("experiments/sweep_study/compare.py").tables(
-        RESULTS / "sweep_study"))
+    tables = _tables(_script("experiments/sweep_study/compare.py").tables(RESULTS / sweep))
     doc = (ROOT / "docs" / "study.md").read_text()
     assert len(tables) == 4 and [t for t in tables if t not in doc] == []
 
