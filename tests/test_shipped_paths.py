@@ -195,7 +195,7 @@ def test_study_tables_are_compare_py_s(sweep):
     sweep like test_every_sweep_row_has_its_run_folder."""
     tables = _tables(_script("experiments/sweep_study/compare.py").tables(RESULTS / sweep))
     doc = (ROOT / "docs" / "study.md").read_text()
-    assert len(tables) == 4 and [t for t in tables if t not in doc] == []
+    assert len(tables) == 5 and [t for t in tables if t not in doc] == []
 
 
 def test_budget_scaling_tables_are_analyse_py_s():

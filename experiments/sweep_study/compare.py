@@ -2,10 +2,11 @@
 
     python experiments/sweep_study/compare.py [results/sweep_study] > /tmp/tables.md
 
-Reads only the sweep folder (sweep.csv, selection.json, each run's evaluation.json). The
-paper's figures are from scone-h1922-3d-verification: section 3.1 (single criteria),
-3.2 and Table 1 (the optimum, its category means and speed), 3.3 (the optimum's r per
-variable, Fig. 5) and the ExpTrack paragraph after Table 1.
+Reads only the sweep folder (sweep.csv, selection.json, each run's evaluation.json and the
+robustness.json of the runs checked in check/). The paper's figures are from
+scone-h1922-3d-verification: section 3.1 (single criteria), 3.2 and Table 1 (the optimum,
+its category means and speed), 3.3 (the optimum's r per variable, Fig. 5) and the ExpTrack
+paragraph after Table 1.
 """
 
 from __future__ import annotations
@@ -97,7 +98,27 @@ def tables(sweep: Path) -> str:
         ours = evs[PAPER_OPTIMUM]["variables"][var]["r"] if PAPER_OPTIMUM in evs else None
         out.append(f"| {var} | " + " | ".join(_f(r, 2) for r in rs) + f" | {pr:.2f} | "
                    + (f"{ours - pr:+.2f} |" if ours is not None else "- |"))
-    return "\n".join(out)
+    return "\n".join(out + robustness(sweep))
+
+
+def _walks(c: dict) -> str:
+    return "yes" if c["walked"] == c["draws"] else f"falls at {c['median_end_time']:.1f} s"
+
+
+def robustness(sweep: Path) -> list[str]:
+    """The table of `gaitopt robustness` for the runs checked in <sweep>/check/<run_id>/."""
+    checks = sorted((sweep / "check").glob("*/robustness.json"))
+    if not checks:
+        return []
+    out = ["", "**Robustness** (`gaitopt robustness`: fresh draws, the run's own scenario)", "",
+           "| run | 30 s without noise | 1 % motor noise, 20 s | 1 % parameter noise, 10 s | "
+           "half timestep, 30 s |", "|---|---|---|---|---|"]
+    for path in checks:
+        r = json.loads(path.read_text())
+        m, p = r["motor_noise"], r["param_noise"]
+        out.append(f"| {path.parent.name} | {_walks(r['long'])} | {m['walked']} of {m['draws']} "
+                   f"| {p['walked']} of {p['draws']} | {_walks(r['half_timestep'])} |")
+    return out
 
 
 if __name__ == "__main__":
