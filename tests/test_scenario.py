@@ -211,4 +211,4 @@ def test_every_shipped_scenario_and_sweep_config_loads():
                       "arm_late_vasti": 0, "arm_double_support_long20b": 0,
                       "arm_double_support_knee_noise": 0,
                       "arm_double_support_knee_long20": 0,
-                      "arm_double_support_knee_long20b": 0}
+                      "arm_double_support_knee_long20b": 0, "robust_best": 2}
