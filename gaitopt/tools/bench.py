@@ -153,7 +153,8 @@ def measure(K: int, *, seconds: float, nthread: int, overlap: bool = True,
             "ratio_total_engine": wall * cores / engine_core,
             "cpu_s": (cpu := cpu1.user + cpu1.system - cpu0.user - cpu0.system),
             "realtime_per_cpu_s_engine": world_s / engine_cpu if engine_cpu else math.nan,
-            "realtime_per_cpu_s": world_s / cpu,
+            # os.times() counts in clock ticks (10 ms): a short run can read 0
+            "realtime_per_cpu_s": world_s / cpu if cpu else math.nan,
             "ratio_cpu_engine": cpu / engine_cpu if engine_cpu else math.nan,
             "cpu_use": cpu / wall,
             "load": os.getloadavg()[0]}
