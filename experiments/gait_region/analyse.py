@@ -585,9 +585,13 @@ def shipped_markdown(rec: dict) -> str:
     row("pelvic obliquity in single stance [deg]",
         lambda sc, _: feat(sc, "pelvis_obliquity_single_stance"))
     row("GPS [deg]", lambda sc, _: _f(sc["gps"], 2))
-    row("1 % motor-noise draws walking 20 s", lambda _, p: "{walked} of {draws}".format(
-        **rob(p)["motor_noise"]), ">= 18")
-    row("walks 30 s without noise",
+    before, ours = ({k: rob(p)[k]["duration"] for k in ("motor_noise", "long")} for _, p in gaits)
+    if before != ours:
+        raise ValueError(f"{rec['robustness']}: its checks' durations differ from the before's")
+    m, long = (rob(gaits[1][1])[k] for k in ("motor_noise", "long"))  # the labels: its checks'
+    row(f"{100 * m['motor_noise']:g} % motor-noise draws walking {m['duration']:g} s",
+        lambda _, p: "{walked} of {draws}".format(**rob(p)["motor_noise"]), ">= 18")
+    row(f"walks {long['duration']:g} s without noise",
         lambda _, p: "yes" if rob(p)["long"]["walked"] else "no", "yes")
     return "\n".join(rows)
 

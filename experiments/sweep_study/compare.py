@@ -110,11 +110,18 @@ def robustness(sweep: Path) -> list[str]:
     checks = sorted((sweep / "check").glob("*/robustness.json"))
     if not checks:
         return []
+    recs = [json.loads(p.read_text()) for p in checks]
+    parts = ("long", "motor_noise", "param_noise", "half_timestep")
+    setup = {tuple((r[k]["duration"], r[k]["motor_noise"], r[k]["param_noise"]) for k in parts)
+             for r in recs}
+    if len(setup) > 1:
+        raise ValueError(f"{sweep / 'check'}: the checks differ in duration or noise level")
+    (long_s, *_), (motor_s, motor, _), (param_s, _, param), (half_s, *_) = setup.pop()
     out = ["", "**Robustness** (`gaitopt robustness`: fresh draws, the run's own scenario)", "",
-           "| run | 30 s without noise | 1 % motor noise, 20 s | 1 % parameter noise, 10 s | "
-           "half timestep, 30 s |", "|---|---|---|---|---|"]
-    for path in checks:
-        r = json.loads(path.read_text())
+           f"| run | {long_s:g} s without noise | {100 * motor:g} % motor noise, {motor_s:g} s "
+           f"| {100 * param:g} % parameter noise, {param_s:g} s | half timestep, {half_s:g} s |",
+           "|---|---|---|---|---|"]
+    for path, r in zip(checks, recs):
         m, p = r["motor_noise"], r["param_noise"]
         out.append(f"| {path.parent.name} | {_walks(r['long'])} | {m['walked']} of {m['draws']} "
                    f"| {p['walked']} of {p['draws']} | {_walks(r['half_timestep'])} |")
