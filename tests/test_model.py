@@ -158,7 +158,12 @@ def test_unknown_model_option_is_a_one_line_error():
     assert "model.muscles: unknown value 'elastic' (valid: compliant, rigid)" in r.stderr
     for spec, text in (({"tendons": "compliant"}, "model.tendons: unknown model option (valid: "
                         "muscles, contact, activation, toes, off_axis, glut_med_wrap, "
-                        "glut_med_strength, knee_limit_deg, mtp_stiffness, off_axis_stiffness)"),
+                        "glut_med_strength, knee_limit_deg, mtp_stiffness, off_axis_stiffness, "
+                        "activation_mix)"),
+                       ({"activation": "hyfydy", "activation_mix": 0.5},
+                        "model.activation_mix: needs muscles: compliant and activation: opensim"),
+                       ({"activation_mix": 1.5}, "model.activation_mix: expected a number in "
+                        "[0, 1], got 1.5"),
                        ({"muscles": "rigid", "activation": "hyfydy"},
                         "model.activation: 'hyfydy' needs muscles: compliant"),
                        ({"name": "other.xml", "muscles": "compliant"}, "options apply only to"),

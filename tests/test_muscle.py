@@ -158,3 +158,25 @@ def test_simulated_compliant_gait_reads_and_records_the_fibre_state() -> None:
     assert np.isfinite(v).all() and np.abs(v[10:]).max() > 0.1
     fit = problem.fitness(traj)
     assert np.isfinite(fit.total).all()
+
+
+@pytest.mark.parametrize("u, opensim, hyfydy", [
+    # a = 0.3: OpenSim's tau 10 ms x (0.5 + 1.5 a) up, 40 ms / (0.5 + 1.5 a) down;
+    # Hyfydy's (u - a)(75 u + 25)
+    (0.8, 0.5 / 0.0095, 0.5 * 85.0), (0.1, -0.2 * 0.95 / 0.04, -0.2 * 32.5)])
+def test_activation_laws_and_their_mix_give_the_hand_computed_rate(
+        u: float, opensim: float, hyfydy: float) -> None:
+    def rate(options: dict) -> float:
+        model = load_model({"name": "h1922", **options})
+        m, d = model.mj, mujoco.MjData(model.mj)
+        set_pose(model, default_init_state()[0], d)
+        i = model.muscle_ids[0]
+        d.act[m.actuator_actadr[i]] = 0.3
+        d.ctrl[i] = u
+        mujoco.mj_forward(m, d)
+        return float(d.act_dot[m.actuator_actadr[i]])
+    assert rate({}) == pytest.approx(opensim, rel=1e-12)
+    assert rate({"activation": "hyfydy"}) == pytest.approx(hyfydy, rel=1e-12)
+    assert rate({"activation_mix": 1.0}) == pytest.approx(hyfydy, rel=1e-12)
+    assert rate({"activation_mix": 0.25}) == pytest.approx(0.75 * opensim + 0.25 * hyfydy,
+                                                          rel=1e-12)

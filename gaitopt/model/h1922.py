@@ -81,7 +81,8 @@ LIMITS = {
 # H1922's 3 (LIMITS' knee_angle) or the study's text's 5. `off_axis_stiffness`: off_axis.py.
 SCALES = {"glut_med_strength": (1.0, 0.5, 2.0),
           "knee_limit_deg": (-LIMITS["knee_angle"][1], 0.0, 10.0),
-          "mtp_stiffness": (25.0, 1.0, 300.0), "off_axis_stiffness": (500.0, 50.0, 2000.0)}
+          "mtp_stiffness": (25.0, 1.0, 300.0), "off_axis_stiffness": (500.0, 50.0, 2000.0),
+          "activation_mix": (0.0, 0.0, 1.0)}
 # a numeric option that only an option's other values give a meaning: (option, why)
 NEEDS = {"mtp_stiffness": ("toes", "H1922's foot has no MTP joint"),
          "off_axis_stiffness": ("off_axis", "H1922's knee and ankle are hinges without it")}
@@ -191,18 +192,19 @@ def _leg(side: str, ind: str, toes: bool = False, mtp_stiffness: float = 25.0,
 
 
 def _compliant_muscle(name: str, fmax: float, lopt: float, lslack: float, pen: float,
-                      activation: str) -> str:
+                      activation: str, mix: float = 0.0) -> str:
     from gaitopt.model.muscle import MAGIC
     prm = (fmax, lopt, lslack, pen, MUSCLE_SHAPE["vmax"], *ACTIVATION[activation], FIBRE_DAMPING,
            MIN_EXCITATION, MAGIC)
+    gain = f"0 {mix:.10g}" if mix else "0"  # gainprm[1]: Hyfydy's share (muscle.py)
     return (f'  <general name="{name}" tendon="{name}" dyntype="user" actdim="2" gaintype="fixed" '
-            f'gainprm="0" biastype="user" dynprm="{" ".join(f"{x:.10g}" for x in prm)}" '
+            f'gainprm="{gain}" biastype="user" dynprm="{" ".join(f"{x:.10g}" for x in prm)}" '
             f'ctrlrange="{MIN_EXCITATION} 1" user="{fmax} {pen}"/>')
 
 
 def _tendons_and_muscles(compliant: bool = False, activation: str = "opensim",
                          strength: dict[str, float] | None = None,
-                         glut_med_wrap: bool = False) -> tuple[str, str]:
+                         glut_med_wrap: bool = False, mix: float = 0.0) -> tuple[str, str]:
     tendons, muscles = [], []
     sh = MUSCLE_SHAPE
     r0, r1 = OPERATING_RANGE
@@ -224,7 +226,8 @@ def _tendons_and_muscles(compliant: bool = False, activation: str = "opensim",
             tendons.append(f'  <spatial name="{m}_{s}"{damp}>\n'
                            + "\n".join(els) + "\n  </spatial>")
             if compliant:
-                muscles.append(_compliant_muscle(f"{m}_{s}", fmax, lopt, lslack, pen, activation))
+                muscles.append(_compliant_muscle(f"{m}_{s}", fmax, lopt, lslack, pen, activation,
+                                                 mix))
                 continue
             lr = (lslack + r0 * lopt, lslack + r1 * lopt)
             muscles.append(
@@ -287,6 +290,9 @@ def check_options(options: dict[str, str | float], where: str = "model"
     if out["activation"] != "opensim" and out["muscles"] != "compliant":
         raise ValueError(f"{where}.activation: '{out['activation']}' needs muscles: compliant "
                          "(MuJoCo's rigid muscle has OpenSim's activation law)")
+    if out["activation_mix"] and (out["muscles"], out["activation"]) != ("compliant", "opensim"):
+        raise ValueError(f"{where}.activation_mix: needs muscles: compliant and activation: "
+                         "opensim (it blends OpenSim's law into Hyfydy's)")
     return out
 
 
@@ -295,12 +301,13 @@ def build_xml(muscles: str = "compliant", contact: str = "hunt_crossley",
               knee_limit_deg: float = -LIMITS["knee_angle"][1], toes: str = "none",
               mtp_stiffness: float = SCALES["mtp_stiffness"][0], off_axis: str = "none",
               off_axis_stiffness: float = SCALES["off_axis_stiffness"][0],
-              glut_med_wrap: str = "none") -> str:
+              glut_med_wrap: str = "none", activation_mix: float = 0.0) -> str:
     """The MJCF text of the H1922-like model with the named options (OPTIONS, SCALES)."""
     given = dict(muscles=muscles, contact=contact, activation=activation, toes=toes,
                  glut_med_strength=glut_med_strength, knee_limit_deg=knee_limit_deg,
                  mtp_stiffness=mtp_stiffness, off_axis=off_axis, glut_med_wrap=glut_med_wrap,
-                 off_axis_stiffness=off_axis_stiffness)  # scenarios: checked as named
+                 off_axis_stiffness=off_axis_stiffness,
+                 activation_mix=activation_mix)  # scenarios: checked as named
     check_options({k: v for k, v in given.items() if k not in NEEDS or v != SCALES[k][0]})
     mtp, wrap = toes == "mtp", glut_med_wrap == "cylinder"
     k_off = {j: off_axis_stiffness for j in ("knee", "ankle") if off_axis in ("springs", j)}
@@ -308,7 +315,8 @@ def build_xml(muscles: str = "compliant", contact: str = "hunt_crossley",
     pelvis_sites = "\n      ".join(legs["r"][1] + legs["l"][1])
     tendons, muscles = _tendons_and_muscles(
         muscles == "compliant", activation,
-        {"glut_med": glut_med_strength} if glut_med_strength != 1.0 else None, wrap)
+        {"glut_med": glut_med_strength} if glut_med_strength != 1.0 else None, wrap,
+        activation_mix)
     hc = contact == "hunt_crossley"
     pairs = f"  <contact>\n{_contact_pairs(mtp)}\n  </contact>\n" if hc else ""
     foot = "subtree2" if mtp else "body2"  # the ground reaction on calcn (and its toes)

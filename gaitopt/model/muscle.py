@@ -187,7 +187,7 @@ def _addr(typingctx, ptr):
     return sig, codegen
 
 
-_MODEL_PTRS = ("actuator_dynprm", "actuator_actadr")
+_MODEL_PTRS = ("actuator_dynprm", "actuator_actadr", "actuator_gainprm")
 _DATA_PTRS = ("act", "act_dot", "ctrl", "actuator_length", "actuator_velocity")
 
 
@@ -232,6 +232,7 @@ _installed: list = []  # keeps the compiled callbacks alive
 
 def _compile(o: dict[str, int]) -> tuple:
     OD, OA, OT = o["m_actuator_dynprm"], o["m_actuator_actadr"], o["m_timestep"]
+    OG = o["m_actuator_gainprm"]
     DA, DD, DC = o["d_act"], o["d_act_dot"], o["d_ctrl"]
     DL, DV = o["d_actuator_length"], o["d_actuator_velocity"]
 
@@ -273,6 +274,10 @@ def _compile(o: dict[str, int]) -> tuple:
         else:  # OpenSim first order, time constants (as MuJoCo's muscle)
             tau = p[5] * (0.5 + 1.5 * a) if u > a else p[6] / (0.5 + 1.5 * a)
             adot[0] = (u - a) / tau
+            w = carray(_f64p(carray(_i64p(_addr(m) + OG), 1)[0] + 80 * i), 2)[1]
+            if w != 0.0:  # option activation_mix: w of Hyfydy's law, its rates 1/tau
+                hy = (u - a) * ((1.0 / p[5] - 1.0 / p[6]) * u + 1.0 / p[6])
+                adot[0] = (1.0 - w) * adot[0] + w * hy
         x0 = act[1]
         a = min(max(a, 0.0), 1.0)
         if x0 == 0.0:  # not initialised: step onto the static equilibrium
