@@ -3,14 +3,17 @@ scores it (10 s, 2 cycles dropped, 5 averaged; the clinical view of docs/evaluat
 
     python experiments/gait_region/analyse.py            (from the repository root)
     python experiments/gait_region/analyse.py --tables   (the tables, from the JSON only)
+    python experiments/gait_region/analyse.py --add ARM ...   (those arms' rows anew)
 
 Writes docs/gait-region.json ({"protocol", "arms", "paths", "muscle_cost", "sensitivity",
-"noise", "stages", "frontal", "stage_scores", "shipped"}, paths relative to the repository;
-"paths": path.py's lines between two arms; "muscle_cost": three arms' CoT by muscle;
+"noise", "stages", "frontal", "stage_scores", "double_support", "knee_stages", "shipped"},
+paths relative to the repository; "paths": path.py's lines between two arms;
+"muscle_cost": three arms' CoT by muscle;
 "sensitivity": sensitivity.py's one-parameter steps around seven arms; "noise": noise.py's
 draws of motor noise for every arm that walks 10 s; "stages": every finished stage of the
 STAGED arms, its search and its noise draws; "frontal": frontal.py's stance-leg load of
 FRONTAL_RUNS; "stage_scores": every stage of the STAGE_SCORED arms, scored as an arm;
+"knee_stages": every stage of the KNEE_STAGED arms, scored over every variable;
 "shipped": the shipped predictive gait, SHIPPED's files and its 10 s walk scored beside the
 robust gait's predictive gait's) and prints the Markdown tables of docs/gait-region.md.
 """
@@ -184,7 +187,42 @@ CHANGES = {"baseline": "nothing (the common protocol)",
                                          "motor noise",
            "double_support_knee_long20b": "not the protocol: double_support_knee_long20 "
                                           "continued, 100 more generations of 20 s walks "
-                                          "under 1 % motor noise"}
+                                          "under 1 % motor noise",
+           "knee_track": "not the protocol: from the shipped gait, ExpTrack 4 on the knee "
+                         "angle alone (50 generations), then the optimum alone (50)",
+           "knee_ankle_track": "not the protocol: knee_track with the ankle angle tracked "
+                               "too",
+           "knee_track_strong": "not the protocol: knee_track at ExpTrack 20 and sigma 0.1 in "
+                                "its tracking stage",
+           "activation_hyfydy": "not the protocol: Hyfydy's activation law (model option "
+                                "activation: hyfydy, the study's) from the shipped gait: 4 s "
+                                "walks (30 generations), then 10 s (70)",
+           "activation_hyfydy_long": "not the protocol: activation_hyfydy's 10 s stage "
+                                     "continued for 150 generations",
+           "scone_hyfydy": "SCONE's own parameters as the start, on Hyfydy's activation law: "
+                           "4 s walks (30 generations), then 10 s (70)",
+           "scone_opensim": "scone_hyfydy's control: the same start and stages on the default "
+                            "activation law",
+           "activation_mix": "not the protocol: from the shipped gait, OpenSim's activation "
+                             "law blended into Hyfydy's (model option activation_mix) in twelve "
+                             "stages, 0.05 to 1",
+           "activation_mix2": "not the protocol: from activation_mix's 0.4 gait, activation_mix "
+                              "0.45 to 1 in twelve stages of 0.05",
+           "activation_mix3": "not the protocol: from activation_mix2's 0.75 gait, "
+                              "activation_mix 0.78 to 1 in eight stages",
+           "gate_limit": "not the protocol: from the shipped gait, the knee gate (20 "
+                         "generations), then the knee limit at 4 deg (40) and 5 deg (40)",
+           "gate_limit_mix": "not the protocol: gate_limit's gait through activation_mix 0.1 "
+                             "to 0.5 in five stages, the gate and the 5 deg limit held",
+           "gate_limit_track": "not the protocol: gate_limit's gait through knee_track's "
+                               "curriculum, the gate and the 5 deg limit held",
+           "gate_limit_robust": "not the protocol: gate_limit_track's gait through 100 "
+                                "generations of 10 s and 150 of 20 s walks under 1 % motor "
+                                "noise (2 draws)",
+           "scone_hyfydy_long": "not the protocol: scone_hyfydy's 10 s stage continued for 200 "
+                                "generations",
+           "scone_opensim_long": "not the protocol: scone_opensim's 10 s stage continued for "
+                                 "200 generations"}
 HORIZON = 10.0  # s, the protocol's walks
 FEATURES = ("knee_loading_peak", "knee_loading_peak_timing", "knee_midstance_mean",
             "pelvis_obliquity_single_stance", "hip_adduction_moment_single_stance",
@@ -216,13 +254,15 @@ def files_record(folder: Path) -> dict:
             "objective": s["fitness"], "speed": s["speed"], "wall_s": wall}
 
 
-def scores(folder: Path) -> dict:
+def scores(folder: Path, every_variable: bool = False) -> dict:
     """A run folder's recorded walk as the report scores it: the features, GPS and r, None
-    where the walk is too short to score."""
+    where the walk is too short to score. every_variable: r over all 19 variables, not over
+    those the run's scenario scores (a tracking stage's evaluation.exclude)."""
+    from gaitopt.evaluation.config import EvaluationConfig
     from gaitopt.evaluation.scoring import json_number
     from gaitopt.report.clinical import clinical
     from gaitopt.report.load import load_run
-    run = load_run(folder)
+    run = load_run(folder, config=EvaluationConfig() if every_variable else None)
     ev, cl = run.evaluation, clinical(run)
     head = cl.headline() if cl is not None else {"features": {}, "gps_deg": None}
     r = {k: json_number(ev.variables[v].r) if ev.ok else None for k, v in (
@@ -241,6 +281,36 @@ def stage_scores(arm: str) -> list[dict]:
         out.append({"arm": arm, "stage": st["folder"], "walks_10s": not s["fell"],
                     "end_time": s["end_time"], "objective": s["fitness"], **scores(folder)})
     return out
+
+
+def knee_stage_scores(arm: str) -> list[dict]:
+    """Every stage of a KNEE_STAGED arm, its walk scored over every variable."""
+    out = []
+    for st in _stages(ARMS / arm):
+        folder = ARMS / arm / st["folder"]
+        s = json.loads((folder / "summary.json").read_text())
+        out.append({"arm": arm, "stage": st["folder"], "walks_10s": not s["fell"],
+                    "end_time": s["end_time"], "objective": s["fitness"],
+                    **scores(folder, every_variable=True)})
+    return out
+
+
+def knee_stages_markdown(recs: list[dict]) -> str:
+    """Every stage of the KNEE_STAGED arms: the knee, the pelvis, r over every variable and
+    the stage's own objective (its tracking term included)."""
+    rows = ["| arm / stage | walks 10 s | knee LR peak [deg] (at %) | knee 25-45 % [deg] | "
+            "pelvic obliquity [deg] | obliquity r | hip adduction r | overall r | "
+            "the stage's objective |", "|" + "---|" * 9]
+    for r in recs:
+        val = _values(r)
+        rows.append(f"| {r['arm']}/{r['stage']} | {_walks(r)} "
+                    f"| {_f(val['knee_loading_peak'], 1)} "
+                    f"({_f(val['knee_loading_peak_timing'], 0)}) "
+                    f"| {_f(val['knee_midstance_mean'], 1)} "
+                    f"| {_f(val['pelvis_obliquity_single_stance'], 1)} "
+                    f"| {_f(r['pelvis_obliquity_r'])} | {_f(r['hip_adduction_r'])} "
+                    f"| {_f(r['overall_r'])} | {_f(r['objective'], 4)} |")
+    return "\n".join(rows)
 
 
 def arm_record(folder: Path) -> dict:
@@ -279,7 +349,8 @@ def markdown(doc: dict) -> str:
                          frontal_markdown(doc["frontal"]),
                          stage_scores_markdown(doc["stage_scores"]),
                          double_support_markdown(doc["double_support"]),
-                         shipped_markdown(doc["shipped"])])
+                         shipped_markdown(doc["shipped"]),
+                         knee_stages_markdown(doc["knee_stages"])])
 
 
 def stage_scores_markdown(recs: list[dict]) -> str:
@@ -443,6 +514,13 @@ def muscle_cost(folder: Path) -> dict[str, float]:
 # staged arms whose every finished stage is recorded (stage_records), begun or finished,
 # each after the arm its first stage starts from
 STAGED = {"exptrack_staged": "exptrack_noise10"}
+# staged arms whose every stage the knee table scores: the knee tracked alone from the
+# shipped gait, Hyfydy's activation law (at once, by continuation, from SCONE's start), the
+# knee gate with the study's knee limit
+KNEE_STAGED = ("knee_track", "knee_ankle_track", "knee_track_strong", "activation_hyfydy",
+               "activation_mix", "activation_mix2", "activation_mix3", "scone_hyfydy",
+               "scone_opensim", "gate_limit", "gate_limit_mix", "gate_limit_track",
+               "gate_limit_robust")
 
 
 WINDOW = 50  # generations: a stage's first and last, for the share of its walks that fell
@@ -546,6 +624,7 @@ def record() -> dict:
             "frontal": [frontal(r) for r in FRONTAL_RUNS],
             "stage_scores": [r for a in STAGE_SCORED for r in stage_scores(a)],
             "double_support": [double_support(r) for r in DOUBLE_SUPPORT_RUNS],
+            "knee_stages": [r for a in KNEE_STAGED for r in knee_stage_scores(a)],
             "shipped": shipped()}
 
 
@@ -596,9 +675,33 @@ def shipped_markdown(rec: dict) -> str:
     return "\n".join(rows)
 
 
+def add(names: list[str]) -> dict:
+    """The JSON with the named arms' rows (and their noise draws, where they walk 10 s)
+    scored anew and every other record as it was: what `record` would write for them."""
+    from noise import noise as noise_of_arm
+    doc = json.loads(JSON.read_text())
+    arms = {a["name"]: a for a in doc["arms"]}
+    noise = {n["arm"]: n for n in doc["noise"]}
+    for n in names:
+        if n not in CHANGES:
+            raise SystemExit(f"analyse.py: {n}: not an arm of CHANGES")
+        arms[n] = arm_record(ARMS / n)
+        if arms[n]["walks_10s"]:
+            noise[n] = noise_of_arm(n)
+    doc["arms"] = [arms[n] for n in CHANGES if n in arms]
+    doc["noise"] = [noise[a["name"]] for a in doc["arms"] if a["walks_10s"]]
+    doc["knee_stages"] = [r for a in KNEE_STAGED for r in knee_stage_scores(a)]
+    return {k: doc[k] for k in [*(k for k in doc if k != "shipped"), "shipped"]}
+
+
 def main() -> None:
     if "--tables" in sys.argv[1:]:
         print(markdown(json.loads(JSON.read_text())))
+        return
+    if sys.argv[1:2] == ["--add"]:
+        doc = add(sys.argv[2:])
+        JSON.write_text(json.dumps(doc, indent=1) + "\n")
+        print(markdown(doc))
         return
     doc = record()
     JSON.write_text(json.dumps(doc, indent=1) + "\n")
