@@ -219,6 +219,10 @@ CHANGES = {"baseline": "nothing (the common protocol)",
            "gate_limit_robust": "not the protocol: gate_limit_track's gait through 100 "
                                 "generations of 10 s and 150 of 20 s walks under 1 % motor "
                                 "noise (2 draws)",
+           "gate_limit_mix2": "not the protocol: gate_limit_mix's 0.1 gait through "
+                              "activation_mix 0.14 to 0.3 in five stages",
+           "gate_limit_mix_robust": "not the protocol: gate_limit_mix2's 0.3 gait through "
+                                    "gate_limit_robust's noisy stages",
            "scone_hyfydy_long": "not the protocol: scone_hyfydy's 10 s stage continued for 200 "
                                 "generations",
            "scone_opensim_long": "not the protocol: scone_opensim's 10 s stage continued for "
@@ -520,7 +524,7 @@ STAGED = {"exptrack_staged": "exptrack_noise10"}
 KNEE_STAGED = ("knee_track", "knee_ankle_track", "knee_track_strong", "activation_hyfydy",
                "activation_mix", "activation_mix2", "activation_mix3", "scone_hyfydy",
                "scone_opensim", "gate_limit", "gate_limit_mix", "gate_limit_track",
-               "gate_limit_robust")
+               "gate_limit_robust", "gate_limit_mix2", "gate_limit_mix_robust")
 
 
 WINDOW = 50  # generations: a stage's first and last, for the share of its walks that fell
@@ -624,7 +628,8 @@ def record() -> dict:
             "frontal": [frontal(r) for r in FRONTAL_RUNS],
             "stage_scores": [r for a in STAGE_SCORED for r in stage_scores(a)],
             "double_support": [double_support(r) for r in DOUBLE_SUPPORT_RUNS],
-            "knee_stages": [r for a in KNEE_STAGED for r in knee_stage_scores(a)],
+            "knee_stages": [r for a in KNEE_STAGED if (ARMS / a / "summary.json").is_file()
+                     for r in knee_stage_scores(a)],
             "shipped": shipped()}
 
 
@@ -690,7 +695,8 @@ def add(names: list[str]) -> dict:
             noise[n] = noise_of_arm(n)
     doc["arms"] = [arms[n] for n in CHANGES if n in arms]
     doc["noise"] = [noise[a["name"]] for a in doc["arms"] if a["walks_10s"]]
-    doc["knee_stages"] = [r for a in KNEE_STAGED for r in knee_stage_scores(a)]
+    doc["knee_stages"] = [r for a in KNEE_STAGED if (ARMS / a / "summary.json").is_file()
+                          for r in knee_stage_scores(a)]
     return {k: doc[k] for k in [*(k for k in doc if k != "shipped"), "shipped"]}
 
 
