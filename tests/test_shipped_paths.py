@@ -228,7 +228,28 @@ def test_gait_region_table_is_analyse_py_s():
     tables = _tables(_script("experiments/gait_region/analyse.py").markdown(
         json.loads((ROOT / "docs" / "gait-region.json").read_text())))
     doc = (ROOT / "docs" / "gait-region.md").read_text()
-    assert len(tables) == 12 and [t for t in tables if t not in doc] == []
+    assert len(tables) == 13 and [t for t in tables if t not in doc] == []
+
+
+def test_gait_region_knee_stages_are_the_stages_files():
+    """Every stage of the KNEE_STAGED arms, in order, holds what its summary.json says; a
+    tracking stage is scored over every variable, not over the knee its scenario tracks
+    (rescored here, about 3 s)."""
+    mod = _script("experiments/gait_region/analyse.py")
+    doc = json.loads((ROOT / "docs" / "gait-region.json").read_text())
+    recs = doc["knee_stages"]
+    stages = [(a, st["folder"]) for a in mod.KNEE_STAGED for st in mod._stages(mod.ARMS / a)]
+    assert len(stages) >= 30 and [(r["arm"], r["stage"]) for r in recs] == stages
+    for r in recs:
+        s = json.loads((mod.ARMS / r["arm"] / r["stage"] / "summary.json").read_text())
+        assert (r["walks_10s"], r["end_time"], r["objective"]) == \
+            (not s["fell"], s["end_time"], s["fitness"])
+    track = recs[0]
+    assert (track["arm"], track["stage"]) == ("knee_track", "01_track")
+    folder = mod.ARMS / "knee_track" / "01_track"
+    every, tracked = mod.scores(folder, every_variable=True), mod.scores(folder)
+    assert every == {k: track[k] for k in every}
+    assert tracked["overall_r"] > 0.85 > 0.7 > every["overall_r"]
 
 
 def test_gait_region_stages_are_the_staged_runs_files():

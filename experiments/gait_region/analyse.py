@@ -223,6 +223,8 @@ CHANGES = {"baseline": "nothing (the common protocol)",
                               "activation_mix 0.14 to 0.3 in five stages",
            "gate_limit_mix_robust": "not the protocol: gate_limit_mix2's 0.3 gait through "
                                     "gate_limit_robust's noisy stages",
+           "gate_limit_robust2": "not the protocol: gate_limit_robust's 20 s stage "
+                                 "continued for 100 generations, the noise from another seed",
            "scone_hyfydy_long": "not the protocol: scone_hyfydy's 10 s stage continued for 200 "
                                 "generations",
            "scone_opensim_long": "not the protocol: scone_opensim's 10 s stage continued for "
@@ -524,7 +526,8 @@ STAGED = {"exptrack_staged": "exptrack_noise10"}
 KNEE_STAGED = ("knee_track", "knee_ankle_track", "knee_track_strong", "activation_hyfydy",
                "activation_mix", "activation_mix2", "activation_mix3", "scone_hyfydy",
                "scone_opensim", "gate_limit", "gate_limit_mix", "gate_limit_track",
-               "gate_limit_robust", "gate_limit_mix2", "gate_limit_mix_robust")
+               "gate_limit_robust", "gate_limit_mix2", "gate_limit_mix_robust",
+               "gate_limit_robust2")
 
 
 WINDOW = 50  # generations: a stage's first and last, for the share of its walks that fell

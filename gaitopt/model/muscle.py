@@ -39,7 +39,8 @@ __all__ = ["DYNPRM", "MAGIC", "TENDON_STRAIN_AT_FMAX", "fl", "fp", "fv", "tendon
 # dynprm slots: Fmax N, l_opt m, l_slack m, pennation rad, v_max l_opt/s, activation
 # (slots 5, 6: time constants tau_act, tau_deact [s] of OpenSim's first-order law when
 # below 1, else Hyfydy's activation_rate, deactivation_rate [1/s]), fibre damping xi,
-# minimum excitation, MAGIC
+# minimum excitation, MAGIC. gainprm slot 1 (the gain, slot 0, is 0): the share of Hyfydy's
+# law blended into OpenSim's (model option activation_mix), 0 when unset
 DYNPRM = ("fmax", "lopt", "lslack", "pennation", "vmax", "tau_act", "tau_deact", "xi",
           "umin", "magic")
 MAGIC = 2012.1922
