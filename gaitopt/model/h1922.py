@@ -17,6 +17,7 @@ import math
 
 from gaitopt.model.mjcf import add, hinge, inertial, mj, vec
 from gaitopt.model.off_axis import off_axis_hinges
+from gaitopt.model.options import NEEDS, OPTIONS, RIGID, SCALES, check_options
 from gaitopt.model.toes import MTP_LIMITS, toes_body
 from gaitopt.model.wraps import femur_wrap, wrap_element
 
@@ -34,13 +35,6 @@ GROUND_CONTACT = {"solref": "0.01 1", "solimp": "0 0.95 0.01", "friction": "0.9 
 # Hollars creep slope (docs/physics.md "Contact"; gaitopt/model/contact.py measures them).
 HC_CONTACT = {"solref": "0.08 0.25", "solimp": "0 0.95 0.02", "solreffriction": "0.025 1",
               "friction": "0.9 0.9 0.005 0.0001 0.0001"}  # needs cone="elliptic"
-# Named model options (scenario `model: {name: h1922, muscles: ..., contact: ...}`); the
-# first value of each is the default: Hyfydy-like physics (docs/physics.md). The shipped
-# rigid-tendon results pin `{muscles: rigid, contact: mujoco}`.
-OPTIONS = {"muscles": ("compliant", "rigid"), "contact": ("hunt_crossley", "mujoco"),
-           "activation": ("opensim", "hyfydy"), "toes": ("none", "mtp"),
-           "off_axis": ("none", "springs", "ankle"), "glut_med_wrap": ("none", "cylinder")}
-RIGID = {"name": "h1922", "muscles": "rigid", "contact": "mujoco"}  # the first model
 # Compliant muscle (gaitopt/model/muscle.py): activation time constants and minimum excitation
 # (option `activation`): OpenSim's first-order time constants 10/40 ms, as the rigid
 # muscle, or Hyfydy's activation_rate 100 / deactivation_rate 25 per s (facts section 3)
@@ -68,24 +62,12 @@ LIMITS = {
     "hip_flexion": (-30.0, 120.0, 20.0),
     "hip_adduction": (-45.0, 20.0, 20.0),
     "hip_rotation": (0.0, 0.0, 20.0),
-    "knee_angle": (-120.0, -3.0, 500.0),
+    "knee_angle": (-120.0, -SCALES["knee_limit_deg"][0], 500.0),  # H1922's -3 deg
     "ankle_angle": (-60.0, 25.0, 500.0),
     "lumbar_extension": (-60.0, 10.0, 500.0),
     "lumbar_bending": (-10.0, 10.0, 500.0),
     "lumbar_rotation": (-10.0, 10.0, 500.0),
 }
-# Named numeric options: (default, lowest, highest). `glut_med_strength` (issue 36's abductor
-# arm) scales glut_med's max isometric force (1.5: the abductors' capacity from 1.52x to about
-# 2.3x the reference's peak hip abduction moment); its fibre damping and muscle mass follow.
-# `knee_limit_deg`: where the knee's extension limit spring begins, in degrees of flexion,
-# H1922's 3 (LIMITS' knee_angle) or the study's text's 5. `off_axis_stiffness`: off_axis.py.
-SCALES = {"glut_med_strength": (1.0, 0.5, 2.0),
-          "knee_limit_deg": (-LIMITS["knee_angle"][1], 0.0, 10.0),
-          "mtp_stiffness": (25.0, 1.0, 300.0), "off_axis_stiffness": (500.0, 50.0, 2000.0),
-          "activation_mix": (0.0, 0.0, 1.0)}
-# a numeric option that only an option's other values give a meaning: (option, why)
-NEEDS = {"mtp_stiffness": ("toes", "H1922's foot has no MTP joint"),
-         "off_axis_stiffness": ("off_axis", "H1922's knee and ankle are hinges without it")}
 LUMBAR_MAX_TORQUE = 1000.0  # Nm
 LUMBAR_DAMPING = 20.0  # Nm s/rad
 # The lumbar DOFs, each driven by a motor of the same name (the trunk reflexes' targets).
@@ -192,19 +174,20 @@ def _leg(side: str, ind: str, toes: bool = False, mtp_stiffness: float = 25.0,
 
 
 def _compliant_muscle(name: str, fmax: float, lopt: float, lslack: float, pen: float,
-                      activation: str, mix: float = 0.0) -> str:
+                      law: tuple[float, float, float]) -> str:
+    """law: ACTIVATION's two numbers and activation_mix (gainprm[1], muscle.py)."""
     from gaitopt.model.muscle import MAGIC
-    prm = (fmax, lopt, lslack, pen, MUSCLE_SHAPE["vmax"], *ACTIVATION[activation], FIBRE_DAMPING,
+    prm = (fmax, lopt, lslack, pen, MUSCLE_SHAPE["vmax"], *law[:2], FIBRE_DAMPING,
            MIN_EXCITATION, MAGIC)
-    gain = f"0 {mix:.10g}" if mix else "0"  # gainprm[1]: Hyfydy's share (muscle.py)
+    gain = f"0 {law[2]:.10g}" if law[2] else "0"
     return (f'  <general name="{name}" tendon="{name}" dyntype="user" actdim="2" gaintype="fixed" '
             f'gainprm="{gain}" biastype="user" dynprm="{" ".join(f"{x:.10g}" for x in prm)}" '
             f'ctrlrange="{MIN_EXCITATION} 1" user="{fmax} {pen}"/>')
 
 
-def _tendons_and_muscles(compliant: bool = False, activation: str = "opensim",
+def _tendons_and_muscles(compliant: bool = False, law: tuple[float, float, float] = (0, 0, 0),
                          strength: dict[str, float] | None = None,
-                         glut_med_wrap: bool = False, mix: float = 0.0) -> tuple[str, str]:
+                         glut_med_wrap: bool = False) -> tuple[str, str]:
     tendons, muscles = [], []
     sh = MUSCLE_SHAPE
     r0, r1 = OPERATING_RANGE
@@ -226,8 +209,7 @@ def _tendons_and_muscles(compliant: bool = False, activation: str = "opensim",
             tendons.append(f'  <spatial name="{m}_{s}"{damp}>\n'
                            + "\n".join(els) + "\n  </spatial>")
             if compliant:
-                muscles.append(_compliant_muscle(f"{m}_{s}", fmax, lopt, lslack, pen, activation,
-                                                 mix))
+                muscles.append(_compliant_muscle(f"{m}_{s}", fmax, lopt, lslack, pen, law))
                 continue
             lr = (lslack + r0 * lopt, lslack + r1 * lopt)
             muscles.append(
@@ -265,37 +247,6 @@ def _contact_pairs(toes: bool = False) -> str:
         for s in ("r", "l") for g in geoms)
 
 
-def check_options(options: dict[str, str | float], where: str = "model"
-                  ) -> dict[str, str | float]:
-    """Fill in defaults; an unknown option or value raises ValueError naming the choices."""
-    out: dict = {k: v[0] for k, v in (OPTIONS | SCALES).items()}
-    for k, v in options.items():
-        if k in SCALES:
-            lo, hi = SCALES[k][1:]
-            if isinstance(v, bool) or not isinstance(v, int | float) or not lo <= v <= hi:
-                raise ValueError(f"{where}.{k}: expected a number in [{lo:g}, {hi:g}], "
-                                 f"got {v!r}")
-            out[k] = float(v)
-            continue
-        if k not in OPTIONS:
-            raise ValueError(f"{where}.{k}: unknown model option "
-                             f"(valid: {', '.join(OPTIONS | SCALES)})")
-        if v not in OPTIONS[k]:
-            raise ValueError(f"{where}.{k}: unknown value '{v}' (valid: {', '.join(OPTIONS[k])})")
-        out[k] = v
-    for k, (option, why) in NEEDS.items():  # named, even at its default
-        if k in options and out[option] == OPTIONS[option][0]:
-            raise ValueError(f"{where}.{k}: needs {option}: {' or '.join(OPTIONS[option][1:])} "
-                             f"({why})")
-    if out["activation"] != "opensim" and out["muscles"] != "compliant":
-        raise ValueError(f"{where}.activation: '{out['activation']}' needs muscles: compliant "
-                         "(MuJoCo's rigid muscle has OpenSim's activation law)")
-    if out["activation_mix"] and (out["muscles"], out["activation"]) != ("compliant", "opensim"):
-        raise ValueError(f"{where}.activation_mix: needs muscles: compliant and activation: "
-                         "opensim (it blends OpenSim's law into Hyfydy's)")
-    return out
-
-
 def build_xml(muscles: str = "compliant", contact: str = "hunt_crossley",
               activation: str = "opensim", glut_med_strength: float = 1.0,
               knee_limit_deg: float = -LIMITS["knee_angle"][1], toes: str = "none",
@@ -306,17 +257,15 @@ def build_xml(muscles: str = "compliant", contact: str = "hunt_crossley",
     given = dict(muscles=muscles, contact=contact, activation=activation, toes=toes,
                  glut_med_strength=glut_med_strength, knee_limit_deg=knee_limit_deg,
                  mtp_stiffness=mtp_stiffness, off_axis=off_axis, glut_med_wrap=glut_med_wrap,
-                 off_axis_stiffness=off_axis_stiffness,
-                 activation_mix=activation_mix)  # scenarios: checked as named
+                 off_axis_stiffness=off_axis_stiffness, activation_mix=activation_mix)
     check_options({k: v for k, v in given.items() if k not in NEEDS or v != SCALES[k][0]})
     mtp, wrap = toes == "mtp", glut_med_wrap == "cylinder"
     k_off = {j: off_axis_stiffness for j in ("knee", "ankle") if off_axis in ("springs", j)}
     legs = {s: _leg(s, "      ", mtp, mtp_stiffness, k_off, wrap) for s in ("r", "l")}
     pelvis_sites = "\n      ".join(legs["r"][1] + legs["l"][1])
     tendons, muscles = _tendons_and_muscles(
-        muscles == "compliant", activation,
-        {"glut_med": glut_med_strength} if glut_med_strength != 1.0 else None, wrap,
-        activation_mix)
+        muscles == "compliant", (*ACTIVATION[activation], activation_mix),
+        {"glut_med": glut_med_strength} if glut_med_strength != 1.0 else None, wrap)
     hc = contact == "hunt_crossley"
     pairs = f"  <contact>\n{_contact_pairs(mtp)}\n  </contact>\n" if hc else ""
     foot = "subtree2" if mtp else "body2"  # the ground reaction on calcn (and its toes)
