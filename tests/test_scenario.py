@@ -211,4 +211,14 @@ def test_every_shipped_scenario_and_sweep_config_loads():
                       "arm_late_vasti": 0, "arm_double_support_long20b": 0,
                       "arm_double_support_knee_noise": 0,
                       "arm_double_support_knee_long20": 0,
-                      "arm_double_support_knee_long20b": 0, "robust_best": 2}
+                      "arm_double_support_knee_long20b": 0,
+                      "arm_knee_track": 2, "arm_knee_ankle_track": 2, "arm_knee_track_strong": 2,
+                      "arm_activation_hyfydy": 2, "arm_activation_hyfydy_long": 0,
+                      "arm_scone_hyfydy": 2, "arm_scone_opensim": 2, "arm_activation_mix": 12,
+                      "arm_activation_mix2": 12, "arm_activation_mix3": 8, "arm_gate_limit": 3,
+                      "arm_gate_limit_mix": 5, "arm_gate_limit_track": 2,
+                      "arm_gate_limit_robust": 2, "arm_gate_limit_mix2": 5,
+                      "arm_gate_limit_mix_robust": 2,
+                      "arm_gate_limit_robust2": 1, "arm_scone_hyfydy_long": 0,
+                      "arm_scone_opensim_long": 0,
+                      "robust_best": 2}
