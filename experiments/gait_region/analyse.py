@@ -278,26 +278,16 @@ def scores(folder: Path, every_variable: bool = False) -> dict:
             "gps": head["gps_deg"], "overall_r": json_number(ev.overall_r) if ev.ok else None, **r}
 
 
-def stage_scores(arm: str) -> list[dict]:
-    """Every stage of a staged arm: what its files say and its recorded walk's scores."""
-    out = []
-    for st in _stages(ARMS / arm):
-        folder = ARMS / arm / st["folder"]
-        s = json.loads((folder / "summary.json").read_text())
-        out.append({"arm": arm, "stage": st["folder"], "walks_10s": not s["fell"],
-                    "end_time": s["end_time"], "objective": s["fitness"], **scores(folder)})
-    return out
-
-
-def knee_stage_scores(arm: str) -> list[dict]:
-    """Every stage of a KNEE_STAGED arm, its walk scored over every variable."""
+def stage_scores(arm: str, every_variable: bool = False) -> list[dict]:
+    """Every stage of a staged arm: what its files say and its recorded walk's scores
+    (every_variable: as `scores`)."""
     out = []
     for st in _stages(ARMS / arm):
         folder = ARMS / arm / st["folder"]
         s = json.loads((folder / "summary.json").read_text())
         out.append({"arm": arm, "stage": st["folder"], "walks_10s": not s["fell"],
                     "end_time": s["end_time"], "objective": s["fitness"],
-                    **scores(folder, every_variable=True)})
+                    **scores(folder, every_variable)})
     return out
 
 
@@ -631,8 +621,7 @@ def record() -> dict:
             "frontal": [frontal(r) for r in FRONTAL_RUNS],
             "stage_scores": [r for a in STAGE_SCORED for r in stage_scores(a)],
             "double_support": [double_support(r) for r in DOUBLE_SUPPORT_RUNS],
-            "knee_stages": [r for a in KNEE_STAGED if (ARMS / a / "summary.json").is_file()
-                     for r in knee_stage_scores(a)],
+            "knee_stages": knee_stages(),
             "shipped": shipped()}
 
 
@@ -683,6 +672,12 @@ def shipped_markdown(rec: dict) -> str:
     return "\n".join(rows)
 
 
+def knee_stages() -> list[dict]:
+    """Every stage of each finished KNEE_STAGED arm, scored over every variable."""
+    return [r for a in KNEE_STAGED if (ARMS / a / "summary.json").is_file()
+            for r in stage_scores(a, every_variable=True)]
+
+
 def add(names: list[str]) -> dict:
     """The JSON with the named arms' rows (and their noise draws, where they walk 10 s)
     scored anew and every other record as it was: what `record` would write for them."""
@@ -698,8 +693,7 @@ def add(names: list[str]) -> dict:
             noise[n] = noise_of_arm(n)
     doc["arms"] = [arms[n] for n in CHANGES if n in arms]
     doc["noise"] = [noise[a["name"]] for a in doc["arms"] if a["walks_10s"]]
-    doc["knee_stages"] = [r for a in KNEE_STAGED if (ARMS / a / "summary.json").is_file()
-                          for r in knee_stage_scores(a)]
+    doc["knee_stages"] = knee_stages()
     return {k: doc[k] for k in [*(k for k in doc if k != "shipped"), "shipped"]}
 
 
