@@ -8,7 +8,7 @@ of stance (mid-stance) and its minimum (negative: hyperextended, on the limit sp
 
     python experiments/gait_region/knee_hyfydy.py   (from the repository root)
 
-Prints one markdown table; docs/gait-region.md ("Hyfydy's activation law") quotes it.
+Prints one markdown table; docs/gait-region.md ("From the shipped gait") quotes it.
 Deterministic (no noise).
 """
 
