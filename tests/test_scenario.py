@@ -219,6 +219,7 @@ def test_every_shipped_scenario_and_sweep_config_loads():
                       "arm_gate_limit_mix": 5, "arm_gate_limit_track": 2,
                       "arm_gate_limit_robust": 2, "arm_gate_limit_mix2": 5,
                       "arm_gate_limit_mix_robust": 2,
-                      "arm_gate_limit_robust2": 1, "arm_scone_hyfydy_long": 0,
+                      "arm_gate_limit_robust2": 1, "arm_gate_limit_robust3": 1,
+                      "arm_scone_hyfydy_long": 0,
                       "arm_scone_opensim_long": 0,
                       "robust_best": 2}

@@ -225,6 +225,8 @@ CHANGES = {"baseline": "nothing (the common protocol)",
                                     "gate_limit_robust's noisy stages",
            "gate_limit_robust2": "not the protocol: gate_limit_robust's 20 s stage "
                                  "continued for 100 generations, the noise from another seed",
+           "gate_limit_robust3": "not the protocol: gate_limit_robust2 continued for 100 "
+                                 "generations, the noise from a third seed",
            "scone_hyfydy_long": "not the protocol: scone_hyfydy's 10 s stage continued for 200 "
                                 "generations",
            "scone_opensim_long": "not the protocol: scone_opensim's 10 s stage continued for "
@@ -517,7 +519,7 @@ KNEE_STAGED = ("knee_track", "knee_ankle_track", "knee_track_strong", "activatio
                "activation_mix", "activation_mix2", "activation_mix3", "scone_hyfydy",
                "scone_opensim", "gate_limit", "gate_limit_mix", "gate_limit_track",
                "gate_limit_robust", "gate_limit_mix2", "gate_limit_mix_robust",
-               "gate_limit_robust2")
+               "gate_limit_robust2", "gate_limit_robust3")
 
 
 WINDOW = 50  # generations: a stage's first and last, for the share of its walks that fell
