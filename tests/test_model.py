@@ -159,7 +159,10 @@ def test_unknown_model_option_is_a_one_line_error():
     for spec, text in (({"tendons": "compliant"}, "model.tendons: unknown model option (valid: "
                         "muscles, contact, activation, toes, off_axis, glut_med_wrap, "
                         "glut_med_strength, knee_limit_deg, mtp_stiffness, off_axis_stiffness, "
-                        "activation_mix)"),
+                        "activation_mix, slack_speed)"),
+                       ({"muscles": "rigid", "slack_speed": 0.5},
+                        "model.slack_speed: needs muscles: compliant (a rigid tendon is never "
+                        "slack)"),
                        ({"activation": "hyfydy", "activation_mix": 0.5},
                         "model.activation_mix: needs muscles: compliant and activation: opensim"),
                        ({"activation_mix": 1.5}, "model.activation_mix: expected a number in "

@@ -180,3 +180,40 @@ def test_activation_laws_and_their_mix_give_the_hand_computed_rate(
     assert rate({"activation_mix": 1.0}) == pytest.approx(hyfydy, rel=1e-12)
     assert rate({"activation_mix": 0.25}) == pytest.approx(0.75 * opensim + 0.25 * hyfydy,
                                                           rel=1e-12)
+
+
+
+def _slack_fibre_rate(gap: float, options: dict) -> tuple[float, float, float]:
+    """(fibre rate [m/s], v_max l_opt [m/s], timestep) of vasti_r, nearly inactive, with
+    its fibre `gap` m longer than its slack tendon leaves room for (below l_opt: no passive
+    force), the knee at 5 deg."""
+    model = load_model({"name": "h1922", **options})
+    m, d = model.mj, mujoco.MjData(model.mj)
+    q, _ = default_init_state()
+    set_pose(model, {**q, "knee_angle_r": -math.radians(5.0)}, d)
+    i = model.muscle("vasti_r")
+    lopt, ls, pen, vmax = m.actuator_dynprm[i, 1:5]
+    mujoco.mj_forward(m, d)
+    path = math.sqrt((d.actuator_length[i] - ls) ** 2 + (lopt * math.sin(pen)) ** 2)
+    assert path + gap < lopt
+    d.act[m.actuator_actadr[i]] = 0.01
+    d.act[m.actuator_actadr[i] + 1] = path + gap
+    d.ctrl[i] = 0.01
+    mujoco.mj_forward(m, d)
+    return float(d.act_dot[m.actuator_actadr[i] + 1]), vmax * lopt, m.opt.timestep
+
+
+def test_an_inactive_damped_fibre_lags_its_slack_tendon() -> None:
+    """The default fibre (OpenSim's and Hyfydy's damped Millard equilibrium) with a slack
+    tendon shortens only as fast as 0.01 x f_L f_V balances its damping: under 0.1 v_max."""
+    rate, vmax, _ = _slack_fibre_rate(0.02, {})
+    assert -0.1 * vmax < rate < -0.01 * vmax
+
+
+@pytest.mark.parametrize("gap", [0.02, 5e-4])
+def test_a_slack_fibre_shortens_at_least_at_slack_speed_and_stops_on_the_path(
+        gap: float) -> None:
+    """slack_speed 0.5: -0.5 v_max l_opt, or what closes the gap in one step if less (5e-4
+    m: more than the damped fibre's 1.7e-4 m per 2.5 ms step, less than 0.5 v_max's)."""
+    rate, vmax, h = _slack_fibre_rate(gap, {"slack_speed": 0.5})
+    assert rate == pytest.approx(max(-0.5 * vmax, -gap / h), rel=1e-9)

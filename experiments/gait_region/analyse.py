@@ -227,6 +227,20 @@ CHANGES = {"baseline": "nothing (the common protocol)",
                                  "continued for 100 generations, the noise from another seed",
            "gate_limit_robust3": "not the protocol: gate_limit_robust2 continued for 100 "
                                  "generations, the noise from a third seed",
+           "robust_mix": "not the protocol: gate_limit_robust3's gait through activation_mix "
+                         "0.1 and 0.2 in two stages of 20 s walks under 1 % motor noise",
+           "robust_mix2": "not the protocol: robust_mix's 0.1 gait through activation_mix "
+                          "0.12 to 0.2 in five stages of 20 s walks under 1 % motor noise",
+           "robust_mix_long": "not the protocol: robust_mix2's 0.16 gait through 100 "
+                              "generations of 20 s walks under 1 % motor noise",
+           "robust_mix_track": "not the protocol: robust_mix2's 0.16 gait through "
+                               "knee_track's curriculum in 20 s walks under 1 % motor noise",
+           "slack_speed": "not the protocol: gate_limit_robust3's gait through the model "
+                          "option slack_speed, 0.07 to 0.5 in nine stages",
+           "slack_robust030": "not the protocol: slack_speed's 0.3 gait through "
+                              "gate_limit_robust's noisy stages",
+           "slack_robust050": "not the protocol: slack_speed's 0.5 gait through "
+                              "gate_limit_robust's noisy stages",
            "scone_hyfydy_long": "not the protocol: scone_hyfydy's 10 s stage continued for 200 "
                                 "generations",
            "scone_opensim_long": "not the protocol: scone_opensim's 10 s stage continued for "
@@ -514,12 +528,15 @@ def muscle_cost(folder: Path) -> dict[str, float]:
 STAGED = {"exptrack_staged": "exptrack_noise10"}
 # staged arms whose every stage the knee table scores: the knee tracked alone from the
 # shipped gait, Hyfydy's activation law (at once, by continuation, from SCONE's start), the
-# knee gate with the study's knee limit
+# knee gate with the study's knee limit, and from there the activation law under noise and
+# the slack fibre's speed
 KNEE_STAGED = ("knee_track", "knee_ankle_track", "knee_track_strong", "activation_hyfydy",
                "activation_mix", "activation_mix2", "activation_mix3", "scone_hyfydy",
                "scone_opensim", "gate_limit", "gate_limit_mix", "gate_limit_track",
                "gate_limit_robust", "gate_limit_mix2", "gate_limit_mix_robust",
-               "gate_limit_robust2", "gate_limit_robust3")
+               "gate_limit_robust2", "gate_limit_robust3", "robust_mix", "robust_mix2",
+               "robust_mix_long", "robust_mix_track", "slack_speed", "slack_robust030",
+               "slack_robust050")
 
 
 WINDOW = 50  # generations: a stage's first and last, for the share of its walks that fell

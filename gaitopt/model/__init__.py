@@ -82,12 +82,12 @@ def _options(source: str | Path | dict) -> tuple[str | Path, dict[str, str | flo
     if opts and str(name) != "h1922":
         raise ModelError(f"model.{next(iter(opts))}: options apply only to the built-in "
                          f"'h1922' (got name '{name}')")
-    from gaitopt.model import h1922
+    from gaitopt.model import options as known
     try:
-        full = h1922.check_options(opts)
+        full = known.check_options(opts)
     except ValueError as e:
         raise ModelError(str(e)) from None
-    defaults = h1922.OPTIONS | h1922.SCALES
+    defaults = known.OPTIONS | known.SCALES
     return name, {k: v for k, v in full.items() if v != defaults[k][0]}
 
 
@@ -117,7 +117,7 @@ def load_model(source: str | Path | dict = "h1922") -> Model:
     """Compile an MJCF path, or 'h1922' for the built-in model; resolve its names.
 
     source may also be a mapping {name: h1922, muscles: rigid|compliant,
-    contact: mujoco|hunt_crossley, glut_med_strength: 1.5} (gaitopt.model.h1922.OPTIONS and
+    contact: mujoco|hunt_crossley, glut_med_strength: 1.5} (gaitopt.model.options.OPTIONS and
     SCALES; the first value is the default).
     """
     from gaitopt.model import muscle as hill

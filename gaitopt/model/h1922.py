@@ -174,18 +174,21 @@ def _leg(side: str, ind: str, toes: bool = False, mtp_stiffness: float = 25.0,
 
 
 def _compliant_muscle(name: str, fmax: float, lopt: float, lslack: float, pen: float,
-                      law: tuple[float, float, float]) -> str:
-    """law: ACTIVATION's two numbers and activation_mix (gainprm[1], muscle.py)."""
+                      law: tuple[float, float, float, float]) -> str:
+    """law: ACTIVATION's two numbers, activation_mix (gainprm[1]) and slack_speed
+    (gainprm[2]; muscle.py)."""
     from gaitopt.model.muscle import MAGIC
     prm = (fmax, lopt, lslack, pen, MUSCLE_SHAPE["vmax"], *law[:2], FIBRE_DAMPING,
            MIN_EXCITATION, MAGIC)
-    gain = f"0 {law[2]:.10g}" if law[2] else "0"
+    used = law[2:4] if law[3] else law[2:3] if law[2] else ()  # unset slots left out
+    gain = " ".join(f"{x:.10g}" for x in (0, *used))
     return (f'  <general name="{name}" tendon="{name}" dyntype="user" actdim="2" gaintype="fixed" '
             f'gainprm="{gain}" biastype="user" dynprm="{" ".join(f"{x:.10g}" for x in prm)}" '
             f'ctrlrange="{MIN_EXCITATION} 1" user="{fmax} {pen}"/>')
 
 
-def _tendons_and_muscles(compliant: bool = False, law: tuple[float, float, float] = (0, 0, 0),
+def _tendons_and_muscles(compliant: bool = False,
+                         law: tuple[float, float, float, float] = (0, 0, 0, 0),
                          strength: dict[str, float] | None = None,
                          glut_med_wrap: bool = False) -> tuple[str, str]:
     tendons, muscles = [], []
@@ -252,19 +255,22 @@ def build_xml(muscles: str = "compliant", contact: str = "hunt_crossley",
               knee_limit_deg: float = -LIMITS["knee_angle"][1], toes: str = "none",
               mtp_stiffness: float = SCALES["mtp_stiffness"][0], off_axis: str = "none",
               off_axis_stiffness: float = SCALES["off_axis_stiffness"][0],
-              glut_med_wrap: str = "none", activation_mix: float = 0.0) -> str:
+              glut_med_wrap: str = "none", activation_mix: float = 0.0,
+              slack_speed: float = 0.0) -> str:
     """The MJCF text of the H1922-like model with the named options (OPTIONS, SCALES)."""
     given = dict(muscles=muscles, contact=contact, activation=activation, toes=toes,
                  glut_med_strength=glut_med_strength, knee_limit_deg=knee_limit_deg,
                  mtp_stiffness=mtp_stiffness, off_axis=off_axis, glut_med_wrap=glut_med_wrap,
-                 off_axis_stiffness=off_axis_stiffness, activation_mix=activation_mix)
+                 off_axis_stiffness=off_axis_stiffness, activation_mix=activation_mix,
+                 slack_speed=slack_speed)
     check_options({k: v for k, v in given.items() if k not in NEEDS or v != SCALES[k][0]})
     mtp, wrap = toes == "mtp", glut_med_wrap == "cylinder"
     k_off = {j: off_axis_stiffness for j in ("knee", "ankle") if off_axis in ("springs", j)}
     legs = {s: _leg(s, "      ", mtp, mtp_stiffness, k_off, wrap) for s in ("r", "l")}
     pelvis_sites = "\n      ".join(legs["r"][1] + legs["l"][1])
     tendons, muscles = _tendons_and_muscles(
-        muscles == "compliant", (*ACTIVATION[activation], activation_mix),
+        muscles == "compliant",
+        (*ACTIVATION[activation], activation_mix, slack_speed),
         {"glut_med": glut_med_strength} if glut_med_strength != 1.0 else None, wrap)
     hc = contact == "hunt_crossley"
     pairs = f"  <contact>\n{_contact_pairs(mtp)}\n  </contact>\n" if hc else ""

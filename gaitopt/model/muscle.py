@@ -40,7 +40,8 @@ __all__ = ["DYNPRM", "MAGIC", "TENDON_STRAIN_AT_FMAX", "fl", "fp", "fv", "tendon
 # (slots 5, 6: time constants tau_act, tau_deact [s] of OpenSim's first-order law when
 # below 1, else Hyfydy's activation_rate, deactivation_rate [1/s]), fibre damping xi,
 # minimum excitation, MAGIC. gainprm slot 1 (the gain, slot 0, is 0): the share of Hyfydy's
-# law blended into OpenSim's (model option activation_mix), 0 when unset
+# law blended into OpenSim's (model option activation_mix), 0 when unset; slot 2: a slack
+# tendon's fibre's least shortening speed towards the path, in v_max (option slack_speed)
 DYNPRM = ("fmax", "lopt", "lslack", "pennation", "vmax", "tau_act", "tau_deact", "xi",
           "umin", "magic")
 MAGIC = 2012.1922
@@ -122,6 +123,14 @@ def _tendon(lmt: float, x: float, p: np.ndarray) -> float:
         return math.nan  # a broken fibre state shows as a non-finite force (diverged world)
     x = max(x, _fibre_min(lopt, w))
     return p[0] * tendon_force((lmt - math.sqrt(x * x - w * w) - ls) / ls)
+
+
+@njit(cache=True, nogil=True)
+def _slack_fibre(lmt: float, p: np.ndarray) -> float:
+    """Fibre length [m] that puts the tendon at its slack length on a path of length lmt."""
+    lopt, ls = p[1], p[2]
+    w = lopt * math.sin(p[3])
+    return max(math.sqrt(max(lmt - ls, 0.0) ** 2 + w * w), _fibre_min(lopt, w))
 
 
 @njit(cache=True, nogil=True)
@@ -270,12 +279,13 @@ def _compile(o: dict[str, int]) -> tuple:
         h = carray(_f64p(_addr(m) + OT), 1)[0]
         u = min(max(u, p[8]), 1.0)
         a = act[0]
+        g = carray(_f64p(carray(_i64p(_addr(m) + OG), 1)[0] + 80 * i), 3)
         if p[5] >= 1.0:  # Hyfydy: rates c1 + c2 = activation_rate, c2 = deactivation_rate
             adot[0] = (u - a) * ((p[5] - p[6]) * u + p[6])
         else:  # OpenSim first order, time constants (as MuJoCo's muscle)
             tau = p[5] * (0.5 + 1.5 * a) if u > a else p[6] / (0.5 + 1.5 * a)
             adot[0] = (u - a) / tau
-            w = carray(_f64p(carray(_i64p(_addr(m) + OG), 1)[0] + 80 * i), 2)[1]
+            w = g[1]
             if w != 0.0:  # option activation_mix: w of Hyfydy's law, its rates 1/tau
                 hy = (u - a) * ((1.0 / p[5] - 1.0 / p[6]) * u + 1.0 / p[6])
                 adot[0] = (1.0 - w) * adot[0] + w * hy
@@ -288,6 +298,10 @@ def _compile(o: dict[str, int]) -> tuple:
             adot[1] = math.nan
             return 0.0
         x = _solve(lmt + h * vmt, a, x0, x0 + h * adot[1], h, p)
+        if g[2] != 0.0:  # option slack_speed: a slack tendon's fibre shortens towards the
+            xt = _slack_fibre(lmt + h * vmt, p)  # path at least at g[2] v_max, never past it
+            if x > xt:
+                x = max(xt, min(x, x0 - h * g[2] * p[4] * p[1]))
         adot[1] = (x - x0) / h
         return 0.0
     return bias, dyn

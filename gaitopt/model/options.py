@@ -19,10 +19,13 @@ RIGID = {"name": "h1922", "muscles": "rigid", "contact": "mujoco"}  # the first 
 # `knee_limit_deg`: where the knee's extension limit spring begins, in degrees of flexion,
 # H1922's 3 (h1922.LIMITS' knee_angle is this default) or the study's text's 5.
 # `off_axis_stiffness`: off_axis.py. `activation_mix`: the share of Hyfydy's activation law
-# blended into OpenSim's (muscle.py).
+# blended into OpenSim's (muscle.py). `slack_speed`: while its tendon is slack, a fibre
+# shortens towards the path at least at this share of v_max, never past it (muscle.py); 0:
+# the damped fibre alone, as OpenSim's Millard2012EquilibriumMuscle, whose unloaded inactive
+# fibre shortens at about 0.07 v_max and so lags a fast-shortening path.
 SCALES = {"glut_med_strength": (1.0, 0.5, 2.0), "knee_limit_deg": (3.0, 0.0, 10.0),
           "mtp_stiffness": (25.0, 1.0, 300.0), "off_axis_stiffness": (500.0, 50.0, 2000.0),
-          "activation_mix": (0.0, 0.0, 1.0)}
+          "activation_mix": (0.0, 0.0, 1.0), "slack_speed": (0.0, 0.0, 1.0)}
 # a numeric option that only an option's other values give a meaning: (option, why)
 NEEDS = {"mtp_stiffness": ("toes", "H1922's foot has no MTP joint"),
          "off_axis_stiffness": ("off_axis", "H1922's knee and ankle are hinges without it")}
@@ -53,6 +56,9 @@ def check_options(options: dict[str, str | float], where: str = "model"
     if out["activation"] != "opensim" and out["muscles"] != "compliant":
         raise ValueError(f"{where}.activation: '{out['activation']}' needs muscles: compliant "
                          "(MuJoCo's rigid muscle has OpenSim's activation law)")
+    if out["slack_speed"] and out["muscles"] != "compliant":
+        raise ValueError(f"{where}.slack_speed: needs muscles: compliant (a rigid tendon is "
+                         "never slack)")
     if out["activation_mix"] and (out["muscles"], out["activation"]) != ("compliant", "opensim"):
         raise ValueError(f"{where}.activation_mix: needs muscles: compliant and activation: "
                          "opensim (it blends OpenSim's law into Hyfydy's)")
