@@ -228,7 +228,7 @@ def test_gait_region_table_is_analyse_py_s():
     tables = _tables(_script("experiments/gait_region/analyse.py").markdown(
         json.loads((ROOT / "docs" / "gait-region.json").read_text())))
     doc = (ROOT / "docs" / "gait-region.md").read_text()
-    assert len(tables) == 13 and [t for t in tables if t not in doc] == []
+    assert len(tables) == 14 and [t for t in tables if t not in doc] == []
 
 
 def test_gait_region_knee_stages_are_the_stages_files():
@@ -238,7 +238,8 @@ def test_gait_region_knee_stages_are_the_stages_files():
     mod = _script("experiments/gait_region/analyse.py")
     doc = json.loads((ROOT / "docs" / "gait-region.json").read_text())
     recs = doc["knee_stages"]
-    stages = [(a, st["folder"]) for a in mod.KNEE_STAGED for st in mod._stages(mod.ARMS / a)]
+    stages = [(a, st["folder"]) for a in mod.KNEE_STAGED
+              if (mod.ARMS / a / "summary.json").is_file() for st in mod._stages(mod.ARMS / a)]
     assert len(stages) >= 30 and [(r["arm"], r["stage"]) for r in recs] == stages
     for r in recs:
         s = json.loads((mod.ARMS / r["arm"] / r["stage"] / "summary.json").read_text())
@@ -250,6 +251,44 @@ def test_gait_region_knee_stages_are_the_stages_files():
     every, tracked = mod.scores(folder, every_variable=True), mod.scores(folder)
     assert every == {k: track[k] for k in every}
     assert tracked["overall_r"] > 0.85 > 0.7 > every["overall_r"]
+
+
+def test_gait_region_stage_checks_are_the_stages_gaits():
+    """Every stage of the CHECKED arms, in order, has a 20-draw noise record; the first
+    stage's earliest recorded fall is what that one draw does to its best.par (one walk of
+    <= 20 s), and its walk without noise scores as recorded (10 s)."""
+    from gaitopt.problem import build_problem
+    from gaitopt.problem.scenario import load_scenario
+    from gaitopt.tools.robustness import check_problem
+    mod = _script("experiments/gait_region/analyse.py")
+    recs = json.loads((ROOT / "docs" / "gait-region.json").read_text())["stage_checks"]
+    done = [a for a in mod.CHECKED if (mod.ARMS / a / "summary.json").is_file()]
+    assert len(done) >= 6 and [r["stage"] for r in recs] == [
+        f"{a}/{st['folder']}" for a in done for st in mod._stages(mod.ARMS / a)]
+    for r in recs:
+        n = r["noise"]
+        assert n["arm"] == r["stage"] and n["draws"] == len(n["end_time"]) == 20
+        assert n["walked"] == sum(t >= n["duration"] for t in n["end_time"])
+    r = next(x for x in recs if x["noise"]["walked"] < 20)
+    n, folder = r["noise"], mod.ARMS / r["stage"]
+    k = int(np.argmin(n["end_time"]))
+    p = build_problem(load_scenario(folder / "scenario.yaml"), init_file=str(folder / "best.par"))
+    traj = check_problem(p, duration=n["duration"], draws=n["draws"], motor_noise=n["level"],
+                         seed=n["seed"]).simulate(p.params.mean[None], draw=np.array([k]))
+    assert bool(traj.fell[0]) and round(float(traj.end_time[0]), 4) == n["end_time"][k]
+    assert mod.quiet_scores(folder) == r["quiet_10s"]
+
+
+def test_the_shipped_gaits_vasti_bear_load_only_with_the_knee_flexed_about_20_deg():
+    """docs/gait-region.md, "The slack vasti": in the shipped gait's recorded 10 s walk the
+    vasti reach 200 N 40-55 ms after each scored heel strike, the knee flexed 20-22 deg by
+    then, though their activation is already above 0.4 (no simulation)."""
+    mod = _script("experiments/gait_region/vasti_slack.py")
+    r = mod.vasti_slack(ROOT / "results" / "h1922_predictive_ds" / "walk10s")
+    assert r["strikes"] == 5
+    assert all(40.0 <= d <= 55.0 for d in r["delay_ms"])
+    assert all(20.0 <= k <= 22.0 for k in r["knee_deg"])
+    assert all(a > 0.4 for a in r["activation"])
 
 
 def test_gait_region_stages_are_the_staged_runs_files():

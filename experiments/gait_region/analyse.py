@@ -6,7 +6,8 @@ scores it (10 s, 2 cycles dropped, 5 averaged; the clinical view of docs/evaluat
     python experiments/gait_region/analyse.py --add ARM ...   (those arms' rows anew)
 
 Writes docs/gait-region.json ({"protocol", "arms", "paths", "muscle_cost", "sensitivity",
-"noise", "stages", "frontal", "stage_scores", "double_support", "knee_stages", "shipped"},
+"noise", "stages", "frontal", "stage_scores", "double_support", "knee_stages", "stage_checks",
+"shipped"},
 paths relative to the repository; "paths": path.py's lines between two arms;
 "muscle_cost": three arms' CoT by muscle;
 "sensitivity": sensitivity.py's one-parameter steps around seven arms; "noise": noise.py's
@@ -14,6 +15,7 @@ draws of motor noise for every arm that walks 10 s; "stages": every finished sta
 STAGED arms, its search and its noise draws; "frontal": frontal.py's stance-leg load of
 FRONTAL_RUNS; "stage_scores": every stage of the STAGE_SCORED arms, scored as an arm;
 "knee_stages": every stage of the KNEE_STAGED arms, scored over every variable;
+"stage_checks": every stage of the CHECKED arms walked without noise and under noise;
 "shipped": the shipped predictive gait, SHIPPED's files and its 10 s walk scored beside the
 robust gait's predictive gait's) and prints the Markdown tables of docs/gait-region.md.
 """
@@ -237,10 +239,10 @@ CHANGES = {"baseline": "nothing (the common protocol)",
                                "knee_track's curriculum in 20 s walks under 1 % motor noise",
            "slack_speed": "not the protocol: gate_limit_robust3's gait through the model "
                           "option slack_speed, 0.07 to 0.5 in nine stages",
-           "slack_robust030": "not the protocol: slack_speed's 0.3 gait through "
-                              "gate_limit_robust's noisy stages",
            "slack_robust050": "not the protocol: slack_speed's 0.5 gait through "
                               "gate_limit_robust's noisy stages",
+           "robust_slack": "not the protocol: gate_limit_robust3's gait through slack_speed "
+                           "0.07 to 0.2 in five stages of 20 s walks under 1 % motor noise",
            "scone_hyfydy_long": "not the protocol: scone_hyfydy's 10 s stage continued for 200 "
                                 "generations",
            "scone_opensim_long": "not the protocol: scone_opensim's 10 s stage continued for "
@@ -362,7 +364,8 @@ def markdown(doc: dict) -> str:
                          stage_scores_markdown(doc["stage_scores"]),
                          double_support_markdown(doc["double_support"]),
                          shipped_markdown(doc["shipped"]),
-                         knee_stages_markdown(doc["knee_stages"])])
+                         knee_stages_markdown(doc["knee_stages"]),
+                         stage_checks_markdown(doc["stage_checks"])])
 
 
 def stage_scores_markdown(recs: list[dict]) -> str:
@@ -535,8 +538,40 @@ KNEE_STAGED = ("knee_track", "knee_ankle_track", "knee_track_strong", "activatio
                "scone_opensim", "gate_limit", "gate_limit_mix", "gate_limit_track",
                "gate_limit_robust", "gate_limit_mix2", "gate_limit_mix_robust",
                "gate_limit_robust2", "gate_limit_robust3", "robust_mix", "robust_mix2",
-               "robust_mix_long", "robust_mix_track", "slack_speed", "slack_robust030",
-               "slack_robust050")
+               "robust_mix_long", "robust_mix_track", "slack_speed", "slack_robust050",
+               "robust_slack")
+
+
+# arms whose every stage's gait is also walked 10 s without noise and under noise.py's 20
+# draws (stage_checks): the robust knee gait through the activation law and the slack fibre
+CHECKED = ("gate_limit_robust3", "robust_mix", "robust_mix2", "robust_mix_long",
+           "robust_mix_track", "slack_speed", "slack_robust050", "robust_slack")
+
+
+def stage_checks(arms: tuple[str, ...] = CHECKED) -> list[dict]:
+    """Each finished stage of `arms`: its gait's 10 s walk without noise scored (quiet_scores)
+    and noise.py's draws of it."""
+    from noise import noise_of
+    return [{"stage": f"{a}/{st['folder']}", "quiet_10s": quiet_scores(ARMS / a / st["folder"]),
+             "noise": noise_of(ARMS / a / st["folder"], f"{a}/{st['folder']}")}
+            for a in arms if (ARMS / a / "summary.json").is_file() for st in _stages(ARMS / a)]
+
+
+def stage_checks_markdown(recs: list[dict]) -> str:
+    """The CHECKED arms' stages: each gait without noise (<= 10 s) and under noise."""
+    rows = ["| arm / stage | without noise, 20 s | knee LR peak [deg] (at %) | knee 25-45 % [deg] "
+            "| pelvic obliquity [deg] | obliquity r | hip adduction r | overall r | GPS [deg] "
+            "| motor-noise draws walking 20 s |", "|" + "---|" * 10]
+    for r in recs:
+        q, n = r["quiet_10s"], r["noise"]
+        val = _values(q)
+        rows.append(f"| {r['stage']} | {_quiet(n)} | {_f(val['knee_loading_peak'], 1)} "
+                    f"({_f(val['knee_loading_peak_timing'], 0)}) "
+                    f"| {_f(val['knee_midstance_mean'], 1)} "
+                    f"| {_f(val['pelvis_obliquity_single_stance'], 1)} "
+                    f"| {_f(q['pelvis_obliquity_r'])} | {_f(q['hip_adduction_r'])} "
+                    f"| {_f(q['overall_r'])} | {_f(q['gps'], 2)} | {n['walked']} of {n['draws']} |")
+    return "\n".join(rows)
 
 
 WINDOW = 50  # generations: a stage's first and last, for the share of its walks that fell
@@ -640,7 +675,7 @@ def record() -> dict:
             "frontal": [frontal(r) for r in FRONTAL_RUNS],
             "stage_scores": [r for a in STAGE_SCORED for r in stage_scores(a)],
             "double_support": [double_support(r) for r in DOUBLE_SUPPORT_RUNS],
-            "knee_stages": knee_stages(),
+            "knee_stages": knee_stages(), "stage_checks": stage_checks(),
             "shipped": shipped()}
 
 
@@ -713,6 +748,10 @@ def add(names: list[str]) -> dict:
     doc["arms"] = [arms[n] for n in CHANGES if n in arms]
     doc["noise"] = [noise[a["name"]] for a in doc["arms"] if a["walks_10s"]]
     doc["knee_stages"] = knee_stages()
+    redo = tuple(a for a in CHECKED if a in names)
+    kept = [r for r in doc.get("stage_checks", []) if r["stage"].split("/")[0] not in redo]
+    doc["stage_checks"] = sorted(kept + stage_checks(redo), key=lambda r: (
+        CHECKED.index(r["stage"].split("/")[0]), r["stage"]))
     return {k: doc[k] for k in [*(k for k in doc if k != "shipped"), "shipped"]}
 
 

@@ -4,7 +4,7 @@
 # share of Hyfydy's activation law raised in two 30-generation stages, 0.1 and 0.2, each of
 # 20 s walks under 2 new draws of 1 % motor noise per generation (a fourth noise seed) and
 # ending on 10 fresh ones; the gate and the 5 deg limit held; 1,020 evaluations. (Planned to
-# 0.4: every candidate of the 0.2 stage fell, and the stages above it were not run.)
+# 0.4: 94-100 % of each generation's walks fell at 0.2, and the stages above it were not run.)
 include: arm_gate_limit_robust3.yaml
 optimizer:
   init_file: ../../results/gait_region/gate_limit_robust3/01_long20/best.par   # from this file

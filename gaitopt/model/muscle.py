@@ -9,7 +9,9 @@ Python per substep):
   rigid muscle) and the fibre velocity of one implicit-Euler step. The new fibre
   length x solves F_T(l_mt + h v_mt - x cos(alpha(x))) = F_M(x, (x - l_ce)/h) cos(alpha(x))
   by safeguarded Newton, so the stiff tendon-fibre system is stable at any timestep
-  (MuJoCo then integrates act += h act_dot, which lands on x exactly).
+  (MuJoCo then integrates act += h act_dot, which lands on x exactly). With the model
+  option slack_speed, a fibre whose tendon stays slack moves towards its path at least at
+  that share of v_max (docs/physics.md, "A slack tendon").
 Curves and constants: docs/facts.md section 3 (Millard 2012 as Hyfydy writes them;
 damping xi = 0.1; constant-width pennation; v_max = 10 l_opt/s).
 Actuator parameters live in `dynprm` (see `DYNPRM`); `dynprm[9] == MAGIC` marks a
