@@ -182,7 +182,6 @@ def test_activation_laws_and_their_mix_give_the_hand_computed_rate(
                                                           rel=1e-12)
 
 
-
 def _slack_fibre_rate(gap: float, options: dict) -> tuple[float, float, float]:
     """(fibre rate [m/s], v_max l_opt [m/s], timestep) of vasti_r, nearly inactive, with
     its fibre `gap` m longer than its slack tendon leaves room for (below l_opt: no passive
@@ -204,7 +203,7 @@ def _slack_fibre_rate(gap: float, options: dict) -> tuple[float, float, float]:
 
 
 def test_an_inactive_damped_fibre_lags_its_slack_tendon() -> None:
-    """The default fibre (OpenSim's and Hyfydy's damped Millard equilibrium) with a slack
+    """The default fibre (damped, as OpenSim's Millard2012EquilibriumMuscle) with a slack
     tendon shortens only as fast as 0.01 x f_L f_V balances its damping: under 0.1 v_max."""
     rate, vmax, _ = _slack_fibre_rate(0.02, {})
     assert -0.1 * vmax < rate < -0.01 * vmax

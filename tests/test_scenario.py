@@ -222,6 +222,7 @@ def test_every_shipped_scenario_and_sweep_config_loads():
                       "arm_gate_limit_robust2": 1, "arm_gate_limit_robust3": 1,
                       "arm_robust_mix": 2, "arm_robust_mix2": 5, "arm_robust_mix_long": 1,
                       "arm_slack_speed": 9, "arm_slack_robust050": 2, "arm_robust_slack": 5,
+                      "arm_slack_noise_ramp": 5,
                       "arm_robust_mix_track": 2,
                       "arm_scone_hyfydy_long": 0,
                       "arm_scone_opensim_long": 0,

@@ -254,9 +254,10 @@ def test_gait_region_knee_stages_are_the_stages_files():
 
 
 def test_gait_region_stage_checks_are_the_stages_gaits():
-    """Every stage of the CHECKED arms, in order, has a 20-draw noise record; the first
-    stage's earliest recorded fall is what that one draw does to its best.par (one walk of
-    <= 20 s), and its walk without noise scores as recorded (10 s)."""
+    """Every stage of the finished CHECKED arms, in order, has a 20-draw noise record; in the
+    first stage with a fall, the earliest is what that one draw does to its best.par (one
+    walk of <= 20 s), and its walk without noise scores as recorded (10 s; to 1e-6, the
+    chaotic walk's last digits being the CPU's)."""
     from gaitopt.problem import build_problem
     from gaitopt.problem.scenario import load_scenario
     from gaitopt.tools.robustness import check_problem
@@ -276,7 +277,11 @@ def test_gait_region_stage_checks_are_the_stages_gaits():
     traj = check_problem(p, duration=n["duration"], draws=n["draws"], motor_noise=n["level"],
                          seed=n["seed"]).simulate(p.params.mean[None], draw=np.array([k]))
     assert bool(traj.fell[0]) and round(float(traj.end_time[0]), 4) == n["end_time"][k]
-    assert mod.quiet_scores(folder) == r["quiet_10s"]
+    ours, rec = mod.quiet_scores(folder), r["quiet_10s"]
+    assert {k: (v or {}).get("value") for k, v in ours["features"].items()} == pytest.approx(
+        {k: (v or {}).get("value") for k, v in rec["features"].items()}, rel=1e-6)
+    assert {k: v for k, v in ours.items() if k != "features"} == pytest.approx(
+        {k: v for k, v in rec.items() if k != "features"}, rel=1e-6)
 
 
 def test_the_shipped_gaits_vasti_bear_load_only_with_the_knee_flexed_about_20_deg():

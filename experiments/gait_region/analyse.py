@@ -243,6 +243,8 @@ CHANGES = {"baseline": "nothing (the common protocol)",
                               "gate_limit_robust's noisy stages",
            "robust_slack": "not the protocol: gate_limit_robust3's gait through slack_speed "
                            "0.07 to 0.2 in five stages of 20 s walks under 1 % motor noise",
+           "slack_noise_ramp": "not the protocol: slack_speed's 0.3 gait through 10 s walks "
+                               "under 0.25 to 1 % motor noise in four stages, then 20 s walks",
            "scone_hyfydy_long": "not the protocol: scone_hyfydy's 10 s stage continued for 200 "
                                 "generations",
            "scone_opensim_long": "not the protocol: scone_opensim's 10 s stage continued for "
@@ -539,13 +541,14 @@ KNEE_STAGED = ("knee_track", "knee_ankle_track", "knee_track_strong", "activatio
                "gate_limit_robust", "gate_limit_mix2", "gate_limit_mix_robust",
                "gate_limit_robust2", "gate_limit_robust3", "robust_mix", "robust_mix2",
                "robust_mix_long", "robust_mix_track", "slack_speed", "slack_robust050",
-               "robust_slack")
+               "robust_slack", "slack_noise_ramp")
 
 
 # arms whose every stage's gait is also walked 10 s without noise and under noise.py's 20
 # draws (stage_checks): the robust knee gait through the activation law and the slack fibre
 CHECKED = ("gate_limit_robust3", "robust_mix", "robust_mix2", "robust_mix_long",
-           "robust_mix_track", "slack_speed", "slack_robust050", "robust_slack")
+           "robust_mix_track", "slack_speed", "slack_robust050", "robust_slack",
+           "slack_noise_ramp")
 
 
 def stage_checks(arms: tuple[str, ...] = CHECKED) -> list[dict]:

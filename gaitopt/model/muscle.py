@@ -128,14 +128,6 @@ def _tendon(lmt: float, x: float, p: np.ndarray) -> float:
 
 
 @njit(cache=True, nogil=True)
-def _slack_fibre(lmt: float, p: np.ndarray) -> float:
-    """Fibre length [m] that puts the tendon at its slack length on a path of length lmt."""
-    lopt, ls = p[1], p[2]
-    w = lopt * math.sin(p[3])
-    return max(math.sqrt(max(lmt - ls, 0.0) ** 2 + w * w), _fibre_min(lopt, w))
-
-
-@njit(cache=True, nogil=True)
 def _solve(lmt: float, a: float, x0: float, guess: float, h: float, p: np.ndarray) -> float:
     """Fibre length x [m] that balances tendon and fibre after a step h from x0.
 
@@ -287,10 +279,10 @@ def _compile(o: dict[str, int]) -> tuple:
         else:  # OpenSim first order, time constants (as MuJoCo's muscle)
             tau = p[5] * (0.5 + 1.5 * a) if u > a else p[6] / (0.5 + 1.5 * a)
             adot[0] = (u - a) / tau
-            w = g[1]
-            if w != 0.0:  # option activation_mix: w of Hyfydy's law, its rates 1/tau
+            mix = g[1]
+            if mix != 0.0:  # option activation_mix: that share of Hyfydy's law, rates 1/tau
                 hy = (u - a) * ((1.0 / p[5] - 1.0 / p[6]) * u + 1.0 / p[6])
-                adot[0] = (1.0 - w) * adot[0] + w * hy
+                adot[0] = (1.0 - mix) * adot[0] + mix * hy
         x0 = act[1]
         a = min(max(a, 0.0), 1.0)
         if x0 == 0.0:  # not initialised: step onto the static equilibrium
@@ -301,7 +293,8 @@ def _compile(o: dict[str, int]) -> tuple:
             return 0.0
         x = _solve(lmt + h * vmt, a, x0, x0 + h * adot[1], h, p)
         if g[2] != 0.0:  # option slack_speed: a slack tendon's fibre shortens towards the
-            xt = _slack_fibre(lmt + h * vmt, p)  # path at least at g[2] v_max, never past it
+            w = p[1] * math.sin(p[3])  # path (xt: the tendon at slack length) at >= g[2] v_max
+            xt = max(math.sqrt(max(lmt + h * vmt - p[2], 0.0) ** 2 + w * w), _fibre_min(p[1], w))
             if x > xt:
                 x = max(xt, min(x, x0 - h * g[2] * p[4] * p[1]))
         adot[1] = (x - x0) / h
