@@ -22,9 +22,13 @@ robust gait's predictive gait's) and prints the Markdown tables of docs/gait-reg
 
 from __future__ import annotations
 
+import contextlib
+import io
 import json
 import math
 import sys
+import tempfile
+from collections.abc import Iterator
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -606,13 +610,10 @@ def stage_files_record(folder: Path, name: str) -> dict:
                 "falls": round(chosen["fell"] * v["draws"])}}
 
 
-def quiet_scores(folder: Path) -> dict:
-    """A run's best.par walked HORIZON s without noise (`gaitopt simulate`), or until it
-    falls, scored as `scores` scores a recorded walk (None without the report's cycles)."""
-    import contextlib
-    import io
-    import tempfile
-
+@contextlib.contextmanager
+def quiet_walk(folder: Path) -> Iterator[Path]:
+    """A temporary run folder: a run's best.par walked HORIZON s without noise (`gaitopt
+    simulate`), or until it falls."""
     from gaitopt.cli import main as gaitopt
     with tempfile.TemporaryDirectory() as tmp, contextlib.redirect_stdout(io.StringIO()):
         out = Path(tmp) / "walk"
@@ -621,6 +622,13 @@ def quiet_scores(folder: Path) -> dict:
                     "objective.noise={motor: 0.0}", "--set", "objective.draws=1", "--out",
                     str(out), "--quiet"]) != 0:
             raise RuntimeError(f"{folder}: gaitopt simulate failed")
+        yield out
+
+
+def quiet_scores(folder: Path) -> dict:
+    """quiet_walk scored as `scores` scores a recorded walk (None without the report's
+    cycles)."""
+    with quiet_walk(folder) as out:
         return scores(out)
 
 

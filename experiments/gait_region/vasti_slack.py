@@ -2,7 +2,7 @@
 strike of the reference leg (the report's cycles: 2 dropped, 5 kept): the time until
 vasti force reaches FORCE [N], the knee flexion and the vasti's activation then. A run folder
 with best.par and scenario.yaml is walked 10 s without noise first (analyse.py's
-quiet_scores walk); a recorded walk (e.g. results/h1922_predictive_ds/walk10s) is read as
+quiet_walk); a recorded walk (e.g. results/h1922_predictive_ds/walk10s) is read as
 it is.
 
     python experiments/gait_region/vasti_slack.py RUN ...   (from the repository root; a
@@ -13,18 +13,17 @@ Deterministic.
 
 from __future__ import annotations
 
-import contextlib
-import io
 import sys
-import tempfile
 from pathlib import Path
 
 import numpy as np
 
 ROOT = Path(__file__).resolve().parents[2]
 sys.path.insert(0, str(ROOT))
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+from analyse import quiet_walk  # noqa: E402
+
 FORCE = 200.0  # N: the vasti bear load
-HORIZON = 10.0  # s
 
 
 def _measure(walk: Path) -> dict:
@@ -54,14 +53,7 @@ def vasti_slack(folder: Path) -> dict:
     """_measure on a folder's 10 s walk without noise (walked here if it is a run folder)."""
     if not (folder / "best.par").is_file():
         return _measure(folder)
-    from gaitopt.cli import main as gaitopt
-    with tempfile.TemporaryDirectory() as tmp, contextlib.redirect_stdout(io.StringIO()):
-        out = Path(tmp) / "walk"
-        if gaitopt(["simulate", str(folder / "scenario.yaml"), "--params",
-                    str(folder / "best.par"), "--duration", f"{HORIZON:g}", "--set",
-                    "objective.noise={motor: 0.0}", "--set", "objective.draws=1", "--out",
-                    str(out), "--quiet"]) != 0:
-            raise RuntimeError(f"{folder}: gaitopt simulate failed")
+    with quiet_walk(folder) as out:
         return _measure(out)
 
 
