@@ -1,12 +1,15 @@
 """`gaitopt bench`: walking worlds, engine and controller time, baselines."""
 
 import json
+import os
 
 import pytest
 
 from gaitopt.errors import DataError
 from gaitopt.tools.bench import run_bench
 from tests.shared import ROOT
+
+TICKS = os.sysconf("SC_CLK_TCK")  # per second
 
 
 def test_bench_times_walking_worlds_and_compares_a_checkout(tmp_path):
@@ -17,7 +20,8 @@ def test_bench_times_walking_worlds_and_compares_a_checkout(tmp_path):
         assert r["alive"] == 4  # the shipped gait's worlds walk, none fell
         assert r["engine_s"] > 0 and r["controller_s"] > 0
         assert r["total_s"] > r["engine_s"] + r["controller_s"]  # plus observation, recording
-        assert 0 < r["cpu_use"] <= 2.5
+        # os.times() counts whole clock ticks: a 0.05 s run's CPU time is off by up to two
+        assert r["cpu_s"] <= (r["nthread"] + 1) * r["total_s"] + 2 / TICKS  # + Python's thread
     assert "thread_speedup" in res["rows"][1] and "speedup_vs_baseline" in res["rows"][0]
     base = tmp_path / "base.json"
     base.write_text(json.dumps(res) + "\n")

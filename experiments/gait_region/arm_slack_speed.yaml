@@ -1,5 +1,5 @@
 # Arm "a slack fibre that keeps up with its path" (issue 36; not the protocol): at heel
-# strike the vasti of every gait here are slack (30-40 ms from heel strike to 200 N, the knee
+# strike the vasti of every gait here are slack (40-55 ms from heel strike to 200 N, the knee
 # flexing to about 20 deg meanwhile), because in swing the inactive damped fibre, as in
 # OpenSim's Millard2012EquilibriumMuscle, shortens at about 0.07 v_max, slower than its path.
 # The model option slack_speed lets a slack tendon's fibre shorten towards the path at least
