@@ -549,10 +549,9 @@ KNEE_STAGED = ("knee_track", "knee_ankle_track", "knee_track_strong", "activatio
 
 
 # arms whose every stage's gait is also walked 10 s without noise and under noise.py's 20
-# draws (stage_checks): the robust knee gait through the activation law and the slack fibre
-CHECKED = ("gate_limit_robust3", "robust_mix", "robust_mix2", "robust_mix_long",
-           "robust_mix_track", "slack_speed", "slack_robust050", "robust_slack",
-           "slack_noise_ramp")
+# draws (stage_checks): the robust knee gait and the arms after it (the activation law under
+# noise, the slack fibre)
+CHECKED = KNEE_STAGED[KNEE_STAGED.index("gate_limit_robust3"):]
 
 
 def stage_checks(arms: tuple[str, ...] = CHECKED) -> list[dict]:

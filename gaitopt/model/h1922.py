@@ -180,10 +180,12 @@ def _compliant_muscle(name: str, fmax: float, lopt: float, lslack: float, pen: f
     from gaitopt.model.muscle import MAGIC
     prm = (fmax, lopt, lslack, pen, MUSCLE_SHAPE["vmax"], *law[:2], FIBRE_DAMPING,
            MIN_EXCITATION, MAGIC)
-    used = law[2:4] if law[3] else law[2:3] if law[2] else ()  # unset slots left out
-    gain = " ".join(f"{x:.10g}" for x in (0, *used))
+    gain = [0.0, *law[2:]]
+    while len(gain) > 1 and gain[-1] == 0.0:  # unset trailing slots left out (models/h1922.xml)
+        gain.pop()
+    gains = " ".join(f"{x:.10g}" for x in gain)
     return (f'  <general name="{name}" tendon="{name}" dyntype="user" actdim="2" gaintype="fixed" '
-            f'gainprm="{gain}" biastype="user" dynprm="{" ".join(f"{x:.10g}" for x in prm)}" '
+            f'gainprm="{gains}" biastype="user" dynprm="{" ".join(f"{x:.10g}" for x in prm)}" '
             f'ctrlrange="{MIN_EXCITATION} 1" user="{fmax} {pen}"/>')
 
 
