@@ -249,6 +249,15 @@ CHANGES = {"baseline": "nothing (the common protocol)",
                            "0.07 to 0.2 in five stages of 20 s walks under 1 % motor noise",
            "slack_noise_ramp": "not the protocol: slack_speed's 0.3 gait through 10 s walks "
                                "under 0.25 to 1 % motor noise in four stages, then 20 s walks",
+           "robust_slack_fine": "not the protocol: robust_slack's 0.07 gait through "
+                                "slack_speed 0.08 to 0.13 in six stages of 0.01, 20 s walks "
+                                "under 1 % motor noise",
+           "slack_horizon": "not the protocol: slack_speed's 0.13 gait through 20 s and 30 s "
+                            "walks without noise, then 10 s and 20 s walks under 1 % motor "
+                            "noise",
+           "fine_hold011": "not the protocol: robust_slack_fine's 0.11 gait, slack_speed "
+                           "held, through 100 generations of 20 s walks under 3 draws of 1 % "
+                           "motor noise",
            "scone_hyfydy_long": "not the protocol: scone_hyfydy's 10 s stage continued for 200 "
                                 "generations",
            "scone_opensim_long": "not the protocol: scone_opensim's 10 s stage continued for "
@@ -545,7 +554,8 @@ KNEE_STAGED = ("knee_track", "knee_ankle_track", "knee_track_strong", "activatio
                "gate_limit_robust", "gate_limit_mix2", "gate_limit_mix_robust",
                "gate_limit_robust2", "gate_limit_robust3", "robust_mix", "robust_mix2",
                "robust_mix_long", "robust_mix_track", "slack_speed", "slack_robust050",
-               "robust_slack", "slack_noise_ramp")
+               "robust_slack", "slack_noise_ramp", "robust_slack_fine", "slack_horizon",
+               "fine_hold011")
 
 
 # arms whose every stage's gait is also walked 10 s without noise and under noise.py's 20
