@@ -258,6 +258,8 @@ CHANGES = {"baseline": "nothing (the common protocol)",
            "fine_hold011": "not the protocol: robust_slack_fine's 0.11 gait, slack_speed "
                            "held, through 100 generations of 20 s walks under 3 draws of 1 % "
                            "motor noise",
+           "fine_hold012": "not the protocol: fine_hold011's recipe from robust_slack_fine's "
+                           "0.12 gait",
            "scone_hyfydy_long": "not the protocol: scone_hyfydy's 10 s stage continued for 200 "
                                 "generations",
            "scone_opensim_long": "not the protocol: scone_opensim's 10 s stage continued for "
@@ -555,7 +557,7 @@ KNEE_STAGED = ("knee_track", "knee_ankle_track", "knee_track_strong", "activatio
                "gate_limit_robust2", "gate_limit_robust3", "robust_mix", "robust_mix2",
                "robust_mix_long", "robust_mix_track", "slack_speed", "slack_robust050",
                "robust_slack", "slack_noise_ramp", "robust_slack_fine", "slack_horizon",
-               "fine_hold011")
+               "fine_hold011", "fine_hold012")
 
 
 # arms whose every stage's gait is also walked 10 s without noise and under noise.py's 20
