@@ -262,6 +262,8 @@ CHANGES = {"baseline": "nothing (the common protocol)",
                            "0.12 gait",
            "fine_hold011b": "not the protocol: fine_hold011 continued, 80 more generations",
            "fine_hold012b": "not the protocol: fine_hold012 continued, 80 more generations",
+           "fine_hold011c": "not the protocol: fine_hold011b's gait through 40 generations of "
+                            "30 s walks under 2 draws of 1 % motor noise",
            "scone_hyfydy_long": "not the protocol: scone_hyfydy's 10 s stage continued for 200 "
                                 "generations",
            "scone_opensim_long": "not the protocol: scone_opensim's 10 s stage continued for "
@@ -560,7 +562,7 @@ KNEE_STAGED = ("knee_track", "knee_ankle_track", "knee_track_strong", "activatio
                "robust_mix_long", "robust_mix_track", "slack_speed", "slack_robust050",
                "robust_slack", "slack_noise_ramp", "robust_slack_fine", "slack_horizon",
                "fine_hold011", "fine_hold012", "fine_hold011b",
-               "fine_hold012b")
+               "fine_hold012b", "fine_hold011c")
 
 
 # arms whose every stage's gait is also walked 10 s without noise and under noise.py's 20
