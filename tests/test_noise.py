@@ -72,6 +72,29 @@ def test_draws_are_extra_worlds_and_reproduce():
     assert failed.tolist() == [False, False] and extras["speed"].shape == (2,)
 
 
+def test_quiet_draw_is_the_walk_without_noise():
+    from gaitopt.controller.params import read_par
+    from gaitopt.errors import ScenarioError
+    from gaitopt.problem import build_problem
+    from gaitopt.problem.scenario import load_scenario
+    from tests.shared import SCENARIO, SHIPPED
+
+    over = ["simulation.duration=1.0"]
+    plain = build_problem(load_scenario(SCENARIO, over))
+    quiet = build_problem(load_scenario(SCENARIO, [
+        *over, "objective.draws=3",
+        "objective.noise={motor: 0.05, initial: 0.002, seed: 1, quiet: true}"]))
+    par = read_par(SHIPPED / "best.par")
+    theta = np.array([par.best[n] for n in plain.params.names])[None]
+    ref = plain.simulate(theta)
+    q = [quiet.simulate(theta, draw=np.array([d])) for d in range(3)]
+    np.testing.assert_array_equal(q[0].qpos, ref.qpos)  # draw 0: bit for bit the quiet walk
+    np.testing.assert_array_equal(q[0].excitation, ref.excitation)
+    assert not np.array_equal(q[1].qpos, ref.qpos) and not np.array_equal(q[1].qpos, q[2].qpos)
+    with pytest.raises(ScenarioError, match=r"objective\.noise\.quiet: .*got draws 1"):
+        load_scenario(SCENARIO, ["objective.noise={motor: 0.01, quiet: true}"])
+
+
 def _cli(*args, cwd):
     """gaitopt as a subprocess in ``cwd``: (return code, stderr, the last stdout line's JSON
     or None)."""

@@ -267,6 +267,11 @@ CHANGES = {"baseline": "nothing (the common protocol)",
            "fine_hold011d": "not the protocol: fine_hold011c's gait through 40 generations of "
                             "30 s walks under 3 draws of 1 % motor noise",
            "fine_hold012c": "not the protocol: fine_hold012b continued, 80 more generations",
+           "fine_step013": "not the protocol: fine_hold012c's gait at slack_speed 0.13, 80 "
+                           "generations of 20 s walks under 3 draws, draw 0 without noise",
+           "fine_lumbar": "not the protocol: fine_hold012c's gait, its lumbar term on the "
+                          "pelvis's list raised from 70 to 80 and 90 Nm/rad, 20 s walks under "
+                          "3 draws, draw 0 without noise",
            "scone_hyfydy_long": "not the protocol: scone_hyfydy's 10 s stage continued for 200 "
                                 "generations",
            "scone_opensim_long": "not the protocol: scone_opensim's 10 s stage continued for "
@@ -565,7 +570,8 @@ KNEE_STAGED = ("knee_track", "knee_ankle_track", "knee_track_strong", "activatio
                "robust_mix_long", "robust_mix_track", "slack_speed", "slack_robust050",
                "robust_slack", "slack_noise_ramp", "robust_slack_fine", "slack_horizon",
                "fine_hold011", "fine_hold012", "fine_hold011b", "fine_hold012b",
-               "fine_hold011c", "fine_hold011d", "fine_hold012c")
+               "fine_hold011c", "fine_hold011d", "fine_hold012c", "fine_step013",
+               "fine_lumbar")
 
 
 # arms whose every stage's gait is also walked 10 s without noise and under noise.py's 20

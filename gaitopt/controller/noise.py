@@ -11,6 +11,9 @@ aggregate the draws' fitness into one value per candidate.
 - **Initial-state perturbation**: N(0, initial^2) [rad] added to every hinge coordinate's
   initial position (the pelvis translations are left alone; the height is re-placed on
   the ground anyway).
+- **A quiet draw** (``quiet: true``): draw 0 of every candidate, and of the validation,
+  has neither noise, so the cost holds the walk without noise beside the noisy ones (a
+  gait can keep its draws and lose its quiet walk, or the other way round).
 - **Seeds**: the noise of a world depends only on ``noise_seed`` and its draw index,
   through `numpy.random.SeedSequence(noise_seed, spawn_key=(draw, stream))`. Every
   candidate meets the same draws (common random numbers), so CMA-ES ranks candidates on
@@ -59,6 +62,7 @@ class NoiseSpec:
       reseed: ``never`` (the same draws in every generation) or ``generation``.
       validate: fresh draws on which a finished run re-scores its best candidates and
         CMA-ES means to choose its best.par (0: off; gaitopt.optimiser.validation).
+      quiet: draw 0 has no noise (the walk without noise, among the draws).
       draws: simulations per candidate (>= 1).
     """
 
@@ -68,6 +72,7 @@ class NoiseSpec:
     seed: int = setting(0, lo=0, what="an integer >= 0")
     reseed: str = setting("never", choices=RESEED)  # never | generation (new draws each)
     validate: int = setting(0, lo=0, what="an integer >= 0")
+    quiet: bool = setting(False)
     draws: int = 1  # objective.draws, not a key of `noise:`
 
     @property
@@ -140,6 +145,8 @@ class NoisyController:
         self.inner, self.spec, self.draw = inner, spec, np.asarray(draw, int)
         self._z = np.stack([spec.rng(d, _MOTOR).standard_normal((nstep + 1, nmuscle))
                             for d in range(spec.draws)])
+        if spec.quiet:  # u + 0 x sd is u: the controller's output is already in range
+            self._z[0] = 0.0
         self._n = 0
 
     @property
@@ -171,7 +178,7 @@ def initial_perturbation(spec: NoiseSpec, draw: np.ndarray, hinges: np.ndarray,
     True
     """
     table = np.zeros((spec.draws, nv))
-    for d in range(spec.draws):
+    for d in range(int(spec.quiet), spec.draws):
         table[d, hinges] = spec.initial * spec.rng(d, _INITIAL).standard_normal(len(hinges))
     return table[np.asarray(draw, int)]
 

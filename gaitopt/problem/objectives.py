@@ -73,9 +73,9 @@ def _aggregate(v: object, where: str) -> str:
 def _noise(v: object, where: str) -> NoiseSpec:
     if not isinstance(v, dict):
         raise ScenarioError(f"{where}: expected a mapping with keys motor, motor_base, "
-                            "initial, seed, reseed, validate")
+                            "initial, seed, reseed, validate, quiet")
     # draws: objective.draws
-    keys = ("motor", "motor_base", "initial", "seed", "reseed", "validate")
+    keys = ("motor", "motor_base", "initial", "seed", "reseed", "validate", "quiet")
     for k in v:
         if k not in keys:
             raise ScenarioError(f"{where}.{k}: unknown key{did_you_mean(str(k), keys)}")
@@ -108,7 +108,7 @@ class ObjectiveConfig:
     aggregate: str = setting("mean", parse=_aggregate)
     # the quantile of `aggregate: quantile`
     quantile: float = setting(0.75, lo=0, hi=1, what="a number between 0 and 1")
-    # `noise: {motor, motor_base, initial, seed, reseed, validate}`
+    # `noise: {motor, motor_base, initial, seed, reseed, validate, quiet}`
     noise: NoiseSpec = setting(NoiseSpec(), parse=_noise)
 
     @classmethod
@@ -124,6 +124,9 @@ class ObjectiveConfig:
         if out.noise.validate and not out.noise.active:
             raise ScenarioError(f"{where}.noise.validate: fresh draws need noise (motor, "
                                 "motor_base or initial > 0)")
+        if out.noise.quiet and out.draws < 2:
+            raise ScenarioError(f"{where}.noise.quiet: draw 0 without noise needs noisy "
+                                f"draws beside it (draws >= 2), got draws {out.draws}")
         return out
 
 
