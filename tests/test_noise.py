@@ -47,19 +47,25 @@ def test_aggregate_quantile_between_mean_and_worst():
     np.testing.assert_allclose(aggregate(v, 4, "worst"), [10.0, 4.0])
 
 
-def test_draws_are_extra_worlds_and_reproduce():
+def _plain_and_noisy(duration: float, *noisy: str):
+    """The shipped scenario on the shipped gait, without noise and with the ``noisy``
+    overrides: (plain problem, noisy problem, the gait's (1 x P) parameters)."""
     from gaitopt.controller.params import read_par
     from gaitopt.problem import build_problem
     from gaitopt.problem.scenario import load_scenario
     from tests.shared import SCENARIO, SHIPPED
 
-    over = ["simulation.duration=2.0"]
+    over = [f"simulation.duration={duration}"]
     plain = build_problem(load_scenario(SCENARIO, over))
-    noisy = build_problem(load_scenario(SCENARIO, [
-        *over, "objective.draws=3", "objective.aggregate=worst",
-        "objective.noise={motor: 0.05, initial: 0.002, seed: 1}"]))
     par = read_par(SHIPPED / "best.par")
     theta = np.array([par.best[n] for n in plain.params.names])[None]
+    return plain, build_problem(load_scenario(SCENARIO, [*over, *noisy])), theta
+
+
+def test_draws_are_extra_worlds_and_reproduce():
+    plain, noisy, theta = _plain_and_noisy(
+        2.0, "objective.draws=3", "objective.aggregate=worst",
+        "objective.noise={motor: 0.05, initial: 0.002, seed: 1}")
     cost0 = plain.cost(theta)[0]
     # the three draws, each simulated alone, and the aggregate over them
     single = [noisy.fitness(noisy.simulate(theta, draw=np.array([d]))).total[0]
@@ -73,19 +79,13 @@ def test_draws_are_extra_worlds_and_reproduce():
 
 
 def test_quiet_draw_is_the_walk_without_noise():
-    from gaitopt.controller.params import read_par
     from gaitopt.errors import ScenarioError
-    from gaitopt.problem import build_problem
     from gaitopt.problem.scenario import load_scenario
-    from tests.shared import SCENARIO, SHIPPED
+    from tests.shared import SCENARIO
 
-    over = ["simulation.duration=1.0"]
-    plain = build_problem(load_scenario(SCENARIO, over))
-    quiet = build_problem(load_scenario(SCENARIO, [
-        *over, "objective.draws=3",
-        "objective.noise={motor: 0.05, initial: 0.002, seed: 1, quiet: true}"]))
-    par = read_par(SHIPPED / "best.par")
-    theta = np.array([par.best[n] for n in plain.params.names])[None]
+    plain, quiet, theta = _plain_and_noisy(
+        1.0, "objective.draws=3",
+        "objective.noise={motor: 0.05, initial: 0.002, seed: 1, quiet: true}")
     ref = plain.simulate(theta)
     q = [quiet.simulate(theta, draw=np.array([d])) for d in range(3)]
     np.testing.assert_array_equal(q[0].qpos, ref.qpos)  # draw 0: bit for bit the quiet walk
