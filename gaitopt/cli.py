@@ -143,12 +143,13 @@ def _parser() -> argparse.ArgumentParser:
     sp.add_argument("--baseline", help="a gaitopt source checkout to measure beside this one, "
                     "or JSON from an earlier `gaitopt bench --json`")
     sp.add_argument("--muscles", nargs="+", choices=["rigid", "compliant", "default",
-                                                      "predictive", "predictive_ds"],
+                                                      "predictive", "predictive_ds",
+                                                      "predictive_knee"],
                     default=["rigid"], help="models to measure (rigid: the shipped gait; "
                     "compliant: the same with compliant tendons; default: the default model "
                     "on its own walk; predictive, predictive_ds: the predictive gaits without "
-                    "and with the double-support terms; other than rigid: this checkout, "
-                    "1 thread)")
+                    "and with the double-support terms; predictive_knee: with the knee gate, "
+                    "limit and slack fibre too; other than rigid: this checkout, 1 thread)")
     sp.add_argument("--physics", action="store_true", help="engine settings by cost against "
                     "error instead (the first --worlds value, e.g. --worlds 17, and the "
                     "first --muscles model)")

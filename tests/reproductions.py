@@ -28,8 +28,10 @@ TRACK_R = ROOT / "results" / "h1922_gait_track_r"  # `... scenarios/h1922_gait_t
 PREDICTIVE = ROOT / "results" / "h1922_predictive" / "01_robust30"
 # the same with the double-support terms (issue 36, results/h1922_predictive_ds): its run folder
 PREDICTIVE_DS = ROOT / "results" / "gait_region" / "double_support_knee_long20b"
+# with the knee gate, limit and slack fibre (issue 36, results/h1922_predictive_knee): its stage
+PREDICTIVE_KNEE = ROOT / "results" / "gait_region" / "fine_hold012c" / "01_hold012c"
 ROBUST_GAITS = {"robust": ROBUST, "track": TRACK, "track_r": TRACK_R, "predictive": PREDICTIVE,
-                "predictive_ds": PREDICTIVE_DS}
+                "predictive_ds": PREDICTIVE_DS, "predictive_knee": PREDICTIVE_KNEE}
 
 
 def reproduce_args(folder: Path) -> list[str]:

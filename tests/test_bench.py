@@ -77,9 +77,12 @@ def test_bench_needs_a_checkout_not_the_package_folder(tmp_path):
                             "(it uses the shipped scenarios and results)")
 
 
-def test_bench_measures_the_predictive_gaits_with_and_without_the_double_support_terms():
+def test_bench_measures_each_predictive_gait_on_its_own_controller():
     from gaitopt.tools.bench import measure
-    rows = [measure(2, seconds=0.05, nthread=1, muscles=m) for m in ("predictive", "predictive_ds")]
-    # each walks its own gait: every free parameter read from its best.par (93 and 93 + 13)
+    rows = [measure(2, seconds=0.05, nthread=1, muscles=m)
+            for m in ("predictive", "predictive_ds", "predictive_knee")]
+    # each walks its own gait: every free parameter read from its best.par (93 and 93 + 13;
+    # the knee gait's gate, limit and slack fibre add none)
     assert [(r["muscles"], r["parameters"], r["parameters_from_gait"], r["alive"])
-            for r in rows] == [("predictive", 93, 93, 2), ("predictive_ds", 106, 106, 2)]
+            for r in rows] == [("predictive", 93, 93, 2), ("predictive_ds", 106, 106, 2),
+                               ("predictive_knee", 106, 106, 2)]

@@ -147,7 +147,7 @@ def test_every_shipped_scenario_and_sweep_config_loads():
     from gaitopt.usdeid.scenario import scenario_from_mapping as usdeid_scenario
 
     root = SCENARIO.parent
-    assert len(list(root.glob("*.yaml"))) <= 14  # the product; studies live in experiments/
+    assert len(list(root.glob("*.yaml"))) <= 16  # the product; studies live in experiments/
     staged = {}
     for path in sorted(root.glob("*.yaml")) + sorted((ROOT / "experiments").glob("*/*.yaml")):
         mapping = load_mapping(path)
@@ -168,7 +168,8 @@ def test_every_shipped_scenario_and_sweep_config_loads():
     assert quick.optimizer.init_use_best and quick.optimizer.generations == 4
     assert staged == {"h1922": 0, "h1922_curriculum": 6, "h1922_gait": 3, "h1922_gait_robust": 4,
                       "h1922_gait_track": 2, "h1922_gait_track_r": 1, "h1922_rigid": 0,
-                      "h1922_predictive": 0, "h1922_predictive_ds": 0, "quickstart": 0,
+                      "h1922_predictive": 0, "h1922_predictive_ds": 0,
+                      "h1922_predictive_knee": 0, "quickstart": 0,
                       # experiments/
                       "h1922_compliant": 6, "h1922_gait_exptrack": 3,
                       "h1922_gait_exptrack_robust": 7, "h1922_gait_placement": 4,

@@ -10,6 +10,7 @@ from gaitopt.runfolder.fingerprint import REPRODUCTION, describe_difference, fin
 from tests.reproductions import (
     PREDICTIVE,
     PREDICTIVE_DS,
+    PREDICTIVE_KNEE,
     ROBUST,
     ROBUST_GAITS,
     TRACK,
@@ -33,7 +34,8 @@ def test_shipped_gait_walks_the_full_10_s(capsys):
 
 
 GAITS = [(ROBUST, "h1922.yaml"), (TRACK, "h1922.yaml"), (TRACK_R, "h1922_gait_track_r.yaml"),
-         (PREDICTIVE, "h1922.yaml"), (PREDICTIVE_DS, "h1922_predictive_ds.yaml")]
+         (PREDICTIVE, "h1922.yaml"), (PREDICTIVE_DS, "h1922_predictive_ds.yaml"),
+         (PREDICTIVE_KNEE, "h1922_predictive_knee.yaml")]
 # (the scenario that has the gait's controller)
 IDS = list(ROBUST_GAITS)
 
@@ -48,18 +50,22 @@ def test_robust_gaits_walk_30_s_without_noise(capsys, folder, scenario):
     assert s["speed"] >= 0.75 and s["skipped_parameters"] == []
 
 
-def test_shipped_double_support_gait_is_its_run_folders():
-    """results/h1922_predictive_ds ships its run's best.par, and its scenario holds the
-    run's controller: the same free parameters within the same bounds."""
+@pytest.mark.parametrize(("name", "run"), [("h1922_predictive_ds", PREDICTIVE_DS),
+                                           ("h1922_predictive_knee", PREDICTIVE_KNEE)])
+def test_shipped_predictive_gait_is_its_run_folders(name, run):
+    """results/<name> ships its run's best.par, and scenarios/<name>.yaml holds the run's
+    model and controller: the same free parameters within the same bounds."""
     from gaitopt.problem import build_problem
     from gaitopt.problem.scenario import load_scenario
 
-    shipped = ROOT / "results" / "h1922_predictive_ds" / "best.par"
-    assert shipped.read_bytes() == (PREDICTIVE_DS / "best.par").read_bytes()
-    ours, run = (build_problem(load_scenario(p)).params for p in (
-        ROOT / "scenarios" / "h1922_predictive_ds.yaml", PREDICTIVE_DS / "scenario.yaml"))
-    assert ours.names == run.names and len(ours.names) == 106  # H1922RS2v3's 93 and 13
-    assert (ours.lower == run.lower).all() and (ours.upper == run.upper).all()
+    shipped = ROOT / "results" / name / "best.par"
+    assert shipped.read_bytes() == (run / "best.par").read_bytes()
+    scenarios = [load_scenario(p) for p in (ROOT / "scenarios" / f"{name}.yaml",
+                                            run / "scenario.yaml")]
+    assert scenarios[0].model == scenarios[1].model
+    ours, theirs = (build_problem(s).params for s in scenarios)
+    assert ours.names == theirs.names and len(ours.names) == 106  # H1922RS2v3's 93 and 13
+    assert (ours.lower == theirs.lower).all() and (ours.upper == theirs.upper).all()
 
 
 # Two kinds of reproduction (docs/reliability.md, "What reproduces"):
@@ -74,7 +80,7 @@ def test_shipped_double_support_gait_is_its_run_folders():
 ALL = [SHIPPED, *ROBUST_GAITS.values()]
 ALL_IDS = ["rigid", *ROBUST_GAITS]
 TOLERANCE = {SHIPPED: 1e-6, ROBUST: 1e-2, TRACK: 1e-2, TRACK_R: 1e-2, PREDICTIVE: 1e-2,
-             PREDICTIVE_DS: 1e-2}
+             PREDICTIVE_DS: 1e-2, PREDICTIVE_KNEE: 1e-2}
 
 
 def _recorded(folder: Path) -> dict:

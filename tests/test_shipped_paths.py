@@ -151,14 +151,16 @@ def test_git_ignores_nothing_under_results():
 
 @pytest.mark.parametrize("table", sorted(RESULTS.rglob("sweep.csv")), ids=_id)
 def test_every_sweep_row_has_its_run_folder(table):
-    """results/sweep_study's runs exist once its sweep has finished and been committed."""
+    """Each finished run of a committed sweep has its run folder; a sweep committed before
+    it finished (its command resumes it) has only unfinished runs besides."""
     with open(table, newline="") as f:
         rows = list(csv.DictReader(f))
-    missing = [r["run_id"] for r in rows
-               if not all((table.parent / "runs" / r["run_id"] / n).is_file()
-                          for n in ("best.par", "scenario.yaml"))]
+    missing = [r["run_id"] for r in rows if r["status"] == "done"
+               and not all((table.parent / "runs" / r["run_id"] / n).is_file()
+                           for n in ("best.par", "scenario.yaml"))]
     assert rows, f"{table.relative_to(ROOT)}: no rows"
     assert missing == [], f"{table.relative_to(ROOT)}: no runs/<id>/ for {missing}"
+    assert {r["status"] for r in rows} <= {"done", "pending", "started", "interrupted"}
 
 
 # in-process, about 0.1 s a folder (model compile and 0.5 s of walking; measured on this

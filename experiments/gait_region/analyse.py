@@ -17,7 +17,7 @@ FRONTAL_RUNS; "stage_scores": every stage of the STAGE_SCORED arms, scored as an
 "knee_stages": every stage of the KNEE_STAGED arms, scored over every variable;
 "stage_checks": every stage of the CHECKED arms walked without noise and under noise;
 "shipped": the shipped predictive gait, SHIPPED's files and its 10 s walk scored beside the
-robust gait's predictive gait's) and prints the Markdown tables of docs/gait-region.md.
+gait shipped before it) and prints the Markdown tables of docs/gait-region.md.
 """
 
 from __future__ import annotations
@@ -42,14 +42,14 @@ PROTOCOL = {"start": "results/h1922_gait_robust/best.par", "sigma": 0.03,
                          "+ FGImpact 1, the study's penalties)",
             "budget": "1 seed x 100 generations x lambda 17 (1,700 evaluations), 10 s walks",
             "runner": "experiments/gait_region/arms.sh"}
-# the shipped predictive gait (results/h1922_predictive_ds/README.md): the arm that passes the
-# robustness bars with the highest overall r; its knee is still the old shape's
-SHIPPED = {"scenario": "scenarios/h1922_predictive_ds.yaml",
-           "params": "results/h1922_predictive_ds/best.par",
-           "arm": "double_support_knee_long20b",
-           "walk": "results/h1922_predictive_ds/walk10s",
-           "robustness": "results/h1922_predictive_ds/check/robustness.json",
-           "before": "results/h1922_predictive/walk10s"}
+# the shipped predictive gait (results/h1922_predictive_knee/README.md): the first arm with
+# both knee bars and both robustness bars; before it, the double-support gait
+SHIPPED = {"scenario": "scenarios/h1922_predictive_knee.yaml",
+           "params": "results/h1922_predictive_knee/best.par",
+           "arm": "fine_hold012c",
+           "walk": "results/h1922_predictive_knee/walk10s",
+           "robustness": "results/h1922_predictive_knee/check/robustness.json",
+           "before": "results/h1922_predictive_ds/walk10s"}
 # (arm, what it changes), in the table's order
 CHANGES = {"baseline": "nothing (the common protocol)",
            "knee_gate": "Geyer & Herr's knee-overextension gate on the stance vasti",
@@ -716,7 +716,7 @@ def record() -> dict:
 
 
 def shipped() -> dict:
-    """SHIPPED with its 10 s walk's scores and the robust gait's predictive gait's before it
+    """SHIPPED with its 10 s walk's scores and those of the gait shipped before it
     (noise-free walks, as `gaitopt report` scores them)."""
     return {**SHIPPED, "scores": scores(ROOT / SHIPPED["walk"]),
             "before_scores": scores(ROOT / SHIPPED["before"])}

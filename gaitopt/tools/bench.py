@@ -45,8 +45,12 @@ MODELS = {
     "predictive": ("scenarios/h1922.yaml", "results/h1922_predictive/best.par", []),
     "predictive_ds": ("scenarios/h1922_predictive_ds.yaml",
                       "results/h1922_predictive_ds/best.par", []),
+    # with the knee gate, the 5 deg knee limit and the vasti's slack fibre as well
+    "predictive_knee": ("scenarios/h1922_predictive_knee.yaml",
+                        "results/h1922_predictive_knee/best.par", []),
 }
-SHORT = {"compliant": "compl", "default": "dflt", "predictive": "pred", "predictive_ds": "predds"}
+SHORT = {"compliant": "compl", "default": "dflt", "predictive": "pred", "predictive_ds": "predds",
+         "predictive_knee": "predkn"}
 METHOD = "walking-worlds-v2"
 
 
@@ -89,8 +93,9 @@ def measure(K: int, *, seconds: float, nthread: int, overlap: bool = True,
     overlap: world groups side by side (SimConfig.overlap; older checkouts have only a
     thread pool). muscles: which of MODELS (rigid: the shipped gait's; compliant: the same
     with compliant tendons; default: the default model on its own gait; predictive and
-    predictive_ds: the predictive gaits without and with the double-support terms). physics:
-    SimConfig engine settings.
+    predictive_ds: the predictive gaits without and with the double-support terms;
+    predictive_knee: with the knee gate, limit and slack fibre too). physics: SimConfig
+    engine settings.
     """
     import mujoco.batch
     import numpy as np
