@@ -1,5 +1,5 @@
 # Arm "the robust 0.12 gait, the pelvis lifted" (issue 36; not the protocol): fine_hold012c's
-# gait (walks 30 s without noise, 19 of 20 noise draws, both knee bars, hip adduction r +0.32)
+# gait (walks 30 s without noise, 19 of 20 noise draws, both knee bars, hip adduction r +0.31)
 # keeps the old obliquity (r -0.37). Its lumbar term on the pelvis's list (trunk[3], from
 # lumbar_list: + turns the stance side up) is at 70 Nm/rad, where lumbar_list lifted the
 # pelvis to -1.5 deg and above 80 every gait of that line fell without noise. From its final

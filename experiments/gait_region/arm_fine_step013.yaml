@@ -1,6 +1,6 @@
 # Arm "the robust 0.12 gait one step on" (issue 36; not the protocol): fine_hold012c's gait
 # walks 30 s without noise, 19 of 20 draws of 1 % motor noise walk 20 s, and it meets both
-# knee bars (24.5 deg at 7 %, 6.3 deg at 25-45 %) and the hip adduction bar (r +0.32), at an
+# knee bars (24.5 deg at 7 %, 6.3 deg at 25-45 %) and the hip adduction bar (r +0.31), at an
 # overall r of 0.658 (robust_slack_fine's 0.12 gait, before it was held: 0.683 with 1 of 20
 # draws). From its final choice, slack_speed 0.13 (robust_slack_fine's last step), 80
 # generations of 20 s walks under 3 draws per generation, draw 0 without noise (`quiet`), a
