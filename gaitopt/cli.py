@@ -36,6 +36,7 @@ from gaitopt.errors import (
     MachineFault,
     is_interrupt,
 )
+from gaitopt.tools.bench import MODELS as BENCH_MODELS
 
 __all__ = ["main"]
 
@@ -142,9 +143,7 @@ def _parser() -> argparse.ArgumentParser:
     sp.add_argument("--threads", type=int, nargs="+", default=[1, 2], help="engine thread counts")
     sp.add_argument("--baseline", help="a gaitopt source checkout to measure beside this one, "
                     "or JSON from an earlier `gaitopt bench --json`")
-    sp.add_argument("--muscles", nargs="+", choices=["rigid", "compliant", "default",
-                                                      "predictive", "predictive_ds",
-                                                      "predictive_knee"],
+    sp.add_argument("--muscles", nargs="+", choices=list(BENCH_MODELS),
                     default=["rigid"], help="models to measure (rigid: the shipped gait; "
                     "compliant: the same with compliant tendons; default: the default model "
                     "on its own walk; predictive, predictive_ds: the predictive gaits without "

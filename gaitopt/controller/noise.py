@@ -76,6 +76,11 @@ class NoiseSpec:
     draws: int = 1  # objective.draws, not a key of `noise:`
 
     @property
+    def first_noisy(self) -> int:
+        """The first draw with noise: 1 where draw 0 is `quiet`, else 0."""
+        return int(self.quiet)
+
+    @property
     def active(self) -> bool:
         return self.motor > 0 or self.motor_base > 0 or self.initial > 0
 
@@ -143,10 +148,10 @@ class NoisyController:
     def __init__(self, inner: Controller, spec: NoiseSpec, draw: np.ndarray, *, nstep: int,
                  nmuscle: int) -> None:
         self.inner, self.spec, self.draw = inner, spec, np.asarray(draw, int)
-        self._z = np.stack([spec.rng(d, _MOTOR).standard_normal((nstep + 1, nmuscle))
-                            for d in range(spec.draws)])
-        if spec.quiet:  # u + 0 x sd is u: the controller's output is already in range
-            self._z[0] = 0.0
+        # a quiet draw's zeros add 0 x sd: u stays u (the controller's output is in range)
+        self._z = np.zeros((spec.draws, nstep + 1, nmuscle))
+        for d in range(spec.first_noisy, spec.draws):
+            self._z[d] = spec.rng(d, _MOTOR).standard_normal((nstep + 1, nmuscle))
         self._n = 0
 
     @property
@@ -178,7 +183,7 @@ def initial_perturbation(spec: NoiseSpec, draw: np.ndarray, hinges: np.ndarray,
     True
     """
     table = np.zeros((spec.draws, nv))
-    for d in range(int(spec.quiet), spec.draws):
+    for d in range(spec.first_noisy, spec.draws):
         table[d, hinges] = spec.initial * spec.rng(d, _INITIAL).standard_normal(len(hinges))
     return table[np.asarray(draw, int)]
 
