@@ -232,4 +232,4 @@ def test_every_shipped_scenario_and_sweep_config_loads():
                       "arm_robust_mix_track": 2,
                       "arm_scone_hyfydy_long": 0,
                       "arm_scone_opensim_long": 0,
-                      "robust_best": 2}
+                      "robust_best": 2, "robust_best_knee": 2}
