@@ -151,16 +151,16 @@ def test_git_ignores_nothing_under_results():
 
 @pytest.mark.parametrize("table", sorted(RESULTS.rglob("sweep.csv")), ids=_id)
 def test_every_sweep_row_has_its_run_folder(table):
-    """Each finished run of a committed sweep has its run folder; a sweep committed before
-    it finished (its command resumes it) has only unfinished runs besides."""
+    """Every committed sweep has finished, and each of its runs has its run folder."""
     with open(table, newline="") as f:
         rows = list(csv.DictReader(f))
-    missing = [r["run_id"] for r in rows if r["status"] == "done"
-               and not all((table.parent / "runs" / r["run_id"] / n).is_file()
-                           for n in ("best.par", "scenario.yaml"))]
+    unfinished = [r["run_id"] for r in rows if r["status"] != "done"]
+    missing = [r["run_id"] for r in rows
+               if not all((table.parent / "runs" / r["run_id"] / n).is_file()
+                          for n in ("best.par", "scenario.yaml"))]
     assert rows, f"{table.relative_to(ROOT)}: no rows"
+    assert unfinished == [], f"{table.relative_to(ROOT)}: not finished: {unfinished}"
     assert missing == [], f"{table.relative_to(ROOT)}: no runs/<id>/ for {missing}"
-    assert {r["status"] for r in rows} <= {"done", "pending", "started", "interrupted"}
 
 
 # in-process, about 0.1 s a folder (model compile and 0.5 s of walking; measured on this
@@ -191,7 +191,7 @@ def _tables(md: str) -> list[str]:
     return blocks
 
 
-@pytest.mark.parametrize("sweep", ["sweep_study", "sweep_study_ds"])
+@pytest.mark.parametrize("sweep", ["sweep_study", "sweep_study_ds", "sweep_study_knee"])
 def test_study_tables_are_compare_py_s(sweep):
     """Its Figures 4-5 read results/<sweep>/runs/*/evaluation.json: this waits on the
     sweep like test_every_sweep_row_has_its_run_folder."""
