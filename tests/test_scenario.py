@@ -229,6 +229,8 @@ def test_every_shipped_scenario_and_sweep_config_loads():
                       "arm_fine_hold012b": 1, "arm_fine_hold011c": 1,
                       "arm_fine_hold011d": 1, "arm_fine_hold012c": 1,
                       "arm_fine_step013": 1, "arm_fine_lumbar": 2,
+                      "arm_knee_pelvis_track": 2, "arm_knee_track_all": 2,
+                      "arm_knee_com_stance": 1, "arm_knee_com_forced": 5,
                       "arm_robust_mix_track": 2,
                       "arm_scone_hyfydy_long": 0,
                       "arm_scone_opensim_long": 0,
