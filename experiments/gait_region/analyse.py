@@ -272,6 +272,18 @@ CHANGES = {"baseline": "nothing (the common protocol)",
            "fine_lumbar": "not the protocol: fine_hold012c's gait, its lumbar term on the "
                           "pelvis's list raised from 70 to 80 and 90 Nm/rad, 20 s walks under "
                           "3 draws, draw 0 without noise",
+           "knee_pelvis_track": "not the protocol: fine_hold012c's gait through pelvis_anneal's "
+                                "curriculum (obliquity and hip adduction tracked, then the "
+                                "optimum alone) under fine_lumbar's noisy 20 s walks",
+           "knee_track_all": "not the protocol: fine_hold012c's gait through exptrack_anneal's "
+                             "curriculum (every variable tracked, then the optimum alone) "
+                             "under fine_lumbar's noisy 20 s walks",
+           "knee_com_stance": "not the protocol: fine_hold012c's gait with a stance law on the "
+                              "lateral COM velocity on glut_med and add_mag, gains from 0, 80 "
+                              "generations of fine_lumbar's noisy 20 s walks",
+           "knee_com_forced": "not the protocol: fine_hold012c's gait with the stance law on "
+                              "the lateral COM velocity on glut_med fixed at KV 0.1 to 0.5, 20 "
+                              "generations of fine_lumbar's noisy 20 s walks each",
            "scone_hyfydy_long": "not the protocol: scone_hyfydy's 10 s stage continued for 200 "
                                 "generations",
            "scone_opensim_long": "not the protocol: scone_opensim's 10 s stage continued for "
@@ -571,7 +583,8 @@ KNEE_STAGED = ("knee_track", "knee_ankle_track", "knee_track_strong", "activatio
                "robust_slack", "slack_noise_ramp", "robust_slack_fine", "slack_horizon",
                "fine_hold011", "fine_hold012", "fine_hold011b", "fine_hold012b",
                "fine_hold011c", "fine_hold011d", "fine_hold012c", "fine_step013",
-               "fine_lumbar")
+               "fine_lumbar", "knee_pelvis_track", "knee_track_all", "knee_com_stance",
+               "knee_com_forced")
 
 
 # arms whose every stage's gait is also walked 10 s without noise and under noise.py's 20
