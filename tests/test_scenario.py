@@ -231,6 +231,7 @@ def test_every_shipped_scenario_and_sweep_config_loads():
                       "arm_fine_step013": 1, "arm_fine_lumbar": 2,
                       "arm_knee_pelvis_track": 2, "arm_knee_track_all": 2,
                       "arm_knee_com_stance": 1, "arm_knee_com_forced": 5,
+                      "arm_knee_com_fast": 4,
                       "arm_robust_mix_track": 2,
                       "arm_scone_hyfydy_long": 0,
                       "arm_scone_opensim_long": 0,

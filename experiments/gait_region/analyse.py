@@ -284,6 +284,9 @@ CHANGES = {"baseline": "nothing (the common protocol)",
            "knee_com_forced": "not the protocol: fine_hold012c's gait with the stance law on "
                               "the lateral COM velocity on glut_med fixed at KV 0.1 to 0.5, 20 "
                               "generations of fine_lumbar's noisy 20 s walks each",
+           "knee_com_fast": "not the protocol: knee_com_forced's law with a 10 ms delay, "
+                            "fixed at KV 0.1 to 0.3 (20 generations each), then held at 0.3 "
+                            "(40), fine_lumbar's noisy 20 s walks",
            "scone_hyfydy_long": "not the protocol: scone_hyfydy's 10 s stage continued for 200 "
                                 "generations",
            "scone_opensim_long": "not the protocol: scone_opensim's 10 s stage continued for "
@@ -584,7 +587,7 @@ KNEE_STAGED = ("knee_track", "knee_ankle_track", "knee_track_strong", "activatio
                "fine_hold011", "fine_hold012", "fine_hold011b", "fine_hold012b",
                "fine_hold011c", "fine_hold011d", "fine_hold012c", "fine_step013",
                "fine_lumbar", "knee_pelvis_track", "knee_track_all", "knee_com_stance",
-               "knee_com_forced")
+               "knee_com_forced", "knee_com_fast")
 
 
 # arms whose every stage's gait is also walked 10 s without noise and under noise.py's 20
