@@ -2,9 +2,9 @@
 # knee_com_forced's law (a `com` reflex in stance on glut_med, KV on the body COM's sideways
 # velocity) with a 10 ms delay, the stance hip's own (its slant law's), instead of 50 ms.
 # Un-re-optimised on the shipped knee gait (com_law.py) KV 0.3 lifts obliquity r from -0.37
-# to +0.36 in a 10 s walk without noise, with overall r 0.680 and the pelvis +0.6 deg in single
-# stance, where at 50 ms it lifts it to -0.20; knee_com_forced's 0.3 gait lost 9 of 10 noise
-# draws. The gain fixed at 0.1, 0.2 and 0.3, 20 generations each, then held at 0.3 for 40,
+# to +0.36 in a walk without noise that falls at 8.8 s, with overall r 0.680 and the pelvis
+# +0.6 deg in single stance, where at 50 ms it lifts it to -0.20; knee_com_forced's 0.3 gait
+# lost 9 of 10 noise draws. The gain fixed at 0.1, 0.2 and 0.3, 20 generations each, then held at 0.3 for 40,
 # every stage of fine_hold012c's noisy 20 s walks (3 draws per generation, draw 0 without
 # noise, a twenty-fifth noise seed, each stage ending on 10 fresh draws); 5,100 walks.
 include: arm_fine_hold012.yaml
