@@ -22,7 +22,7 @@ import numpy as np
 ROOT = Path(__file__).resolve().parents[2]
 sys.path.insert(0, str(ROOT))
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from path import cell  # noqa: E402
+from path import cell, walks  # noqa: E402
 
 SCENARIO = ROOT / "scenarios/h1922_predictive_knee.yaml"
 START = ROOT / "results/h1922_predictive_knee/best.par"
@@ -35,9 +35,7 @@ LONG = 30.0  # s
 
 
 def law(muscle: str, delay: float, gains: tuple[float, ...], duration: float) -> list[dict]:
-    """One record per gain: the walk's end and, where it has the report's cycles, its r."""
-    from gaitopt.evaluation.features import gait_features
-    from gaitopt.evaluation.scoring import evaluate, json_number
+    """One walks() record per gain, with pelvic obliquity's and hip adduction's r."""
     from gaitopt.problem import build_problem
     from gaitopt.problem.scenario import load_mapping, rebase_paths, scenario_from_mapping
     d = load_mapping(SCENARIO, rebase_paths)
@@ -48,22 +46,8 @@ def law(muscle: str, delay: float, gains: tuple[float, ...], duration: float) ->
     problem = build_problem(scenario_from_mapping(d, path=SCENARIO), init_file=str(START))
     theta = np.tile(problem.params.mean, (len(gains), 1))
     theta[:, problem.params.names.index(f"S00011.{muscle}-com.KV")] = gains
-    traj = problem.simulate(theta)
-    fit = problem.fitness(traj)
-    out = []
-    for k, g in enumerate(gains):
-        ev = evaluate(traj, config=problem.scenario.evaluation, world=k)
-        ft = {f.name: json_number(f.value) for f in gait_features(ev, traj.world(k))} \
-            if ev.ok else {}
-        r = {v: json_number(ev.variables[v].r) if ev.ok else None
-             for v in ("pelvis_list", "hip_adduction")}
-        roll = ev.variables["pelvis_list"].sim_mean if ev.ok else None  # 0-100 % of the cycle
-        r["roll_peak"] = int(np.argmax(roll)) if ev.ok else None
-        out.append({"gain": g, "fell": bool(fit.fell[k]), "end_time": float(fit.end_time[k]),
-                    "overall_r": json_number(ev.overall_r) if ev.ok else None, **r,
-                    **{f: ft.get(f) for f in ("knee_loading_peak", "knee_midstance_mean",
-                                              "pelvis_obliquity_single_stance")}})
-    return out
+    return [{"gain": g, **w} for g, w in zip(gains, walks(
+        problem, theta, ("pelvis_list", "hip_adduction")), strict=True)]
 
 
 def markdown() -> str:
@@ -74,13 +58,15 @@ def markdown() -> str:
         long = law(muscle, delay, gains, LONG)
         for r, q in zip(law(muscle, delay, gains, 10.0), long, strict=True):
             end = f"{q['end_time']:.1f}" if q["fell"] else "walks"
-            walks = f"falls at {r['end_time']:.1f} s" if r["fell"] else "yes"
-            lines.append(f"| {muscle} | {1000 * delay:g} | {r['gain']:g} | {walks} | {end} | "
-                         + " | ".join(cell(r[k], nd) for k, nd in (
-                             ("pelvis_list", 2), ("roll_peak", 0), ("hip_adduction", 2),
-                             ("overall_r", 3),
-                             ("knee_loading_peak", 1), ("knee_midstance_mean", 1),
-                             ("pelvis_obliquity_single_stance", 1))) + " |")
+            walked = f"falls at {r['end_time']:.1f} s" if r["fell"] else "yes"
+            var, ft = r["variables"], r["features"]
+            cells = [var.get("pelvis_list", {}).get("r"), var.get("pelvis_list", {}).get("peak"),
+                     var.get("hip_adduction", {}).get("r"), r["overall_r"],
+                     *(ft.get(k) for k in ("knee_loading_peak", "knee_midstance_mean",
+                                           "pelvis_obliquity_single_stance"))]
+            lines.append(f"| {muscle} | {1000 * delay:g} | {r['gain']:g} | {walked} | {end} | "
+                         + " | ".join(cell(x, nd) for x, nd in zip(cells, (2, 0, 2, 3, 1, 1, 1),
+                                                                    strict=True)) + " |")
     return "\n".join(lines)
 
 

@@ -29,9 +29,10 @@ ARMS = ROOT / "results" / "gait_region"
 STEPS = np.array([0.0, 0.02, 0.05, 0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9, 0.95, 0.98, 1.0])
 
 
-def walks(problem: Problem, theta: np.ndarray) -> list[dict]:
+def walks(problem: Problem, theta: np.ndarray, variables: tuple[str, ...] = ()) -> list[dict]:
     """Each row of theta walked as one world: its fitness, fall, criteria, named features
-    ({} when too short to score) and overall r."""
+    ({} when too short to score), overall r, and for each of `variables` its r and where its
+    cycle mean peaks [% of the cycle] ({} when too short)."""
     from gaitopt.evaluation.features import gait_features
     from gaitopt.evaluation.scoring import evaluate, json_number
     traj = problem.simulate(theta)
@@ -44,7 +45,10 @@ def walks(problem: Problem, theta: np.ndarray) -> list[dict]:
                     "criteria": {c: float(v[k]) for c, v in fit.raw.items()},
                     "features": ({f.name: json_number(f.value)
                                   for f in gait_features(ev, traj.world(k))} if ev.ok else {}),
-                    "overall_r": json_number(ev.overall_r) if ev.ok else None})
+                    "overall_r": json_number(ev.overall_r) if ev.ok else None,
+                    "variables": ({v: {"r": json_number(ev.variables[v].r),
+                                       "peak": int(np.argmax(ev.variables[v].sim_mean))}
+                                   for v in variables} if ev.ok else {})})
     return out
 
 
