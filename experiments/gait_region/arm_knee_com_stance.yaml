@@ -1,6 +1,6 @@
 # Arm "the knee gait, a stance law on the lateral COM velocity" (issue 36; not the protocol):
 # the shipped knee gait's roll leads the reference's by about a quarter cycle (pelvis list
-# peaks at 90 % of the cycle, the reference's at 15 %), and no lever on the roll's mean moved
+# peaks at 91 % of the cycle, the reference's at 15 %), and no lever on the roll's mean moved
 # its phase. A velocity term shifts the stance abductors' drive by a quarter cycle of the
 # body's sway: SIMBICON's c_v v (Yin et al. 2007) and Song & Geyer's (2015) COM-velocity
 # terms, as `com` reflexes in stance on glut_med and add_mag (KV on the body COM's sideways
